@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(footing VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(FOOTING_BUILD_TESTS "Build the test suite" ON)
+option(FOOTING_BUILD_BENCH "Build the benchmarks" OFF)
+option(FOOTING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Deterministic floating point: no contraction into FMA, so results do not depend on the build.
+set(FOOTING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+add_compile_options(-ffp-contract=off)
+if(FOOTING_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps/footing)
+
+if(FOOTING_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(GLPK REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FOOTING_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+file(GLOB FOOTING_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(footing_cli ${FOOTING_APP_SOURCES})
+set_target_properties(footing_cli PROPERTIES OUTPUT_NAME footing RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+target_link_libraries(footing_cli PRIVATE footing CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_options(footing_cli PRIVATE ${FOOTING_WARNINGS})
+target_compile_definitions(footing_cli PRIVATE FOOTING_VERSION="${PROJECT_VERSION}")

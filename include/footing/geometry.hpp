@@ -1,0 +1,56 @@
+// Small planar value types and free functions shared by every module.
+// Notation (docs/notation.md): suffix _W for world-frame quantities, _B for body frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+
+namespace footing {
+
+/// A point or vector in the plane, metres (or newtons, for forces).
+using Vec2 = Eigen::Vector2d;
+
+/// z-component of the planar cross product a × b.
+inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// a rotated counter-clockwise by 90°.
+inline Vec2 perp(const Vec2& a) { return {-a.y(), a.x()}; }
+
+/// The unit vector at angle `angle` (rad) from world x, counter-clockwise.
+inline Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+/// a rotated counter-clockwise by `angle` (rad).
+inline Vec2 rotate(const Vec2& a, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * a.x() - s * a.y(), s * a.x() + c * a.y()};
+}
+
+/// Angle of a vector, rad, in (−π, π].
+inline double angle_of(const Vec2& a) { return std::atan2(a.y(), a.x()); }
+
+/// `angle` moved by a multiple of 2π into [centre − π, centre + π).
+inline double wrap_near(double angle, double centre) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  return angle - two_pi * std::floor((angle - centre + std::numbers::pi) / two_pi);
+}
+
+/// A straight segment from a to b.
+struct Segment {
+  Vec2 a, b;
+};
+
+/// Closest point to p on segment s.
+inline Vec2 closest_point(const Segment& s, const Vec2& p) {
+  const Vec2 d = s.b - s.a;
+  const double len2 = d.squaredNorm();
+  if (len2 == 0.0) return s.a;
+  double t = (p - s.a).dot(d) / len2;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return s.a + t * d;
+}
+
+/// Euclidean distance between point p and segment s.
+inline double distance(const Segment& s, const Vec2& p) { return (closest_point(s, p) - p).norm(); }
+
+}  // namespace footing

@@ -1,0 +1,63 @@
+// The robot (MODEL.md §1): a rigid spine with two telescoping legs mounted perpendicular to it.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "footing/geometry.hpp"
+
+namespace footing {
+
+/// Index of a foot: A is the rear foot (leg 1), B the front foot (leg 2).
+enum Foot : int { kFootA = 0, kFootB = 1 };
+
+/// Editable description of the robot, SI units. Validated by compile().
+struct RobotSpec {
+  double spine_length = 0.30;                  ///< Ls, m, hip H1 to hip H2
+  std::array<double, 2> leg_lengths{0.10, 0.12};  ///< L1 (foot A), L2 (foot B), m
+  std::array<double, 2> leg_min{0.01, 0.01};   ///< shortest leg length per leg, m
+  std::array<double, 2> leg_max{1.0, 1.0};     ///< longest leg length per leg, m
+  double mass = 1.0;                           ///< m, kg
+  std::array<double, 2> com_offset{0.0, 0.0};  ///< G in the body frame: along x_b, along y_b (the seed's d), m
+  std::optional<double> inertia;               ///< I_G about G, kg·m²; default m·Ls²/12
+  std::array<double, 2> mu_static{0.6, 0.6};   ///< static friction coefficient per foot
+  std::array<double, 2> mu_kinetic{0.5, 0.5};  ///< kinetic friction coefficient per foot
+};
+
+/// A validated, immutable robot. Body frame: origin at the spine's middle, x_b towards the nose,
+/// y_b the spine normal away from the feet (MODEL.md §1).
+class Robot {
+ public:
+  double spine_length() const { return spine_length_; }
+  double leg_length(Foot f) const { return leg_lengths_[f]; }
+  double mass() const { return mass_; }
+  double inertia() const { return inertia_; }
+  double mu_static(Foot f) const { return mu_static_[f]; }
+  double mu_kinetic(Foot f) const { return mu_kinetic_[f]; }
+  /// True when both feet have the same static coefficient (reported as one number).
+  bool uniform_friction() const { return mu_static_[0] == mu_static_[1]; }
+
+  /// Body-frame points (m).
+  Vec2 hip_B(Foot f) const { return {f == kFootA ? -spine_length_ / 2 : spine_length_ / 2, 0.0}; }
+  Vec2 tip_B(Foot f) const { return hip_B(f) - Vec2(0.0, leg_lengths_[f]); }
+  Vec2 com_B() const { return com_B_; }
+
+  /// L_AB: the fixed distance between the two tips, m.
+  double tip_distance() const { return tip_distance_; }
+  /// γ: body-frame angle of the virtual link A→B, rad; its world angle is β + γ.
+  double link_angle() const { return link_angle_; }
+
+  const RobotSpec& spec() const { return spec_; }
+
+ private:
+  friend Robot compile(const RobotSpec&);
+  RobotSpec spec_;
+  double spine_length_ = 0, mass_ = 0, inertia_ = 0, tip_distance_ = 0, link_angle_ = 0;
+  std::array<double, 2> leg_lengths_{}, mu_static_{}, mu_kinetic_{};
+  Vec2 com_B_ = Vec2::Zero();
+};
+
+/// Validates every field (throws SpecError naming it) and returns the immutable robot.
+Robot compile(const RobotSpec& spec);
+
+}  // namespace footing

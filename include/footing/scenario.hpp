@@ -1,0 +1,57 @@
+// Scenario files (YAML, SI units, `_deg` for degrees): parsed into a ModelSpec through one list of
+// fields, which also drives the error messages and docs/scenario.md.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "footing/model.hpp"
+
+namespace footing {
+
+/// Bad input in a scenario file or a --set override: names the source (file or --set), the line
+/// (0 when unknown), the key and the rule.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string source, int line, std::string key, std::string rule);
+  const std::string& source() const { return source_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string source_, key_, rule_;
+  int line_;
+};
+
+/// A loaded scenario: the model spec and where it came from.
+struct Scenario {
+  ModelSpec model;
+  std::string source = "built-in default";
+  std::filesystem::path directory;  ///< relative paths in the file are resolved from here
+};
+
+/// Loads `file` (none: the built-in default), then applies each "KEY=VALUE" override, VALUE in
+/// YAML syntax (`robot.leg_lengths=[0.1,0.15]`). Throws InputError for anything malformed or
+/// unknown, and for values compile() rejects (so errors name file, line and key).
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides = {});
+
+/// One documented scenario key.
+struct FieldDoc {
+  std::string key;       ///< dotted path, e.g. robot.spine_length
+  std::string type;      ///< number, pair, integer, text, points, discs, path
+  std::string unit;      ///< SI unit, or "" for none
+  std::string fallback;  ///< the default, as text
+  std::string applies;   ///< terrain types it applies to ("" for all)
+  std::string doc;       ///< one sentence
+};
+/// Every scenario key, in file order.
+const std::vector<FieldDoc>& scenario_fields();
+/// docs/scenario.md, generated from scenario_fields().
+std::string scenario_reference_markdown();
+
+}  // namespace footing

@@ -1,0 +1,397 @@
+// Scenario files: YAML → ModelSpec through one list of fields (parsing, messages and docs).
+#include "footing/scenario.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "footing/error.hpp"
+
+namespace footing {
+
+InputError::InputError(std::string source, int line, std::string key, std::string rule)
+    : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}: {}", source, line, key, rule)
+                                  : fmt::format("{}: {}: {}", source, key, rule)),
+      source_(std::move(source)),
+      key_(std::move(key)),
+      rule_(std::move(rule)),
+      line_(line) {}
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A value given for a key, and where it was given.
+struct Given {
+  YAML::Node node;
+  std::string source;
+  int line = 0;
+};
+
+struct Reader {
+  const std::string& key;
+  const Given& g;
+  const std::filesystem::path& dir;
+
+  [[noreturn]] void fail(const std::string& rule) const { throw InputError(g.source, g.line, key, rule); }
+  double number() const {
+    if (!g.node.IsScalar()) fail("must be a number");
+    try {
+      return g.node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(fmt::format("must be a number, not '{}'", g.node.Scalar()));
+    }
+  }
+  static double number_in(const YAML::Node& n, const Reader& r, const char* what) {
+    if (!n.IsScalar()) r.fail(what);
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      r.fail(what);
+    }
+  }
+  int integer() const {
+    const double v = number();
+    if (v != std::floor(v) || std::abs(v) > 1e9) fail("must be a whole number");
+    return static_cast<int>(v);
+  }
+  std::string text() const {
+    if (!g.node.IsScalar()) fail("must be a word");
+    return g.node.Scalar();
+  }
+  // A number for both feet, or [foot A, foot B].
+  std::array<double, 2> pair() const {
+    if (g.node.IsScalar()) {
+      const double v = number();
+      return {v, v};
+    }
+    if (!g.node.IsSequence() || g.node.size() != 2) fail("must be a number or a pair [foot A, foot B]");
+    const char* what = "must be a number or a pair of numbers [foot A, foot B]";
+    return {number_in(g.node[0], *this, what), number_in(g.node[1], *this, what)};
+  }
+  std::vector<Vec2> pairs(const char* what) const {
+    if (!g.node.IsSequence()) fail(what);
+    std::vector<Vec2> out;
+    for (const auto& p : g.node) {
+      if (!p.IsSequence() || p.size() != 2) fail(what);
+      out.emplace_back(number_in(p[0], *this, what), number_in(p[1], *this, what));
+    }
+    return out;
+  }
+  std::vector<Vec2> csv_points() const {
+    const std::filesystem::path path = dir / text();
+    std::ifstream in(path);
+    if (!in) fail(fmt::format("cannot read the file '{}'", path.string()));
+    std::vector<Vec2> out;
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty() || line[0] == '#') continue;
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream ls(line);
+      double x, y;
+      std::string rest;
+      if (!(ls >> x >> y) || (ls >> rest)) {
+        if (out.empty() && n == 1) continue;  // a header line
+        throw InputError(path.string(), n, key, "each line must be two numbers: x, y");
+      }
+      out.emplace_back(x, y);
+    }
+    return out;
+  }
+};
+
+struct Field {
+  FieldDoc doc;
+  std::vector<std::string> types;  // terrain types it applies to; empty: any
+  std::function<void(ModelSpec&, const Reader&)> apply;
+};
+
+// Applies `f(spec, value)` to the terrain spec in the variant when it has that member.
+template <class F>
+std::function<void(ModelSpec&, const Reader&)> on_terrain(F f) {
+  return [f](ModelSpec& m, const Reader& r) { std::visit([&](auto& s) { f(s, r); }, m.terrain); };
+}
+
+std::string num(double v) { return fmt::format("{}", v); }
+std::string deg(double rad) { return fmt::format("{}", std::round(rad / kDeg * 1e9) / 1e9); }
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> list = [] {
+    const RobotSpec r;
+    const ZigzagSpec z;
+    const ZigzagFourierSpec zf;
+    const SinusoidSpec s;
+    const CylindersSpec c;
+    const SlopeSpec sl;
+    std::vector<Field> f;
+    const auto add = [&](FieldDoc d, std::vector<std::string> types, auto apply) {
+      f.push_back({std::move(d), std::move(types), apply});
+    };
+    add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."}, {},
+        [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
+    add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
+        [](ModelSpec& m, const Reader& v) { m.robot.spine_length = v.number(); });
+    add({"robot.leg_lengths", "pair", "m", fmt::format("[{}, {}]", r.leg_lengths[0], r.leg_lengths[1]), "",
+         "L1 (rear leg, foot A) and L2 (front leg, foot B), hip to tip."},
+        {}, [](ModelSpec& m, const Reader& v) { m.robot.leg_lengths = v.pair(); });
+    add({"robot.leg_min", "pair", "m", num(r.leg_min[0]), "", "Shortest length of each leg."}, {},
+        [](ModelSpec& m, const Reader& v) { m.robot.leg_min = v.pair(); });
+    add({"robot.leg_max", "pair", "m", num(r.leg_max[0]), "", "Longest length of each leg."}, {},
+        [](ModelSpec& m, const Reader& v) { m.robot.leg_max = v.pair(); });
+    add({"robot.mass", "number", "kg", num(r.mass), "", "Total mass m."}, {},
+        [](ModelSpec& m, const Reader& v) { m.robot.mass = v.number(); });
+    add({"robot.com_offset", "pair", "m", "[0, 0]", "",
+         "Centre of mass from the spine's middle: along the spine, along the spine normal (the seed's d)."},
+        {}, [](ModelSpec& m, const Reader& v) { m.robot.com_offset = v.pair(); });
+    add({"robot.inertia", "number", "kg·m²", "m·Ls²/12", "", "Moment of inertia I_G about the centre of mass."},
+        {}, [](ModelSpec& m, const Reader& v) { m.robot.inertia = v.number(); });
+    add({"robot.friction.static", "pair", "", num(r.mu_static[0]), "",
+         "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
+        {}, [](ModelSpec& m, const Reader& v) { m.robot.mu_static = v.pair(); });
+    add({"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
+         "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]."},
+        {}, [](ModelSpec& m, const Reader& v) { m.robot.mu_kinetic = v.pair(); });
+    add({"terrain.type", "text", "", "slope", "",
+         "flat, slope, zigzag, zigzag_fourier, sinusoid, cylinders or polyline."},
+        {}, [](ModelSpec&, const Reader&) {});
+    const auto angle = [](auto& t, double v) {
+      if constexpr (requires { t.angle; }) t.angle = v;
+    };
+    add({"terrain.angle_deg", "number", "deg", fmt::format("{} (slope), {} (zigzag)", deg(sl.angle), deg(z.angle)),
+         "slope, zigzag, zigzag_fourier", "θ: the slope's angle, or the zig-zag faces' angle. Or `angle` in rad."},
+        {"slope", "zigzag", "zigzag_fourier"},
+        on_terrain([angle](auto& t, const Reader& v) { angle(t, v.number() * kDeg); }));
+    add({"terrain.angle", "number", "rad", "", "slope, zigzag, zigzag_fourier", "θ in radians (instead of angle_deg)."},
+        {"slope", "zigzag", "zigzag_fourier"}, on_terrain([angle](auto& t, const Reader& v) { angle(t, v.number()); }));
+    add({"terrain.half_base", "number", "m", num(z.half_base), "zigzag, zigzag_fourier",
+         "r: half the base of each triangle."},
+        {"zigzag", "zigzag_fourier"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.half_base; }) t.half_base = v.number();
+        }));
+    add({"terrain.gap", "number", "m", fmt::format("{} (zigzag), {} (cylinders)", z.gap, c.gap),
+         "zigzag, zigzag_fourier, cylinders", "d: flat ground between neighbouring triangles or discs."},
+        {"zigzag", "zigzag_fourier", "cylinders"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.gap; }) t.gap = v.number();
+        }));
+    add({"terrain.harmonics", "integer", "", num(zf.harmonics), "zigzag_fourier", "N: the last harmonic kept."},
+        {"zigzag_fourier"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.harmonics; }) t.harmonics = v.integer();
+        }));
+    add({"terrain.amplitude", "number", "m", num(s.amplitude), "sinusoid", "A in h = A·sin(2πx/T + φ) + B."},
+        {"sinusoid"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.amplitude; }) t.amplitude = v.number();
+        }));
+    add({"terrain.period", "number", "m", num(s.period), "sinusoid", "T, the wavelength."}, {"sinusoid"},
+        on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.period; }) t.period = v.number();
+        }));
+    const auto phase = [](auto& t, double v) {
+      if constexpr (requires { t.phase; }) t.phase = v;
+    };
+    add({"terrain.phase_deg", "number", "deg", "0", "sinusoid", "φ. Or `phase` in rad."}, {"sinusoid"},
+        on_terrain([phase](auto& t, const Reader& v) { phase(t, v.number() * kDeg); }));
+    add({"terrain.phase", "number", "rad", "", "sinusoid", "φ in radians (instead of phase_deg)."}, {"sinusoid"},
+        on_terrain([phase](auto& t, const Reader& v) { phase(t, v.number()); }));
+    add({"terrain.offset", "number", "m", num(s.offset), "sinusoid", "B, the mean height (the seed: A/2)."},
+        {"sinusoid"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.offset; }) t.offset = v.number();
+        }));
+    add({"terrain.radius", "number", "m", num(c.radius), "cylinders",
+         "r of identical half-discs centred every 2r + gap, one on x = 0."},
+        {"cylinders"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.radius; }) t.radius = v.number();
+        }));
+    add({"terrain.discs", "discs", "m", "none", "cylinders",
+         "Instead of identical discs: [[centre, radius], ...], each standing on y = 0."},
+        {"cylinders"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.discs; }) {
+            t.discs.clear();
+            for (const Vec2& p : v.pairs("must be a list of [centre, radius] pairs")) t.discs.push_back({p.x(), p.y()});
+          }
+        }));
+    add({"terrain.points", "points", "m", "a step", "polyline",
+         "[[x, y], ...] with x non-decreasing; equal x make a vertical face."},
+        {"polyline"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.points; }) t.points = v.pairs("must be a list of [x, y] pairs");
+        }));
+    add({"terrain.file", "path", "", "none", "polyline",
+         "A CSV file of x, y lines (instead of points), relative to the scenario file."},
+        {"polyline"}, on_terrain([](auto& t, const Reader& v) {
+          if constexpr (requires { t.points; }) t.points = v.csv_points();
+        }));
+    return f;
+  }();
+  return list;
+}
+
+TerrainSpec default_terrain(const std::string& type) {
+  if (type == "flat") return FlatSpec{};
+  if (type == "slope") return SlopeSpec{};
+  if (type == "zigzag") return ZigzagSpec{};
+  if (type == "zigzag_fourier") return ZigzagFourierSpec{};
+  if (type == "sinusoid") return SinusoidSpec{};
+  if (type == "cylinders") return CylindersSpec{};
+  if (type == "polyline") return PolylineSpec{};
+  throw std::invalid_argument(type);
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest_key(const std::string& key) {
+  std::string best;
+  std::size_t d = std::string::npos;
+  for (const Field& f : fields()) {
+    const std::size_t e = edit_distance(key, f.doc.key);
+    if (e < d) d = e, best = f.doc.key;
+  }
+  return best;
+}
+
+// Flattens nested maps into dotted keys; sequences and scalars are values.
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
+             std::map<std::string, Given>& out) {
+  for (const auto& kv : node) {
+    const std::string key = prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>();
+    const int line = kv.first.Mark().line + 1;
+    if (kv.second.IsMap() && key != "gravity") {
+      flatten(kv.second, key, source, out);
+      continue;
+    }
+    out[key] = Given{kv.second, source, line};
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides) {
+  Scenario sc;
+  std::map<std::string, Given> given;
+  if (file) {
+    sc.source = file->string();
+    sc.directory = file->parent_path();
+    std::ifstream in(*file);
+    if (!in) throw InputError(sc.source, 0, "file", "cannot be read");
+    YAML::Node root;
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::Exception& e) {
+      throw InputError(sc.source, e.mark.line + 1, "yaml", e.msg);
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw InputError(sc.source, 1, "file", "must be a YAML map of keys (gravity, robot, terrain)");
+    flatten(root, "", sc.source, given);
+  }
+  for (const std::string& o : overrides) {
+    const std::string src = "--set " + o;
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError(src, 0, o, "must be KEY=VALUE");
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.msg);
+    }
+    given[o.substr(0, eq)] = Given{value, src, 0};
+  }
+  for (const auto& [key, g] : given) {
+    const auto& fs = fields();
+    if (std::none_of(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == key; }))
+      throw InputError(g.source, g.line, key, fmt::format("unknown key; did you mean '{}'?", nearest_key(key)));
+  }
+  const auto pairs_given = [&](const char* a, const char* b) {
+    if (given.count(a) && given.count(b)) {
+      const Given& g = given.at(b);
+      throw InputError(g.source, g.line, b, fmt::format("give either {} or {}, not both", a, b));
+    }
+  };
+  pairs_given("terrain.angle_deg", "terrain.angle");
+  pairs_given("terrain.phase_deg", "terrain.phase");
+  pairs_given("terrain.points", "terrain.file");
+
+  std::string type = "slope";
+  if (auto it = given.find("terrain.type"); it != given.end()) {
+    const Reader r{it->first, it->second, sc.directory};
+    type = r.text();
+    try {
+      sc.model.terrain = default_terrain(type);
+    } catch (const std::invalid_argument&) {
+      r.fail(fmt::format("unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
+                         "cylinders, polyline",
+                         type));
+    }
+  }
+  for (const Field& f : fields()) {
+    const auto it = given.find(f.doc.key);
+    if (it == given.end()) continue;
+    const Reader r{it->first, it->second, sc.directory};
+    if (!f.types.empty() && std::find(f.types.begin(), f.types.end(), type) == f.types.end())
+      r.fail(fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
+    f.apply(sc.model, r);
+  }
+  // The library's own validation, reported against the key where the user wrote it.
+  try {
+    (void)compile(sc.model);
+  } catch (const SpecError& e) {
+    std::string key = e.field().substr(0, e.field().find('['));
+    if (key == "terrain.angle" && !given.count(key)) key = "terrain.angle_deg";
+    if (key == "terrain.phase" && !given.count(key)) key = "terrain.phase_deg";
+    if (key.rfind("terrain.points", 0) == 0 && given.count("terrain.file")) key = "terrain.file";
+    const auto it = given.find(key);
+    const std::string rule = fmt::format("{} = {}: {}", e.field(), e.value(), e.rule());
+    if (it == given.end()) throw InputError(sc.source, 0, key, rule);
+    throw InputError(it->second.source, it->second.line, key, rule);
+  }
+  return sc;
+}
+
+const std::vector<FieldDoc>& scenario_fields() {
+  static const std::vector<FieldDoc> docs = [] {
+    std::vector<FieldDoc> d;
+    for (const Field& f : fields()) d.push_back(f.doc);
+    return d;
+  }();
+  return docs;
+}
+
+std::string scenario_reference_markdown() {
+  std::string s =
+      "# Scenario files\n\n"
+      "A scenario is a YAML file in SI units; keys ending in `_deg` take degrees. Every key is optional:\n"
+      "a missing key takes the default below, and with no file at all the built-in default is used.\n"
+      "`--set KEY=VALUE` overrides any key by its dotted path, VALUE in YAML syntax\n"
+      "(`--set robot.leg_lengths=[0.1,0.15]`, `--set terrain.type=sinusoid`).\n"
+      "Relative paths (`terrain.file`) are resolved from the scenario file's folder.\n\n"
+      "This page is generated from the list of fields the parser uses (`footing scenario-keys`).\n\n"
+      "| key | type | unit | default | terrain types | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
+  for (const FieldDoc& f : scenario_fields())
+    s += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", f.key, f.type, f.unit, f.fallback,
+                     f.applies.empty() ? "all" : f.applies, f.doc);
+  s +=
+      "\nA `pair` is one number for both feet or `[foot A, foot B]`; `points` is `[[x, y], ...]`;\n"
+      "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line; a first line\n"
+      "that is not numbers is taken as a header, and lines starting with `#` are skipped.\n";
+  return s;
+}
+
+}  // namespace footing

@@ -1,0 +1,92 @@
+#include "numeric/roots.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <cstdint>
+
+namespace footing::numeric {
+namespace {
+
+// Root of g in [lo, hi] where g(lo), g(hi) have opposite signs (or one is zero).
+template <class G>
+double bracketed_root(G g, double lo, double hi, double glo, double ghi) {
+  if (glo == 0.0) return lo;
+  if (ghi == 0.0) return hi;
+  std::uintmax_t iters = 200;
+  const auto tol = [](double x, double y) { return std::abs(x - y) <= 4e-16 * std::max(1.0, std::abs(x)); };
+  const auto r = boost::math::tools::toms748_solve(g, lo, hi, glo, ghi, tol, iters);
+  const double a = r.first, b = r.second;
+  return std::abs(g(a)) <= std::abs(g(b)) ? a : b;
+}
+
+bool opposite(double u, double v) { return (u < 0 && v > 0) || (u > 0 && v < 0); }
+
+// Searches one cell [x0, x1] for roots of f; f′ values given at the ends.
+void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
+                std::vector<double>& out) {
+  const auto fval = [&](double x) { return f(x).f; };
+  if (opposite(s0.df, s1.df)) {
+    const double xe =
+        bracketed_root([&](double x) { return f(x).df; }, x0, x1, s0.df, s1.df);
+    const double fe = f(xe).f;
+    // A tangency: the extremum touches zero to rounding.
+    const double scale = std::max({std::abs(s0.f), std::abs(s1.f), 1e-300});
+    if (std::abs(fe) <= 1e-14 * scale && !opposite(s0.f, fe) && !opposite(fe, s1.f)) {
+      out.push_back(xe);
+      return;
+    }
+    if (opposite(s0.f, fe) || s0.f == 0.0) out.push_back(bracketed_root(fval, x0, xe, s0.f, fe));
+    if (opposite(fe, s1.f) || fe == 0.0) out.push_back(bracketed_root(fval, xe, x1, fe, s1.f));
+    return;
+  }
+  if (opposite(s0.f, s1.f) || s0.f == 0.0) out.push_back(bracketed_root(fval, x0, x1, s0.f, s1.f));
+}
+
+}  // namespace
+
+void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out) {
+  if (!(b > a)) return;
+  const auto n = static_cast<std::int64_t>(std::ceil((b - a) / step));
+  const std::int64_t cells = std::max<std::int64_t>(n, 1);
+  const double h = (b - a) / static_cast<double>(cells);
+  ValueSlope s0 = f(a);
+  double x0 = a;
+  for (std::int64_t i = 1; i <= cells; ++i) {
+    const double x1 = i == cells ? b : a + h * static_cast<double>(i);
+    const ValueSlope s1 = f(x1);
+    cell_roots(f, x0, x1, s0, s1, out);
+    x0 = x1;
+    s0 = s1;
+  }
+  if (s0.f == 0.0) out.push_back(b);
+  // Cells share ends: drop repeats.
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+double find_minimum(const Function& f, double a, double b, double step) {
+  if (!(b > a)) return a;
+  const auto n = static_cast<std::int64_t>(std::ceil((b - a) / step));
+  const std::int64_t cells = std::max<std::int64_t>(n, 1);
+  const double h = (b - a) / static_cast<double>(cells);
+  double best_x = a;
+  ValueSlope s0 = f(a);
+  double best_f = s0.f;
+  double x0 = a;
+  for (std::int64_t i = 1; i <= cells; ++i) {
+    const double x1 = i == cells ? b : a + h * static_cast<double>(i);
+    const ValueSlope s1 = f(x1);
+    if (s1.f < best_f) best_f = s1.f, best_x = x1;
+    if (s0.df < 0 && s1.df > 0) {
+      const double xe = bracketed_root([&](double x) { return f(x).df; }, x0, x1, s0.df, s1.df);
+      const double fe = f(xe).f;
+      if (fe < best_f) best_f = fe, best_x = xe;
+    }
+    x0 = x1;
+    s0 = s1;
+  }
+  return best_x;
+}
+
+}  // namespace footing::numeric

@@ -1,0 +1,451 @@
+// Stage `rest_pose` (MODEL.md §3). Foot A is a pivot; every pitch at which some part of the robot
+// starts or stops touching the terrain is an event found in closed form (lines, arcs) or as a
+// bracketed root (analytic pieces). Between consecutive events the robot is either free or not,
+// so one test per interval decides the free set exactly; the rest pose is the lower end of the
+// free interval that reaches the highest free pitch.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "footing/pose.hpp"
+#include "numeric/roots.hpp"
+#include "terrain/piece_geometry.hpp"
+
+namespace footing {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTouchTol = 1e-10;    // a robot point this far inside the solid still touches, m
+constexpr double kVertexSnap = 1e-12;  // q this close to a vertex's x stands on the vertex, m
+constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex is on it, m
+constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
+constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
+
+// Body-frame points relative to tip A (the pivot).
+struct Relative {
+  Vec2 H1, H2, B, G;
+};
+
+Relative relative_points(const Robot& r) {
+  const Vec2 a = r.tip_B(kFootA);
+  return {r.hip_B(kFootA) - a, r.hip_B(kFootB) - a, r.tip_B(kFootB) - a, r.com_B() - a};
+}
+
+// The three robot segments in pivot-relative body coordinates.
+std::array<Segment, 3> relative_segments(const Relative& p) {
+  return {Segment{Vec2::Zero(), p.H1}, Segment{p.H1, p.H2}, Segment{p.H2, p.B}};
+}
+
+// Feature of a point at parameter s along relative segment k (0: leg A, 1: spine, 2: leg B).
+Feature feature_on_segment(int k, double s) {
+  if (k == 0) return s >= 1 - kEndTol ? Feature::spine : Feature::A_leg;
+  if (k == 1) return Feature::spine;
+  if (s >= 1 - kEndTol) return Feature::B_tip;
+  return s <= kEndTol ? Feature::spine : Feature::B_leg;
+}
+
+int priority(Feature f) {
+  switch (f) {
+    case Feature::B_tip: return 0;
+    case Feature::B_leg: return 1;
+    case Feature::A_leg: return 2;
+    case Feature::spine: return 3;
+    case Feature::A_tip: return 4;
+  }
+  return 5;
+}
+
+Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
+
+class Solver {
+ public:
+  Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
+
+  Pose solve(double q);
+
+ private:
+  bool place_foot_a(double q, Pose& pose);
+  void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
+  void point_events();
+  void vertex_events();
+  void tangency_events();
+  void pivot_face_events();
+  bool free_at(double pitch) const;
+  void assemble(Pose& pose, double pitch) const;
+  void classify(Pose& pose, double pitch) const;
+  Contact terrain_contact(Feature f, const Vec2& point, int piece) const;
+
+  const Model& m_;
+  const Terrain& t_;
+  Workspace& ws_;
+  Relative rel_;
+  Vec2 p_A_ = Vec2::Zero();
+  double theta_A_ = 0, lo_ = 0, hi_ = 0;
+  int vertex_A_ = -1;
+};
+
+bool Solver::place_foot_a(double q, Pose& pose) {
+  Contact& c = pose.contacts[0];
+  c.feature = Feature::A_tip;
+  // On a vertex (the highest, where a vertical face has two at one x).
+  vertex_A_ = -1;
+  for (int i = 0; i < static_cast<int>(ws_.vertices.size()); ++i) {
+    const Vertex& v = ws_.vertices[i];
+    if (std::abs(v.point.x() - q) <= kVertexSnap &&
+        (vertex_A_ < 0 || v.point.y() > ws_.vertices[vertex_A_].point.y()))
+      vertex_A_ = i;
+  }
+  if (vertex_A_ >= 0) {
+    const Vertex& v = ws_.vertices[vertex_A_];
+    p_A_ = v.point;
+    c.point_W = v.point;
+    c.normal_count = 2;
+    c.normals_W = {perp(v.t_in), perp(v.t_out)};
+    c.normal_W = (c.normals_W[0] + c.normals_W[1]).normalized();
+    const double a_in = angle_of(v.t_in);
+    theta_A_ = a_in + wrap_near(angle_of(v.t_out) - a_in, 0.0) / 2;
+    c.tangent_angle = theta_A_;
+    c.on_vertex = true;
+    c.piece = v.piece_in;
+    return true;
+  }
+  for (const Piece& pc : ws_.pieces) {
+    if (piece::vertical(pc) || q < piece::x_lo(pc) || q > piece::x_hi(pc)) continue;
+    p_A_ = {q, piece::jet_at(t_, pc, q).h};
+    const Vec2 tg = piece::tangent_at(t_, pc, p_A_);
+    c.point_W = p_A_;
+    c.normal_count = 1;
+    c.normal_W = perp(tg);
+    c.normals_W = {c.normal_W, c.normal_W};
+    theta_A_ = angle_of(tg);
+    c.tangent_angle = theta_A_;
+    c.on_vertex = false;
+    c.piece = pc.index;
+    return true;
+  }
+  return false;
+}
+
+void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
+  const double b = wrap_near(pitch_raw, theta_A_);
+  if (!(b > lo_ && b < hi_)) return;
+  ws_.events.push_back({b, f, point, vertex, piece});
+}
+
+// A robot point (hip or tip B) reaching a piece: its circle about the pivot meets the piece.
+void Solver::point_events() {
+  const std::pair<Vec2, Feature> points[] = {
+      {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
+  std::vector<Vec2>& hits = ws_.points;
+  for (const auto& [p, f] : points) {
+    const double rho = p.norm(), alpha = angle_of(p);
+    for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
+      hits.clear();
+      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits);
+      for (const Vec2& x : hits) add(angle_of(x - p_A_) - alpha, f, x, -1, i);
+    }
+  }
+}
+
+// A terrain vertex reaching a robot segment: the points of the segment at the vertex's distance
+// from the pivot.
+void Solver::vertex_events() {
+  const auto segs = relative_segments(rel_);
+  for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
+    if (vi == vertex_A_) continue;
+    const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
+    const double rho = d.norm();
+    if (rho <= kVertexSnap) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
+      const double a = e.squaredNorm(), b = 2 * e.dot(q0), c = q0.squaredNorm() - rho * rho;
+      const double disc = b * b - 4 * a * c;
+      if (disc < 0) continue;
+      const double r = std::sqrt(disc);
+      const double qq = -0.5 * (b + std::copysign(r, b));
+      const double roots[2] = {qq / a, qq != 0 ? c / qq : qq / a};
+      for (int j = 0; j < (disc == 0 ? 1 : 2); ++j) {
+        const double s = roots[j];
+        if (s < -kEndTol || s > 1 + kEndTol) continue;
+        add(angle_of(d) - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
+      }
+    }
+  }
+}
+
+// A robot segment's side tangent to a curved piece (arc or analytic) at an inner point of both.
+void Solver::tangency_events() {
+  const auto segs = relative_segments(rel_);
+  const double reach = std::max({rel_.H1.norm(), rel_.H2.norm(), rel_.B.norm()});
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;
+    const double len = dq.norm();
+    const Vec2 e = dq / len, ne = perp(e);
+    const double c_s = ne.dot(q0), phi_n = angle_of(ne), phi_e = angle_of(e);
+    const auto inner = [&](const Vec2& touch, double pitch) {
+      const double s = (rotate(touch - p_A_, -pitch) - q0).dot(e) / len;
+      return s > kEndTol && s < 1 - kEndTol;
+    };
+    for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
+      const Piece& pc = ws_.pieces[i];
+      if (pc.kind == PieceKind::arc) {
+        const Vec2 D = pc.centre - p_A_;
+        const double delta = D.norm(), phi_d = angle_of(D);
+        if (delta == 0) continue;
+        for (double sigma : {1.0, -1.0}) {
+          const double val = (c_s + sigma * pc.radius) / delta;
+          if (std::abs(val) > 1) continue;
+          for (double tau : {1.0, -1.0}) {
+            const double pitch = phi_d - phi_n + tau * std::acos(val);
+            const Vec2 touch = pc.centre - sigma * pc.radius * rotate(ne, pitch);
+            if (inner(touch, pitch) && touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() &&
+                touch.x() <= pc.p1.x())
+              add(pitch, feature_on_segment(k, 0.5), touch, -1, i);
+          }
+        }
+      } else if (pc.kind == PieceKind::smooth) {
+        // ψ(x) = n(x)·(X(x) − p_A): the offset from the pivot of the tangent line at X.
+        const auto psi = [&](double x, double sign) {
+          const Jet j = t_.smooth_jet(x);
+          const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x();
+          const double v = ((j.h - p_A_.y()) - j.dh * dx) / D;
+          const double dv = -j.d2h * dx / D - v * j.dh * j.d2h / (D * D);
+          return numeric::ValueSlope{v - sign * c_s, dv};
+        };
+        const double a = std::max(pc.p0.x(), p_A_.x() - reach), b = std::min(pc.p1.x(), p_A_.x() + reach);
+        for (double sign : {1.0, -1.0}) {
+          ws_.samples.clear();
+          numeric::find_roots([&](double x) { return psi(x, sign); }, a, b, t_.sample_step(), ws_.samples);
+          for (double x : ws_.samples) {
+            if (std::abs(x - p_A_.x()) < 1e-9) continue;  // the pivot itself
+            const Jet j = t_.smooth_jet(x);
+            const Vec2 touch(x, j.h), tg = sign * Vec2(1.0, j.dh).normalized();
+            const double pitch = angle_of(tg) - phi_e;
+            if (inner(touch, pitch)) add(pitch, feature_on_segment(k, 0.5), touch, -1, i);
+          }
+        }
+      }
+    }
+  }
+}
+
+// Foot A on a vertex: leg A swinging through the direction of either face leaving the pivot.
+void Solver::pivot_face_events() {
+  if (vertex_A_ < 0) return;
+  const Vertex& v = ws_.vertices[vertex_A_];
+  for (const Vec2& dir : {Vec2(-v.t_in), v.t_out}) add(angle_of(dir) - kPi / 2, Feature::A_leg, p_A_, vertex_A_, -1);
+}
+
+bool Solver::free_at(double pitch) const {
+  for (const Segment& s : robot_segments(m_.robot, p_A_, pitch))
+    if (piece::vertical_gap(t_, ws_.pieces, s) < -kTouchTol) return false;
+  return true;
+}
+
+void Solver::assemble(Pose& pose, double pitch) const {
+  pose.pitch = pitch;
+  pose.feet_W = {p_A_, p_A_ + rotate(rel_.B, pitch)};
+  pose.hips_W = {p_A_ + rotate(rel_.H1, pitch), p_A_ + rotate(rel_.H2, pitch)};
+  pose.com_W = p_A_ + rotate(rel_.G, pitch);
+}
+
+Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const {
+  Contact c;
+  c.feature = f;
+  c.point_W = point;
+  for (const Vertex& v : ws_.vertices) {
+    if ((v.point - point).norm() > kOnVertexTol) continue;
+    c.point_W = v.point;
+    c.normal_count = 2;
+    c.normals_W = {perp(v.t_in), perp(v.t_out)};
+    c.normal_W = (c.normals_W[0] + c.normals_W[1]).normalized();
+    c.on_vertex = true;
+    c.piece = v.piece_in;
+    c.tangent_angle = angle_of(tangent_of_normal(c.normal_W));
+    return c;
+  }
+  const Piece& pc = ws_.pieces[piece_i];
+  const Vec2 tg = piece::tangent_at(t_, pc, point);
+  c.normal_W = perp(tg);
+  c.normals_W = {c.normal_W, c.normal_W};
+  c.normal_count = 1;
+  c.piece = pc.index;
+  c.tangent_angle = angle_of(tg);
+  return c;
+}
+
+void Solver::classify(Pose& pose, double pitch) const {
+  const detail::PitchEvent* best = nullptr;
+  for (const auto& ev : ws_.events) {
+    if (std::abs(ev.pitch - pitch) > kMergeTol) continue;
+    if (ev.feature == Feature::A_leg || ev.feature == Feature::spine) pose.body_contact = true;
+    if (!best || priority(ev.feature) < priority(best->feature)) best = &ev;
+  }
+  Contact& c = pose.contacts[1];
+  if (best->feature == Feature::B_tip) {
+    const int piece_i = best->piece >= 0 ? best->piece : 0;
+    c = terrain_contact(Feature::B_tip, pose.feet_W[1], piece_i);
+  } else if (best->vertex >= 0) {
+    // A robot side resting on a convex vertex: the segment's normal, away from the solid.
+    const Vertex& v = ws_.vertices[best->vertex];
+    const auto segs = robot_segments(m_.robot, p_A_, pitch);
+    const int k = best->feature == Feature::A_leg ? 0 : best->feature == Feature::B_leg ? 2 : 1;
+    Vec2 n = perp((segs[k].b - segs[k].a).normalized());
+    if (n.dot(perp(v.t_in) + perp(v.t_out)) < 0) n = -n;
+    c.feature = best->feature;
+    c.point_W = v.point;
+    c.normal_W = n;
+    c.normals_W = {n, n};
+    c.normal_count = 1;
+    c.on_vertex = true;
+    c.piece = v.piece_in;
+    c.tangent_angle = angle_of(tangent_of_normal(n));
+  } else {
+    c = terrain_contact(best->feature, best->point_W, best->piece);
+  }
+  // The seed's zig-zag cases: both tips on faces.
+  if (t_.kind() == TerrainKind::zigzag && c.feature == Feature::B_tip && !c.on_vertex &&
+      !pose.contacts[0].on_vertex) {
+    const ZigzagFace fa = zigzag_face(pose.contacts[0].piece), fb = zigzag_face(c.piece);
+    const bool ga = fa == ZigzagFace::gap, gb = fb == ZigzagFace::gap;
+    if (ga && gb) pose.seed_case = SeedCase::gap_gap;
+    else if (ga || gb) pose.seed_case = SeedCase::face_gap;
+    else if (fa == ZigzagFace::falling && fb == ZigzagFace::rising && pose.contacts[0].piece != c.piece)
+      pose.seed_case = SeedCase::valley;
+    else if (fa == ZigzagFace::rising && fb == ZigzagFace::falling) pose.seed_case = SeedCase::ridge;
+    else pose.seed_case = SeedCase::same_face;
+  }
+}
+
+Pose Solver::solve(double q) {
+  Pose pose;
+  pose.q = q;
+  if (!std::isfinite(q) || q < t_.x_min() || q > t_.x_max()) {
+    pose.reason = NoPoseReason::outside_terrain;
+    return pose;
+  }
+  const double reach = std::max({rel_.H1.norm(), rel_.H2.norm(), rel_.B.norm()});
+  const double margin = 1e-6 * (1 + reach);
+  t_.pieces(q - reach - margin, q + reach + margin, ws_.pieces);
+  ws_.vertices.clear();
+  piece::vertices_between(t_, ws_.pieces, ws_.vertices);
+  if (!place_foot_a(q, pose)) {
+    pose.reason = NoPoseReason::outside_terrain;
+    return pose;
+  }
+  lo_ = theta_A_ - kPi / 2;
+  hi_ = theta_A_ + kPi / 2;
+  pose.window_lo = lo_;
+  pose.window_hi = hi_;
+
+  ws_.events.clear();
+  point_events();
+  vertex_events();
+  tangency_events();
+  pivot_face_events();
+
+  // Distinct event pitches, highest first; intervals between them are free or not as a whole.
+  auto& pitches = ws_.samples;
+  pitches.clear();
+  for (const auto& ev : ws_.events) pitches.push_back(ev.pitch);
+  std::sort(pitches.begin(), pitches.end(), std::greater<>());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < pitches.size(); ++i)
+    if (n == 0 || pitches[n - 1] - pitches[i] > kMergeTol) pitches[n++] = pitches[i];
+  pitches.resize(n);
+
+  // Walk down: interval k lies above pitches[k] (k = n: the bottom interval).
+  const auto interval_free = [&](std::size_t k) {
+    const double top = k == 0 ? hi_ : pitches[k - 1], bottom = k == n ? lo_ : pitches[k];
+    return free_at(0.5 * (top + bottom));
+  };
+  bool found = false;
+  std::size_t k = 0;
+  bool at_event = false;  // the walk stands on pitches[k] (else on interval k)
+  while (true) {
+    if (!at_event ? interval_free(k) : free_at(pitches[k])) {
+      found = true;
+      break;
+    }
+    if (!at_event && k == n) break;
+    if (at_event) ++k;
+    at_event = !at_event;
+  }
+  if (!found) {
+    pose.reason = NoPoseReason::body_inside;
+    return pose;
+  }
+  // Lower the nose while free.
+  while (true) {
+    if (!at_event) {
+      if (k == n) {
+        pose.reason = NoPoseReason::out_of_reach;
+        return pose;
+      }
+      at_event = true;  // the interval's bottom event: free by continuity of the free set
+      continue;
+    }
+    if (k + 1 <= n && interval_free(k + 1)) {
+      ++k;
+      at_event = false;
+      continue;
+    }
+    break;
+  }
+  const double pitch = pitches[k];
+  pose.status = PoseStatus::ok;
+  assemble(pose, pitch);
+  classify(pose, pitch);
+  return pose;
+}
+
+}  // namespace
+
+std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch) {
+  const Relative rel = relative_points(robot);
+  const Vec2 h1 = p_A_W + rotate(rel.H1, pitch), h2 = p_A_W + rotate(rel.H2, pitch);
+  return {Segment{p_A_W, h1}, Segment{h1, h2}, Segment{h2, p_A_W + rotate(rel.B, pitch)}};
+}
+
+Pose rest_pose(const Model& model, Workspace& ws, double q) { return Solver(model, ws).solve(q); }
+
+std::string_view to_string(Feature f) {
+  switch (f) {
+    case Feature::A_tip: return "A_tip";
+    case Feature::B_tip: return "B_tip";
+    case Feature::B_leg: return "B_leg";
+    case Feature::A_leg: return "A_leg";
+    case Feature::spine: return "spine";
+  }
+  return "?";
+}
+
+std::string_view to_string(SeedCase c) {
+  switch (c) {
+    case SeedCase::none: return "";
+    case SeedCase::same_face: return "same_face";
+    case SeedCase::valley: return "valley";
+    case SeedCase::ridge: return "ridge";
+    case SeedCase::face_gap: return "face_gap";
+    case SeedCase::gap_gap: return "gap_gap";
+  }
+  return "?";
+}
+
+std::string_view to_string(PoseStatus s) { return s == PoseStatus::ok ? "ok" : "no_pose"; }
+
+std::string describe(const Pose& p) {
+  switch (p.reason) {
+    case NoPoseReason::none: return p.body_contact ? "ok; the body touches the terrain" : "ok";
+    case NoPoseReason::outside_terrain:
+      return fmt::format("foot A at q = {} is outside the terrain", p.q);
+    case NoPoseReason::body_inside:
+      return fmt::format("with foot A at q = {} some part of the robot is inside the terrain at every pitch", p.q);
+    case NoPoseReason::out_of_reach:
+      return fmt::format("with foot A at q = {} nothing is within reach: the nose can be lowered all the way", p.q);
+  }
+  return "?";
+}
+
+}  // namespace footing

@@ -1,0 +1,231 @@
+#include "terrain/piece_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "numeric/roots.hpp"
+
+namespace footing::piece {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Consecutive pieces closer than this at their ends are joined (a junction).
+constexpr double kJoinTol = 1e-12;
+// Tangents this close to parallel make no vertex (collinear polyline points).
+constexpr double kParallelTol = 1e-14;
+
+// Roots s of |p + s·d|² = R² in [0, 1] (p relative to the circle's centre).
+void line_circle(const Vec2& p0, const Vec2& d, const Vec2& centre, double radius,
+                 std::vector<Vec2>& out) {
+  const Vec2 w = p0 - centre;
+  const double a = d.squaredNorm();
+  if (a == 0.0) return;
+  const double b = 2.0 * d.dot(w), c = w.squaredNorm() - radius * radius;
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double roots[2] = {q / a, q != 0.0 ? c / q : q / a};
+  if (disc == 0.0) roots[1] = roots[0];
+  for (int i = 0; i < (disc == 0.0 ? 1 : 2); ++i)
+    if (roots[i] >= 0.0 && roots[i] <= 1.0) out.push_back(p0 + roots[i] * d);
+}
+
+bool on_arc(const Piece& pc, const Vec2& p) {
+  return p.y() >= pc.centre.y() && p.x() >= pc.p0.x() && p.x() <= pc.p1.x();
+}
+
+double point_arc_distance(const Piece& pc, const Vec2& p) {
+  const Vec2 v = p - pc.centre;
+  const double n = v.norm();
+  if (n > 0.0 && on_arc(pc, pc.centre + v * (pc.radius / n))) return std::abs(n - pc.radius);
+  return std::min((p - pc.p0).norm(), (p - pc.p1).norm());
+}
+
+bool segments_cross(const Segment& s, const Segment& t) {
+  const double d1 = cross(s.b - s.a, t.a - s.a), d2 = cross(s.b - s.a, t.b - s.a);
+  const double d3 = cross(t.b - t.a, s.a - t.a), d4 = cross(t.b - t.a, s.b - t.a);
+  return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
+}
+
+}  // namespace
+
+Jet jet_at(const Terrain& t, const Piece& pc, double x) {
+  switch (pc.kind) {
+    case PieceKind::line: {
+      const double m = (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x());
+      return {pc.p0.y() + m * (x - pc.p0.x()), m, 0.0};
+    }
+    case PieceKind::arc: {
+      const double u = x - pc.centre.x();
+      const double s = std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0));
+      return {pc.centre.y() + s, -u / s, -pc.radius * pc.radius / (s * s * s)};
+    }
+    case PieceKind::smooth: return t.smooth_jet(x);
+  }
+  return {};
+}
+
+Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
+  switch (pc.kind) {
+    case PieceKind::line: return (pc.p1 - pc.p0).normalized();
+    case PieceKind::arc: {
+      const Vec2 v = (p - pc.centre).normalized();
+      return {v.y(), -v.x()};
+    }
+    case PieceKind::smooth: return Vec2(1.0, t.smooth_jet(p.x()).dh).normalized();
+  }
+  return Vec2::UnitX();
+}
+
+double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t, pc, x).h; }
+
+void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
+                          std::vector<Vec2>& out) {
+  switch (pc.kind) {
+    case PieceKind::line: line_circle(pc.p0, pc.p1 - pc.p0, centre, radius, out); return;
+    case PieceKind::arc: {
+      const Vec2 dc = pc.centre - centre;
+      const double d = dc.norm(), r = pc.radius;
+      if (d == 0.0 || d > radius + r || d < std::abs(radius - r)) return;
+      const double a = (radius * radius - r * r + d * d) / (2.0 * d);
+      const double h = std::sqrt(std::max(radius * radius - a * a, 0.0));
+      const Vec2 e = dc / d, mid = centre + a * e;
+      for (const Vec2& p : {Vec2(mid + h * perp(e)), Vec2(mid - h * perp(e))})
+        if (on_arc(pc, p)) out.push_back(p);
+      return;
+    }
+    case PieceKind::smooth: {
+      const double lo = std::max(pc.p0.x(), centre.x() - radius);
+      const double hi = std::min(pc.p1.x(), centre.x() + radius);
+      thread_local std::vector<double> xs;
+      xs.clear();
+      numeric::find_roots(
+          [&](double x) {
+            const Jet j = t.smooth_jet(x);
+            const double dx = x - centre.x(), dy = j.h - centre.y();
+            return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh)};
+          },
+          lo, hi, t.sample_step(), xs);
+      for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);
+      return;
+    }
+  }
+}
+
+double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s) {
+  double gap = kInf;
+  if (s.a.x() == s.b.x()) {
+    // A vertical segment: its low end against the lowest surface at that x (a vertical face is
+    // boundary, not solid).
+    const double x = s.a.x(), y = std::min(s.a.y(), s.b.y());
+    double h = kInf;
+    for (const Piece& pc : pieces)
+      if (!vertical(pc) && x >= x_lo(pc) && x <= x_hi(pc)) h = std::min(h, jet_at(t, pc, x).h);
+    return h == kInf ? kInf : y - h;
+  }
+  const Vec2 p = s.a.x() < s.b.x() ? s.a : s.b, q = s.a.x() < s.b.x() ? s.b : s.a;
+  const double m = (q.y() - p.y()) / (q.x() - p.x());
+  const auto ys = [&](double x) { return p.y() + m * (x - p.x()); };
+  for (const Piece& pc : pieces) {
+    if (vertical(pc)) continue;
+    const double lo = std::max(p.x(), x_lo(pc)), hi = std::min(q.x(), x_hi(pc));
+    if (lo > hi) continue;
+    const auto f = [&](double x) { return ys(x) - jet_at(t, pc, x).h; };
+    gap = std::min({gap, f(lo), f(hi)});
+    if (pc.kind == PieceKind::arc) {
+      // y_s − h is convex over an arc: its least value is where the slopes match.
+      const double x = pc.centre.x() - m * pc.radius / std::sqrt(1.0 + m * m);
+      if (x > lo && x < hi) gap = std::min(gap, f(x));
+    } else if (pc.kind == PieceKind::smooth) {
+      const double x = numeric::find_minimum(
+          [&](double xx) {
+            const Jet j = t.smooth_jet(xx);
+            return numeric::ValueSlope{ys(xx) - j.h, m - j.dh};
+          },
+          lo, hi, t.sample_step());
+      gap = std::min(gap, f(x));
+    }
+  }
+  return gap;
+}
+
+double distance(const Terrain& t, const Piece& pc, const Vec2& p) {
+  switch (pc.kind) {
+    case PieceKind::line: return footing::distance(Segment{pc.p0, pc.p1}, p);
+    case PieceKind::arc: return point_arc_distance(pc, p);
+    case PieceKind::smooth: {
+      const double x = numeric::find_minimum(
+          [&](double xx) {
+            const Jet j = t.smooth_jet(xx);
+            const double dx = xx - p.x(), dy = j.h - p.y();
+            return numeric::ValueSlope{dx * dx + dy * dy, 2.0 * (dx + dy * j.dh)};
+          },
+          pc.p0.x(), pc.p1.x(), t.sample_step());
+      return (Vec2(x, t.smooth_jet(x).h) - p).norm();
+    }
+  }
+  return kInf;
+}
+
+double distance(const Terrain& t, const Piece& pc, const Segment& s) {
+  double d = std::min(distance(t, pc, s.a), distance(t, pc, s.b));
+  switch (pc.kind) {
+    case PieceKind::line: {
+      const Segment e{pc.p0, pc.p1};
+      if (segments_cross(s, e)) return 0.0;
+      return std::min({d, footing::distance(s, pc.p0), footing::distance(s, pc.p1)});
+    }
+    case PieceKind::arc: {
+      d = std::min({d, footing::distance(s, pc.p0), footing::distance(s, pc.p1)});
+      std::vector<Vec2> hits;
+      line_circle(s.a, s.b - s.a, pc.centre, pc.radius, hits);
+      for (const Vec2& h : hits)
+        if (on_arc(pc, h)) return 0.0;
+      return std::min(d, point_arc_distance(pc, closest_point(s, pc.centre)));
+    }
+    case PieceKind::smooth: {
+      // Signed distance of the curve from the segment's line, where it projects inside s.
+      const Vec2 e = s.b - s.a;
+      const double len = e.norm();
+      if (len == 0.0) return d;
+      const Vec2 n = perp(e / len);
+      const double lo = std::max(pc.p0.x(), std::min(s.a.x(), s.b.x()));
+      const double hi = std::min(pc.p1.x(), std::max(s.a.x(), s.b.x()));
+      if (lo >= hi) return d;
+      const auto phi = [&](double x) {
+        const Jet j = t.smooth_jet(x);
+        const double v = n.dot(Vec2(x, j.h) - s.a);
+        return numeric::ValueSlope{v * v, 2.0 * v * n.dot(Vec2(1.0, j.dh))};
+      };
+      const double x = numeric::find_minimum(phi, lo, hi, t.sample_step());
+      const Vec2 c(x, t.smooth_jet(x).h);
+      const double along = (c - s.a).dot(e) / (len * len);
+      if (along >= 0.0 && along <= 1.0) d = std::min(d, std::sqrt(phi(x).f));
+      return d;
+    }
+  }
+  return d;
+}
+
+void vertices_between(const Terrain& t, std::span<const Piece> pieces, std::vector<Vertex>& out) {
+  for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
+    const Piece &a = pieces[i], &b = pieces[i + 1];
+    if ((a.p1 - b.p0).norm() > kJoinTol) continue;
+    const Vec2 t_in = tangent_at(t, a, a.p1), t_out = tangent_at(t, b, b.p0);
+    const double c = cross(t_in, t_out);
+    if (std::abs(c) <= kParallelTol && t_in.dot(t_out) > 0) continue;
+    Vertex v;
+    v.point = b.p0;
+    v.t_in = t_in;
+    v.t_out = t_out;
+    // Turning left while walking with the solid on the right is a valley; a cusp is concave
+    // when it points down.
+    v.concave = std::abs(c) > kParallelTol ? c > 0 : t_in.y() < 0;
+    v.piece_in = a.index;
+    v.piece_out = b.index;
+    out.push_back(v);
+  }
+}
+
+}  // namespace footing::piece

@@ -1,0 +1,37 @@
+// Geometry of one terrain piece against points, circles and segments: closed forms for lines
+// and arcs, bracketed roots for analytic pieces. Shared by the terrain queries and the pose.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "footing/terrain.hpp"
+
+namespace footing::piece {
+
+/// Points where the circle (centre, radius) meets the piece, appended to `out`.
+void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
+                          std::vector<Vec2>& out);
+
+/// Least of y_s − h(x) over the part of segment s above the pieces (+inf where none is below it).
+/// Negative means s enters the solid. Vertical pieces are skipped: a segment crossing a vertical
+/// face inside the solid is seen by the piece on the face's high side.
+double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s);
+
+/// Euclidean distance from p to the piece.
+double distance(const Terrain& t, const Piece& pc, const Vec2& p);
+/// Euclidean distance from segment s to the piece (0 where they cross).
+double distance(const Terrain& t, const Piece& pc, const Segment& s);
+
+/// The vertices between consecutive pieces, appended to `out`.
+void vertices_between(const Terrain& t, std::span<const Piece> pieces, std::vector<Vertex>& out);
+
+/// x range of a piece.
+inline double x_lo(const Piece& pc) { return std::min(pc.p0.x(), pc.p1.x()); }
+inline double x_hi(const Piece& pc) { return std::max(pc.p0.x(), pc.p1.x()); }
+inline bool vertical(const Piece& pc) { return pc.kind == PieceKind::line && pc.p0.x() == pc.p1.x(); }
+
+/// Height, slope and h″ of a non-vertical piece at x.
+Jet jet_at(const Terrain& t, const Piece& pc, double x);
+
+}  // namespace footing::piece

@@ -1,0 +1,346 @@
+// The terrain kinds of MODEL.md §2. Each only says where its pieces are; every query is written
+// once over pieces (queries.cpp, piece_geometry.cpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "footing/error.hpp"
+#include "footing/terrain.hpp"
+#include "robot/validate.hpp"
+
+namespace footing {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Piece line(Vec2 p0, Vec2 p1, long index) {
+  Piece p;
+  p.kind = PieceKind::line;
+  p.p0 = p0;
+  p.p1 = p1;
+  p.index = index;
+  return p;
+}
+
+template <class Spec>
+class TerrainOf : public Terrain {
+ public:
+  explicit TerrainOf(Spec s) : spec_(std::move(s)), variant_(spec_) {}
+  const TerrainSpec& spec() const override { return variant_; }
+
+ protected:
+  Spec spec_;
+
+ private:
+  TerrainSpec variant_;
+};
+
+// h = y0 + x·tan θ: flat is the case θ = 0. One infinite piece, clipped to the window.
+class Straight : public TerrainOf<SlopeSpec> {
+ public:
+  Straight(SlopeSpec s, bool flat) : TerrainOf(s), flat_(flat), slope_(std::tan(s.angle)) {}
+  TerrainKind kind() const override { return flat_ ? TerrainKind::flat : TerrainKind::slope; }
+  const TerrainSpec& spec() const override { return flat_ ? flat_spec_ : TerrainOf::spec(); }
+  void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
+    out.clear();
+    out.push_back(line({x_lo, x_lo * slope_}, {x_hi, x_hi * slope_}, 0));
+  }
+
+ private:
+  bool flat_;
+  double slope_;
+  TerrainSpec flat_spec_ = FlatSpec{};
+};
+
+// Triangles (rising face, falling face) and flat gaps, period T = 2r + d.
+class Zigzag : public TerrainOf<ZigzagSpec> {
+ public:
+  explicit Zigzag(ZigzagSpec s)
+      : TerrainOf(s), period_(2 * s.half_base + s.gap), peak_(s.half_base * std::tan(s.angle)) {}
+  TerrainKind kind() const override { return TerrainKind::zigzag; }
+  void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
+    out.clear();
+    const double r = spec_.half_base;
+    const auto k0 = static_cast<long>(std::floor(x_lo / period_)) - 1;
+    const auto k1 = static_cast<long>(std::floor(x_hi / period_)) + 1;
+    for (long k = k0; k <= k1; ++k) {
+      const double x0 = static_cast<double>(k) * period_;
+      const Vec2 foot0(x0, 0.0), peak(x0 + r, peak_), foot1(x0 + 2 * r, 0.0);
+      const Vec2 next(x0 + period_, 0.0);
+      keep(line(foot0, peak, 3 * k), x_lo, x_hi, out);
+      keep(line(peak, foot1, 3 * k + 1), x_lo, x_hi, out);
+      if (spec_.gap > 0) keep(line(foot1, next, 3 * k + 2), x_lo, x_hi, out);
+    }
+  }
+
+ private:
+  static void keep(const Piece& p, double x_lo, double x_hi, std::vector<Piece>& out) {
+    if (p.p1.x() >= x_lo && p.p0.x() <= x_hi) out.push_back(p);
+  }
+  double period_, peak_;
+};
+
+// Analytic graphs: one smooth piece over the window.
+template <class Spec>
+class Analytic : public TerrainOf<Spec> {
+ public:
+  using TerrainOf<Spec>::TerrainOf;
+  void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
+    out.clear();
+    Piece p;
+    p.kind = PieceKind::smooth;
+    p.p0 = {x_lo, this->smooth_jet(x_lo).h};
+    p.p1 = {x_hi, this->smooth_jet(x_hi).h};
+    p.index = 0;
+    out.push_back(p);
+  }
+};
+
+class Sinusoid : public Analytic<SinusoidSpec> {
+ public:
+  explicit Sinusoid(SinusoidSpec s) : Analytic(s), omega_(2 * kPi / s.period) {}
+  TerrainKind kind() const override { return TerrainKind::sinusoid; }
+  Jet smooth_jet(double x) const override {
+    const double u = omega_ * x + spec_.phase;
+    const double s = std::sin(u), c = std::cos(u);
+    return {spec_.amplitude * s + spec_.offset, spec_.amplitude * omega_ * c,
+            -spec_.amplitude * omega_ * omega_ * s};
+  }
+  double sample_step() const override { return spec_.period / 64.0; }
+
+ private:
+  double omega_;
+};
+
+class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
+ public:
+  explicit ZigzagFourier(ZigzagFourierSpec s)
+      : Analytic(s), series_(zigzag_fourier_series(s.angle, s.half_base, s.gap, s.harmonics)) {}
+  TerrainKind kind() const override { return TerrainKind::zigzag_fourier; }
+  Jet smooth_jet(double x) const override {
+    // cos(nωx), sin(nωx) by the angle-addition recurrence: one sin/cos per evaluation.
+    const double w = series_.omega;
+    const double c1 = std::cos(w * x), s1 = std::sin(w * x);
+    double cn = 1.0, sn = 0.0;
+    Jet j{series_.a[0], 0.0, 0.0};
+    for (std::size_t n = 1; n < series_.a.size(); ++n) {
+      const double c = cn * c1 - sn * s1, s = sn * c1 + cn * s1;
+      cn = c;
+      sn = s;
+      const double k = w * static_cast<double>(n);
+      const double an = series_.a[n], bn = series_.b[n];
+      j.h += an * cn + bn * sn;
+      j.dh += k * (bn * cn - an * sn);
+      j.d2h += -k * k * (an * cn + bn * sn);
+    }
+    return j;
+  }
+  double sample_step() const override {
+    return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
+  }
+
+ private:
+  FourierSeries series_;
+};
+
+// Half-discs standing on y = 0, with flat ground between.
+class Cylinders : public TerrainOf<CylindersSpec> {
+ public:
+  explicit Cylinders(CylindersSpec s) : TerrainOf(std::move(s)) {
+    std::sort(spec_.discs.begin(), spec_.discs.end(),
+              [](const Disc& a, const Disc& b) { return a.centre < b.centre; });
+  }
+  TerrainKind kind() const override { return TerrainKind::cylinders; }
+  void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
+    out.clear();
+    if (spec_.discs.empty()) {
+      const double r = spec_.radius, pitch = 2 * r + spec_.gap;
+      const auto k0 = static_cast<long>(std::floor((x_lo - r) / pitch)) - 1;
+      const auto k1 = static_cast<long>(std::ceil((x_hi + r) / pitch)) + 1;
+      for (long k = k0; k <= k1; ++k) {
+        const double c = static_cast<double>(k) * pitch;
+        keep(arc(c, r, 2 * k), x_lo, x_hi, out);
+        if (spec_.gap > 0) keep(line({c + r, 0}, {c + pitch - r, 0}, 2 * k + 1), x_lo, x_hi, out);
+      }
+      return;
+    }
+    // Listed discs: ground (index 2i), disc i (2i + 1), ..., ground after the last.
+    double ground_from = std::min(x_lo, spec_.discs.front().centre - spec_.discs.front().radius);
+    long i = 0;
+    for (const Disc& d : spec_.discs) {
+      const double left = d.centre - d.radius;
+      if (left > ground_from) keep(line({ground_from, 0}, {left, 0}, 2 * i), x_lo, x_hi, out);
+      keep(arc(d.centre, d.radius, 2 * i + 1), x_lo, x_hi, out);
+      ground_from = d.centre + d.radius;
+      ++i;
+    }
+    const double to = std::max(x_hi, ground_from);
+    if (to > ground_from) keep(line({ground_from, 0}, {to, 0}, 2 * i), x_lo, x_hi, out);
+  }
+
+ private:
+  static Piece arc(double c, double r, long index) {
+    Piece p;
+    p.kind = PieceKind::arc;
+    p.centre = {c, 0.0};
+    p.radius = r;
+    p.p0 = {c - r, 0.0};
+    p.p1 = {c + r, 0.0};
+    p.index = index;
+    return p;
+  }
+  static void keep(const Piece& p, double x_lo, double x_hi, std::vector<Piece>& out) {
+    if (p.p1.x() >= x_lo && p.p0.x() <= x_hi) out.push_back(p);
+  }
+};
+
+// Straight pieces through the points; vertical walls down to a floor at both ends.
+class Polyline : public TerrainOf<PolylineSpec> {
+ public:
+  explicit Polyline(PolylineSpec s) : TerrainOf(std::move(s)) {
+    double lo = spec_.points.front().y(), hi = lo;
+    for (const Vec2& p : spec_.points) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+    const double extent = (spec_.points.back().x() - spec_.points.front().x()) + (hi - lo);
+    floor_ = lo - std::max(100.0, 10.0 * extent);
+  }
+  TerrainKind kind() const override { return TerrainKind::polyline; }
+  double x_min() const override { return spec_.points.front().x(); }
+  double x_max() const override { return spec_.points.back().x(); }
+  void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
+    out.clear();
+    const auto& pts = spec_.points;
+    const long n = static_cast<long>(pts.size());
+    const auto keep = [&](const Piece& p) {
+      if (std::max(p.p0.x(), p.p1.x()) >= x_lo && std::min(p.p0.x(), p.p1.x()) <= x_hi) out.push_back(p);
+    };
+    keep(line({pts.front().x(), floor_}, pts.front(), 0));
+    for (long i = 0; i + 1 < n; ++i) keep(line(pts[i], pts[i + 1], i + 1));
+    keep(line(pts.back(), {pts.back().x(), floor_}, n));
+  }
+
+ private:
+  double floor_;
+};
+
+void check_points(const PolylineSpec& s) {
+  if (s.points.size() < 2)
+    throw SpecError("terrain.points", fmt::format("{} point(s)", s.points.size()), "needs at least 2 points");
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const std::string f = fmt::format("terrain.points[{}]", i);
+    validate::finite(f, s.points[i].x());
+    validate::finite(f, s.points[i].y());
+    if (i > 0 && s.points[i].x() < s.points[i - 1].x())
+      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+                      "x must not decrease (the terrain is a profile seen from the side)");
+    if (i > 0 && s.points[i] == s.points[i - 1])
+      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()), "repeats the previous point");
+    if (i > 1 && s.points[i].x() == s.points[i - 1].x() && s.points[i - 1].x() == s.points[i - 2].x())
+      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+                      "three points on one vertical: merge them into one vertical face");
+  }
+  if (s.points.front().x() == s.points.back().x())
+    throw SpecError("terrain.points", "all at one x", "the profile needs some width");
+}
+
+void check_angle(double angle) {
+  validate::in_open("terrain.angle", angle, 0.0, kPi / 2, "must be in (0°, 90°)");
+}
+
+}  // namespace
+
+std::string_view to_string(TerrainKind k) {
+  switch (k) {
+    case TerrainKind::flat: return "flat";
+    case TerrainKind::slope: return "slope";
+    case TerrainKind::zigzag: return "zigzag";
+    case TerrainKind::zigzag_fourier: return "zigzag_fourier";
+    case TerrainKind::sinusoid: return "sinusoid";
+    case TerrainKind::cylinders: return "cylinders";
+    case TerrainKind::polyline: return "polyline";
+  }
+  return "?";
+}
+
+Jet Terrain::smooth_jet(double) const { return {}; }
+
+ZigzagFace zigzag_face(long index) {
+  // Zigzag numbers its pieces 3k (rising), 3k + 1 (falling), 3k + 2 (gap) in period k.
+  return static_cast<ZigzagFace>(((index % 3) + 3) % 3);
+}
+
+FourierSeries zigzag_fourier_series(double angle, double r, double d, int harmonics) {
+  // The triangle tri(u) = tan θ·(r − |u|), |u| ≤ r, centred on x = r, has cosine coefficients
+  // c_n = (4 tan θ / T)·(1 − cos nωr)/(nω)²; shifting it by r splits each into cos and sin terms.
+  const double T = 2 * r + d, w = 2 * kPi / T, t = std::tan(angle);
+  FourierSeries s;
+  s.omega = w;
+  s.a.assign(harmonics + 1, 0.0);
+  s.b.assign(harmonics + 1, 0.0);
+  s.a[0] = r * r * t / T;
+  for (int n = 1; n <= harmonics; ++n) {
+    const double k = w * n;
+    const double c = 4 * t / T * (1 - std::cos(k * r)) / (k * k);
+    s.a[n] = c * std::cos(k * r);
+    s.b[n] = c * std::sin(k * r);
+  }
+  return s;
+}
+
+std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
+  using namespace validate;
+  struct Visitor {
+    std::shared_ptr<const Terrain> operator()(const FlatSpec&) const {
+      return std::make_shared<Straight>(SlopeSpec{0.0}, true);
+    }
+    std::shared_ptr<const Terrain> operator()(const SlopeSpec& s) const {
+      in_open("terrain.angle", s.angle, -kPi / 2, kPi / 2, "must be in (-90°, 90°)");
+      return std::make_shared<Straight>(s, false);
+    }
+    std::shared_ptr<const Terrain> operator()(const ZigzagSpec& s) const {
+      check_angle(s.angle);
+      positive("terrain.half_base", s.half_base);
+      non_negative("terrain.gap", s.gap);
+      return std::make_shared<Zigzag>(s);
+    }
+    std::shared_ptr<const Terrain> operator()(const ZigzagFourierSpec& s) const {
+      check_angle(s.angle);
+      positive("terrain.half_base", s.half_base);
+      non_negative("terrain.gap", s.gap);
+      if (s.harmonics < 1 || s.harmonics > 10000)
+        throw SpecError("terrain.harmonics", fmt::format("{}", s.harmonics), "must be an integer in [1, 10000]");
+      return std::make_shared<ZigzagFourier>(s);
+    }
+    std::shared_ptr<const Terrain> operator()(const SinusoidSpec& s) const {
+      non_negative("terrain.amplitude", s.amplitude);
+      positive("terrain.period", s.period);
+      finite("terrain.phase", s.phase);
+      finite("terrain.offset", s.offset);
+      return std::make_shared<Sinusoid>(s);
+    }
+    std::shared_ptr<const Terrain> operator()(const CylindersSpec& s) const {
+      if (s.discs.empty()) {
+        positive("terrain.radius", s.radius);
+        non_negative("terrain.gap", s.gap);
+      }
+      std::vector<Disc> sorted = s.discs;
+      std::sort(sorted.begin(), sorted.end(), [](const Disc& a, const Disc& b) { return a.centre < b.centre; });
+      for (std::size_t i = 0; i < sorted.size(); ++i) {
+        const std::string f = fmt::format("terrain.discs[{}]", i);
+        finite(f + ".centre", sorted[i].centre);
+        positive(f + ".radius", sorted[i].radius);
+        if (i > 0 && sorted[i].centre - sorted[i].radius < sorted[i - 1].centre + sorted[i - 1].radius)
+          throw SpecError(f, fmt::format("[{}, {}]", sorted[i].centre, sorted[i].radius),
+                          "discs must not overlap (they may touch)");
+      }
+      return std::make_shared<Cylinders>(s);
+    }
+    std::shared_ptr<const Terrain> operator()(const PolylineSpec& s) const {
+      check_points(s);
+      return std::make_shared<Polyline>(s);
+    }
+  };
+  return std::visit(Visitor{}, spec);
+}
+
+}  // namespace footing

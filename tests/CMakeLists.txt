@@ -1,0 +1,20 @@
+# One test executable per module folder: tests/<module>/*_test.cpp.
+include(GoogleTest)
+add_library(footing_test_support INTERFACE)
+target_include_directories(footing_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+file(GLOB FOOTING_TEST_MODULES LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir ${FOOTING_TEST_MODULES})
+  if(IS_DIRECTORY "${dir}")
+    get_filename_component(module "${dir}" NAME)
+    file(GLOB sources CONFIGURE_DEPENDS "${dir}/*_test.cpp")
+    if(sources)
+      add_executable(${module}_test ${sources})
+      target_link_libraries(${module}_test PRIVATE footing footing_test_support GTest::gtest_main
+                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json)
+      target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})
+      target_compile_definitions(${module}_test PRIVATE
+        FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOOTING_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endforeach()
