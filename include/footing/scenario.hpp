@@ -30,6 +30,7 @@ class InputError : public std::runtime_error {
 /// A loaded scenario: the model spec and where it came from.
 struct Scenario {
   ModelSpec model;
+  double q = 0;  ///< where foot A stands when the command line does not say (key `q`), m
   std::string source = "built-in default";
   std::filesystem::path directory;  ///< relative paths in the file are resolved from here
 };

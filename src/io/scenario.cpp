@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -134,6 +135,9 @@ const std::vector<Field>& fields() {
     const auto add = [&](FieldDoc d, std::vector<std::string> types, auto apply) {
       f.push_back({std::move(d), std::move(types), apply});
     };
+    add({"q", "number", "m", "0", "",
+         "Where foot A stands (its x) when the command line gives no --q."},
+        {}, [](ModelSpec&, const Reader&) {});
     add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."}, {},
         [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
     add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
@@ -348,6 +352,11 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
     if (!f.types.empty() && std::find(f.types.begin(), f.types.end(), type) == f.types.end())
       r.fail(fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
     f.apply(sc.model, r);
+  }
+  if (auto it = given.find("q"); it != given.end()) {
+    const Reader r{it->first, it->second, sc.directory};
+    sc.q = r.number();
+    if (!std::isfinite(sc.q)) r.fail("must be a finite number");
   }
   // The library's own validation, reported against the key where the user wrote it.
   try {
