@@ -1,0 +1,13 @@
+# Google Benchmark suites: bench/*_bench.cpp, one executable each; `cmake --build --preset bench
+# --target bench` builds and runs them all.
+file(GLOB FOOTING_BENCHES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+set(FOOTING_BENCH_RUNS "")
+foreach(src ${FOOTING_BENCHES})
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE footing benchmark::benchmark)
+  target_compile_options(${name} PRIVATE ${FOOTING_WARNINGS})
+  target_compile_definitions(${name} PRIVATE FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  list(APPEND FOOTING_BENCH_RUNS COMMAND ${name} --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+endforeach()
+add_custom_target(bench ${FOOTING_BENCH_RUNS} DEPENDS ${FOOTING_BENCHES} USES_TERMINAL)
