@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -86,6 +87,19 @@ struct Workspace {
 /// Stage `rest_pose`: foot A at x = q on the terrain; lowers the nose from the highest free pitch
 /// until a second part of the robot touches (MODEL.md §3). Never returns a penetrating pose.
 Pose rest_pose(const Model& model, Workspace& ws, double q);
+
+/// Derivatives of the pose along the sliding coordinate q, both contacts kept (MODEL.md §5):
+/// exact, by implicit differentiation of the second contact's constraint.
+struct PoseDerivatives {
+  double dpitch = 0, d2pitch = 0;                ///< β′, β″ (rad/m, rad/m²)
+  Vec2 dcom = Vec2::Zero(), d2com = Vec2::Zero();  ///< G′, G″
+  Vec2 dfoot_A = Vec2::Zero(), d2foot_A = Vec2::Zero();  ///< p_A′, p_A″
+  Vec2 dcontact_B = Vec2::Zero();                ///< velocity of the second contact's material point per unit q̇
+};
+
+/// Stage `pose_derivatives`. nullopt where the pose is not twice differentiable in q: foot A or
+/// a tip on a vertex, a robot side along a straight piece or tangent to an analytic one.
+std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Pose& pose);
 
 /// The robot's three segments (leg A: tip→hip, spine, leg B: hip→tip) for foot A at p_A_W, pitch β.
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch);

@@ -1,0 +1,96 @@
+// Stage `pose_derivatives`: β(q) is defined implicitly by the second contact's constraint
+// F(q, β) = 0 with foot A at (q, h(q)); β′ = −F_q/F_β and β″ from differentiating F twice.
+#include <cmath>
+
+#include "footing/pose.hpp"
+#include "terrain/piece_geometry.hpp"
+
+namespace footing {
+namespace {
+
+// The partial derivatives of F(q, β) up to second order.
+struct Partials {
+  double q, b, qq, qb, bb;
+};
+
+// The rigid point at body offset `rel` from tip A: w = R(β)·rel, dw/dβ = perp(w), d²w/dβ² = −w.
+Vec2 world_offset(const Vec2& rel, double pitch) { return rotate(rel, pitch); }
+
+std::optional<Jet> jet_at_point(const Terrain& t, const Vec2& p) {
+  std::vector<Piece> ps;
+  t.pieces(p.x() - 1e-9, p.x() + 1e-9, ps);
+  for (const Piece& pc : ps)
+    if (!piece::vertical(pc) && p.x() >= piece::x_lo(pc) && p.x() <= piece::x_hi(pc)) return piece::jet_at(t, pc, p.x());
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose) {
+  if (pose.status != PoseStatus::ok || pose.contacts[0].on_vertex) return std::nullopt;
+  const Terrain& t = *m.terrain;
+  const Robot& r = m.robot;
+  const Contact& c = pose.contacts[1];
+  const double beta = pose.pitch;
+  const auto jA = jet_at_point(t, pose.feet_W[0]);
+  if (!jA) return std::nullopt;
+  const Vec2 dpA(1.0, jA->dh), d2pA(0.0, jA->d2h);
+  const Vec2 tipA = r.tip_B(kFootA);
+
+  Partials F{};
+  Vec2 rel_contact;  // body offset (from tip A) of the robot's material point at the contact
+  if (c.feature == Feature::B_tip || (c.feature == Feature::spine && !c.on_vertex &&
+                                      ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ||
+                                       (c.point_W - pose.hips_W[1]).norm() < 1e-9))) {
+    // A robot point P on the terrain: F = h(q) + w_y − h(q + w_x).
+    if (c.on_vertex) return std::nullopt;
+    if (c.feature == Feature::B_tip) rel_contact = r.tip_B(kFootB) - tipA;
+    else rel_contact = ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
+    const Vec2 w = world_offset(rel_contact, beta);
+    const auto jP = jet_at_point(t, c.point_W);
+    if (!jP) return std::nullopt;
+    F.q = jA->dh - jP->dh;
+    F.b = w.x() + jP->dh * w.y();
+    F.qq = jA->d2h - jP->d2h;
+    F.qb = jP->d2h * w.y();
+    F.bb = -w.y() - jP->d2h * w.y() * w.y() + jP->dh * w.x();
+  } else {
+    // A robot side on a circle (an arc's centre at distance r, or a convex vertex: r = 0):
+    // F = n_w(β)·(C − p_A(q)) − c_s − σr, with n_w the segment's normal.
+    Vec2 centre = c.point_W;
+    double radius = 0;
+    if (!c.on_vertex) {
+      std::vector<Piece> ps;
+      t.pieces(c.point_W.x() - 1e-9, c.point_W.x() + 1e-9, ps);
+      const Piece* arc = nullptr;
+      for (const Piece& pc : ps)
+        if (pc.kind == PieceKind::arc && pc.index == c.piece) arc = &pc;
+      if (!arc) return std::nullopt;
+      centre = arc->centre;
+      radius = arc->radius;
+    }
+    const Vec2 n = c.normal_W;  // from the terrain into the robot: n_w up to sign
+    const Vec2 D = centre - pose.feet_W[0];
+    // F(q, β) = n(β)·D(q) + const, dn/dβ = perp(n), dD/dq = −p_A′.
+    F.q = -n.dot(dpA);
+    F.b = perp(n).dot(D);
+    F.qq = -n.dot(d2pA);
+    F.qb = -perp(n).dot(dpA);
+    F.bb = -n.dot(D);
+    (void)radius;  // the constant offset c_s + σr drops out of every derivative
+    rel_contact = rotate(c.point_W - pose.feet_W[0], -beta);
+  }
+  if (F.b == 0.0 || !std::isfinite(F.b)) return std::nullopt;
+  PoseDerivatives d;
+  d.dpitch = -F.q / F.b;
+  d.d2pitch = -(F.qq + 2 * F.qb * d.dpitch + F.bb * d.dpitch * d.dpitch) / F.b;
+  const Vec2 g = world_offset(r.com_B() - tipA, beta);
+  d.dfoot_A = dpA;
+  d.d2foot_A = d2pA;
+  d.dcom = dpA + perp(g) * d.dpitch;
+  d.d2com = d2pA + perp(g) * d.d2pitch - g * (d.dpitch * d.dpitch);
+  d.dcontact_B = dpA + perp(world_offset(rel_contact, beta)) * d.dpitch;
+  return d;
+}
+
+}  // namespace footing
