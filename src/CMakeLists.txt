@@ -1,6 +1,14 @@
 # The library: one folder per module (terrain, robot, pose, statics, ...).
 file(GLOB FOOTING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
-add_library(footing STATIC ${FOOTING_SOURCES})
+file(GLOB FOOTING_EXAMPLES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.yaml")
+set(FOOTING_EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/builtin_examples.cpp")
+add_custom_command(
+  OUTPUT "${FOOTING_EMBEDDED}"
+  COMMAND ${CMAKE_COMMAND} -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples -DOUT=${FOOTING_EMBEDDED}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
+  DEPENDS ${FOOTING_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
+  COMMENT "Embedding examples/*.yaml")
+add_library(footing STATIC ${FOOTING_SOURCES} "${FOOTING_EMBEDDED}")
 add_library(footing::footing ALIAS footing)
 target_include_directories(footing PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                    PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

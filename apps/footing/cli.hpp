@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -25,9 +26,42 @@ struct ScenarioOptions {
   Scenario load() const;
 };
 
+/// An output file written whole or not at all: text goes to a temporary file beside it, which
+/// replaces the target on commit() and is removed if the object dies first.
+class OutputFile {
+ public:
+  explicit OutputFile(const std::string& path);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  void write(const std::string& text);
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  std::FILE* file_ = nullptr;
+};
+
+/// A progress bar on stderr when it is a terminal (and not --quiet).
+class Progress {
+ public:
+  Progress(std::string label, bool quiet);
+  void operator()(long done, long total);
+  ~Progress();
+
+ private:
+  std::string label_;
+  bool on_;
+  int last_ = -1;
+};
+
 /// A subcommand: registers itself and returns the action to run when chosen.
 using Action = std::function<int()>;
 Action add_pose(CLI::App& app);
 Action add_scenario_keys(CLI::App& app);
+Action add_sweep(CLI::App& app);
+Action add_draw(CLI::App& app);
+Action add_map(CLI::App& app);
+Action add_report(CLI::App& app);
 
 }  // namespace footing::cli

@@ -21,9 +21,9 @@ Action add_pose(CLI::App& app) {
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     Workspace ws;
-    const Pose pose = rest_pose(model, ws, o->q.value_or(sc.q));
-    if (o->format == "json") fmt::print("{}\n", to_json(pose).dump(2));
-    else fmt::print("{}", to_table(model, pose));
+    const Analysis a = analyze(model, ws, o->q.value_or(sc.q));
+    if (o->format == "json") fmt::print("{}\n", to_json(model, a).dump(2));
+    else fmt::print("{}", to_table(model, a));
     return kOk;
   };
 }

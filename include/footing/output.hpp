@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "footing/pose.hpp"
+#include "footing/analysis.hpp"
 
 namespace footing {
 
@@ -14,6 +14,17 @@ nlohmann::ordered_json to_json(const Pose& pose);
 
 /// The same as a table a person reads in a terminal.
 std::string to_table(const Model& model, const Pose& pose);
+
+/// The document of `footing pose --format json`: the pose document plus "statics" (MODEL.md §8
+/// conventions: null for what does not exist, null ends for open intervals, pairs per foot).
+nlohmann::ordered_json to_json(const Model& model, const Analysis& analysis);
+/// The pose table followed by the statics table.
+std::string to_table(const Model& model, const Analysis& analysis);
+
+/// Sweep rows (CSV): the header line, and one line per analysis appended to `out`. Numbers are
+/// written to round-trip exactly; a missing value is an empty cell.
+std::string csv_header();
+void append_csv_row(const Model& model, const Analysis& analysis, std::string& out);
 
 /// One line naming the terrain and its parameters ("slope θ = 20°").
 std::string describe(const Terrain& terrain);

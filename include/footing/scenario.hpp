@@ -41,6 +41,19 @@ struct Scenario {
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides = {});
 
+/// The same from YAML text; `source` names it in messages, `directory` resolves relative paths.
+Scenario load_scenario_text(const std::string& text, const std::string& source,
+                            const std::filesystem::path& directory,
+                            const std::vector<std::string>& overrides = {});
+
+/// A scenario built into the binary: the seed cases of examples/.
+struct BuiltinScenario {
+  std::string name;  ///< the example's file name without .yaml
+  std::string text;  ///< its YAML
+};
+/// Every file of examples/, compiled in (so the report needs no files at run time).
+const std::vector<BuiltinScenario>& builtin_scenarios();
+
 /// One documented scenario key.
 struct FieldDoc {
   std::string key;       ///< dotted path, e.g. robot.spine_length

@@ -162,6 +162,10 @@ double clearance(const Terrain& terrain, const Vec2& p);
 /// (≥ 0); when it enters the solid, minus the deepest vertical depth it reaches (< 0).
 double clearance(const Terrain& terrain, const Segment& s);
 
+/// The terrain's surface from x_lo to x_hi as a polyline for drawing: exact at line pieces and
+/// vertices (vertical faces included), curved pieces sampled no coarser than `max_step`.
+std::vector<Vec2> outline(const Terrain& terrain, double x_lo, double x_hi, double max_step);
+
 // Piece-level helpers, shared by the queries and the rest-pose solver.
 namespace piece {
 /// Unit tangent of a piece at a point on it (towards +x; vertical lines: along p0→p1).

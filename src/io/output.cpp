@@ -104,3 +104,182 @@ std::string to_table(const Model& m, const Pose& p) {
 }
 
 }  // namespace footing
+
+namespace footing {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+template <class T>
+ojson opt(const std::optional<T>& v) {
+  return v ? ojson(*v) : ojson(nullptr);
+}
+ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson forces_json(const std::array<Vec2, 2>& f) { return ojson::array({xy(f[0]), xy(f[1])}); }
+
+// μ values: one number with one coefficient, [μ_A, μ_B] per foot.
+ojson mu_json(const Statics& s, const std::array<double, 2>& mu) {
+  return s.per_foot ? ojson::array({mu[0], mu[1]}) : ojson(mu[0]);
+}
+
+// Normal and tangential components of a contact force (on the mean normal at a vertex).
+std::pair<double, double> components(const Contact& c, const Vec2& f) {
+  const Vec2 t(c.normal_W.y(), -c.normal_W.x());
+  return {f.dot(c.normal_W), f.dot(t)};
+}
+
+}  // namespace
+
+ojson to_json(const Model& model, const Analysis& a) {
+  ojson j = to_json(a.pose);
+  if (!a.statics) {
+    j["statics"] = nullptr;
+    return j;
+  }
+  const Statics& s = *a.statics;
+  ojson st;
+  ojson vertical;
+  vertical["forces"] = s.vertical_defined && s.particular ? forces_json(*s.particular) : ojson(nullptr);
+  vertical["mu_required"] = opt(s.vertical_mu_required);
+  st["vertical"] = vertical;
+  st["mu_star"] = s.mu_star ? mu_json(s, *s.mu_star) : ojson(nullptr);
+  st["lambda_at_mu_star"] = opt(s.lambda_at_mu_star);
+  st["mu_star_attained"] = s.mu_star_attained;
+  st["mu_star_forces"] = s.mu_star_forces ? forces_json(*s.mu_star_forces) : ojson(nullptr);
+  st["mu"] = mu_json(s, s.mu);
+  st["feasible"] = s.feasible;
+  st["lambda_interval"] = s.interval_empty ? ojson(nullptr) : ojson::array({opt(s.lambda_lo), opt(s.lambda_hi)});
+  st["support_interval"] = s.support_interval ? ojson::array({opt(s.support_interval->lo), opt(s.support_interval->hi)})
+                                              : ojson(nullptr);
+  st["margin"] = s.margin ? number(*s.margin) : ojson(nullptr);
+  st["margin_unbounded"] = s.margin && std::isinf(*s.margin);
+  if (s.legs) {
+    ojson legs = ojson::array();
+    for (const LegLoad& l : *s.legs)
+      legs.push_back({{"axial", l.axial}, {"lateral", l.lateral}, {"hip_moment", l.hip_moment}});
+    st["legs"] = legs;
+  } else {
+    st["legs"] = nullptr;
+  }
+  st["dV"] = opt(a.dV);
+  st["d2V"] = opt(a.d2V);
+  st["critical_tilt"] = ojson::array({opt(s.critical_tilt_down), opt(s.critical_tilt_up)});
+  (void)model;
+  j["statics"] = st;
+  return j;
+}
+
+std::string to_table(const Model& m, const Analysis& a) {
+  std::string s = to_table(m, a.pose);
+  if (!a.statics) return s;
+  const Statics& st = *a.statics;
+  const auto row = [&](std::string_view name, const std::string& value) {
+    s += fmt::format("  {:<38} {}\n", name, value);
+  };
+  const auto val = [](const std::optional<double>& v, std::string_view unit) {
+    return v ? fmt::format("{:.9g}{}{}", *v, unit.empty() ? "" : " ", unit) : std::string("none");
+  };
+  const auto pair = [&](const std::array<double, 2>& v) {
+    return st.per_foot ? fmt::format("[{:.9g}, {:.9g}]", v[0], v[1]) : fmt::format("{:.9g}", v[0]);
+  };
+  const auto force_row = [&](std::string_view name, const std::array<Vec2, 2>& f) {
+    const auto [na, ta] = components(a.pose.contacts[0], f[0]);
+    const auto [nb, tb] = components(a.pose.contacts[1], f[1]);
+    row(name, fmt::format("A: N = {:.6f} N, f = {:+.6f} N   B: N = {:.6f} N, f = {:+.6f} N", na, ta, nb, tb));
+  };
+  s += "\nStatics (weight m·g = " + fmt::format("{:g} N, μ = {})\n", m.weight(), pair(st.mu));
+  if (st.vertical_defined && st.particular) force_row("vertical (lever rule) forces", *st.particular);
+  row("friction the vertical solution needs", val(st.vertical_mu_required, ""));
+  row("μ* (least friction that holds)",
+      st.mu_star ? pair(*st.mu_star) + (st.mu_star_attained ? "" : " (approached, not attained)") : "none: no friction holds");
+  if (st.mu_star_forces) force_row("forces at μ*", *st.mu_star_forces);
+  row("λ at μ* (least squeeze)", val(st.lambda_at_mu_star, "N"));
+  row("holds at the configured μ", st.feasible ? "yes" : "no");
+  if (!st.interval_empty)
+    row("λ interval", fmt::format("[{}, {}] N", st.lambda_lo ? fmt::format("{:.9g}", *st.lambda_lo) : "-∞",
+                                  st.lambda_hi ? fmt::format("{:.9g}", *st.lambda_hi) : "+∞"));
+  else row("λ interval", "empty");
+  if (st.support_interval)
+    row("CoM support interval (x)",
+        fmt::format("[{}, {}] m", st.support_interval->lo ? fmt::format("{:.9g}", *st.support_interval->lo) : "-∞",
+                    st.support_interval->hi ? fmt::format("{:.9g}", *st.support_interval->hi) : "+∞"));
+  else row("CoM support interval (x)", "empty");
+  row("margin of x_G", st.margin ? (std::isinf(*st.margin) ? std::string("unbounded") : val(st.margin, "m")) : "none");
+  if (st.legs)
+    for (int i = 0; i < 2; ++i)
+      row(i == 0 ? "leg A: axial, lateral, hip moment" : "leg B: axial, lateral, hip moment",
+          fmt::format("{:+.6f} N, {:+.6f} N, {:+.6f} N·m", (*st.legs)[i].axial, (*st.legs)[i].lateral,
+                      (*st.legs)[i].hip_moment));
+  row("V′, V″ along q", a.dV ? fmt::format("{:+.9g} N, {:+.9g} N/m", *a.dV, *a.d2V) : "none (not differentiable here)");
+  const auto tilt = [&](const std::optional<double>& t) {
+    return t ? fmt::format("{:.6f}°", *t * kDeg) : std::string(st.feasible ? "beyond 90°" : "-");
+  };
+  row("critical tilt (down, up)", tilt(st.critical_tilt_down) + ", " + tilt(st.critical_tilt_up));
+  return s;
+}
+
+std::string csv_header() {
+  return "q,status,pitch,com_x,com_y,foot_A_x,foot_A_y,contact_B_feature,contact_B_x,contact_B_y,body_contact,"
+         "seed_case,vertical_N_A,vertical_f_A,vertical_N_B,vertical_f_B,vertical_mu_required,mu_star_A,mu_star_B,"
+         "lambda_at_mu_star,mu_star_N_A,mu_star_f_A,mu_star_N_B,mu_star_f_B,feasible,lambda_lo,lambda_hi,"
+         "support_lo,support_hi,margin,dV,d2V,tilt_down,tilt_up\n";
+}
+
+void append_csv_row(const Model& model, const Analysis& a, std::string& out) {
+  (void)model;
+  const auto num = [&](double v) { fmt::format_to(std::back_inserter(out), ",{:.17g}", v); };
+  const auto onum = [&](const std::optional<double>& v) {
+    if (v && std::isfinite(*v)) num(*v);
+    else out += ',';
+  };
+  const Pose& p = a.pose;
+  fmt::format_to(std::back_inserter(out), "{:.17g},{}", p.q, to_string(p.status));
+  if (p.status != PoseStatus::ok) {
+    out.append(32, ',');
+    out += '\n';
+    return;
+  }
+  num(p.pitch);
+  num(p.com_W.x());
+  num(p.com_W.y());
+  num(p.feet_W[0].x());
+  num(p.feet_W[0].y());
+  out += ',';
+  out += to_string(p.contacts[1].feature);
+  num(p.contacts[1].point_W.x());
+  num(p.contacts[1].point_W.y());
+  out += p.body_contact ? ",true," : ",false,";
+  out += to_string(p.seed_case);
+  const Statics& s = *a.statics;
+  const auto force_cells = [&](const std::optional<std::array<Vec2, 2>>& f) {
+    for (int i = 0; i < 2; ++i) {
+      if (f) {
+        const auto [n, t] = components(p.contacts[i], (*f)[i]);
+        num(n);
+        num(t);
+      } else {
+        out += ",,";
+      }
+    }
+  };
+  force_cells(s.vertical_defined ? s.particular : std::nullopt);
+  onum(s.vertical_mu_required);
+  onum(s.mu_star ? std::optional<double>((*s.mu_star)[0]) : std::nullopt);
+  onum(s.mu_star ? std::optional<double>((*s.mu_star)[1]) : std::nullopt);
+  onum(s.lambda_at_mu_star);
+  force_cells(s.mu_star_forces);
+  out += s.feasible ? ",true" : ",false";
+  onum(s.lambda_lo);
+  onum(s.lambda_hi);
+  onum(s.support_interval ? s.support_interval->lo : std::nullopt);
+  onum(s.support_interval ? s.support_interval->hi : std::nullopt);
+  onum(s.margin);
+  onum(a.dV);
+  onum(a.d2V);
+  onum(s.critical_tilt_down);
+  onum(s.critical_tilt_up);
+  out += '\n';
+}
+
+}  // namespace footing

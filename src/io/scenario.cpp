@@ -289,16 +289,26 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
 
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides) {
+  if (file) {
+    std::ifstream in(*file);
+    if (!in) throw InputError(file->string(), 0, "file", "cannot be read");
+    std::stringstream text;
+    text << in.rdbuf();
+    return load_scenario_text(text.str(), file->string(), file->parent_path(), overrides);
+  }
+  return load_scenario_text("", "built-in default", {}, overrides);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& source, const std::filesystem::path& directory,
+                            const std::vector<std::string>& overrides) {
   Scenario sc;
   std::map<std::string, Given> given;
-  if (file) {
-    sc.source = file->string();
-    sc.directory = file->parent_path();
-    std::ifstream in(*file);
-    if (!in) throw InputError(sc.source, 0, "file", "cannot be read");
+  sc.source = source;
+  sc.directory = directory;
+  {
     YAML::Node root;
     try {
-      root = YAML::Load(in);
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       throw InputError(sc.source, e.mark.line + 1, "yaml", e.msg);
     }

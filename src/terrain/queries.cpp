@@ -114,4 +114,28 @@ double clearance(const Terrain& t, const Segment& s) {
   return d;
 }
 
+std::vector<Vec2> outline(const Terrain& t, double x_lo, double x_hi, double max_step) {
+  const double lo = std::max(x_lo, t.x_min()), hi = std::min(x_hi, t.x_max());
+  std::vector<Vec2> pts;
+  if (!(hi > lo)) return pts;
+  const auto ps = pieces_near(t, lo, hi);
+  for (const Piece& pc : ps) {
+    if (piece::vertical(pc)) {
+      if (pc.p0.x() >= lo && pc.p0.x() <= hi) {
+        pts.push_back(pc.p0);
+        pts.push_back(pc.p1);
+      }
+      continue;
+    }
+    const double a = std::max(lo, piece::x_lo(pc)), b = std::min(hi, piece::x_hi(pc));
+    if (a > b) continue;
+    const int n = pc.kind == PieceKind::line ? 1 : std::max(2, static_cast<int>(std::ceil((b - a) / max_step)));
+    for (int i = 0; i <= n; ++i) {
+      const double x = a + (b - a) * i / n;
+      pts.emplace_back(x, piece::jet_at(t, pc, x).h);
+    }
+  }
+  return pts;
+}
+
 }  // namespace footing

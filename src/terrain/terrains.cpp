@@ -323,14 +323,22 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
         positive("terrain.radius", s.radius);
         non_negative("terrain.gap", s.gap);
       }
-      std::vector<Disc> sorted = s.discs;
-      std::sort(sorted.begin(), sorted.end(), [](const Disc& a, const Disc& b) { return a.centre < b.centre; });
-      for (std::size_t i = 0; i < sorted.size(); ++i) {
-        const std::string f = fmt::format("terrain.discs[{}]", i);
-        finite(f + ".centre", sorted[i].centre);
-        positive(f + ".radius", sorted[i].radius);
-        if (i > 0 && sorted[i].centre - sorted[i].radius < sorted[i - 1].centre + sorted[i - 1].radius)
-          throw SpecError(f, fmt::format("[{}, {}]", sorted[i].centre, sorted[i].radius),
+      // Errors name a disc by its place in the list as written, so check before sorting.
+      const auto field = [](std::size_t i) { return fmt::format("terrain.discs[{}]", i); };
+      for (std::size_t i = 0; i < s.discs.size(); ++i) {
+        finite(field(i) + ".centre", s.discs[i].centre);
+        positive(field(i) + ".radius", s.discs[i].radius);
+      }
+      std::vector<std::size_t> order(s.discs.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return s.discs[a].centre < s.discs[b].centre; });
+      for (std::size_t k = 1; k < order.size(); ++k) {
+        const Disc &prev = s.discs[order[k - 1]], &d = s.discs[order[k]];
+        // Touching discs written in decimal may overlap by a rounding error; the pieces join
+        // within kJoinTol (1e-12 m), so that much is a touch, not an overlap.
+        if (prev.centre + prev.radius - (d.centre - d.radius) > 1e-12)
+          throw SpecError(field(order[k]), fmt::format("[{}, {}]", d.centre, d.radius),
                           "discs must not overlap (they may touch)");
       }
       return std::make_shared<Cylinders>(s);

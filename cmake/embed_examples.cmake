@@ -1,0 +1,11 @@
+# Writes OUT: a C++ table of every examples/*.yaml (name, text), so the binary carries the seed cases.
+file(GLOB files "${EXAMPLES_DIR}/*.yaml")
+list(SORT files)
+set(body "")
+foreach(f ${files})
+  get_filename_component(name "${f}" NAME_WE)
+  file(READ "${f}" text)
+  string(APPEND body "    {\"${name}\", R\"footing_yaml(${text})footing_yaml\"},\n")
+endforeach()
+file(WRITE "${OUT}.tmp" "// Generated from examples/*.yaml by cmake/embed_examples.cmake.\n#include \"footing/scenario.hpp\"\n\nnamespace footing {\n\nconst std::vector<BuiltinScenario>& builtin_scenarios() {\n  static const std::vector<BuiltinScenario> list = {\n${body}  };\n  return list;\n}\n\n}  // namespace footing\n")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)

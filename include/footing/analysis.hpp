@@ -1,0 +1,22 @@
+// The full analysis of one place of foot A: the pipeline pose → pose_derivatives → statics.
+#pragma once
+
+#include <optional>
+
+#include "footing/pose.hpp"
+#include "footing/statics.hpp"
+
+namespace footing {
+
+/// Everything footing reports at one q. Each field names the stage that fills it.
+struct Analysis {
+  Pose pose;                                  ///< stage rest_pose
+  std::optional<PoseDerivatives> derivatives; ///< stage pose_derivatives (null: not differentiable)
+  std::optional<Statics> statics;             ///< stage statics (null when there is no pose)
+  std::optional<double> dV, d2V;              ///< V′ = m·g·y_G′ (N), V″ = m·g·y_G″ (N/m)
+};
+
+/// Runs the pipeline at q with the robot's static friction (or `options.mu`).
+Analysis analyze(const Model& model, Workspace& ws, double q, const StaticsOptions& options = {});
+
+}  // namespace footing

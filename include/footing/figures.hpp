@@ -1,0 +1,41 @@
+// Figures as self-contained SVG text: the free-body diagram of a pose, and line plots.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "footing/analysis.hpp"
+
+namespace footing {
+
+/// The free-body diagram: terrain, robot (spine, legs, hips, feet), CoM and weight, contact
+/// normals, friction cones at the configured μ, the vertical and μ* force solutions as arrows
+/// with their values, the λ interval, a legend, a length scale and a force scale.
+std::string free_body_diagram_svg(const Model& model, const Analysis& analysis, int width_px = 820);
+
+/// One curve of a line plot; NaN values leave gaps.
+struct Series {
+  std::string label;
+  std::vector<double> y;
+  std::string colour;
+  bool dashed = false;
+};
+
+/// A line plot with axes, nice ticks, labels with units and a legend.
+struct Plot {
+  std::string title, x_label, y_label;
+  std::vector<double> x;
+  std::vector<Series> series;
+  std::optional<double> marker_x;  ///< a vertical marker (e.g. the current q)
+};
+std::string line_plot_svg(const Plot& plot, int width_px = 620, int height_px = 300);
+
+/// A heat map of values on a grid (NaN: no value), with a colour bar.
+struct HeatMap {
+  std::string title, x_label, y_label, value_label;
+  std::vector<double> x, y;            ///< grid coordinates (columns, rows)
+  std::vector<std::vector<double>> v;  ///< v[row][column]
+};
+std::string heat_map_svg(const HeatMap& map, int width_px = 620, int height_px = 360);
+
+}  // namespace footing

@@ -1,0 +1,158 @@
+// Line plots and heat maps (SVG) with axes, nice ticks, labels and legends.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "footing/figures.hpp"
+#include "report/svg.hpp"
+
+namespace footing {
+namespace {
+
+// Tick positions at 1, 2 or 5 × 10^k covering [lo, hi].
+std::vector<double> nice_ticks(double lo, double hi, int target = 6) {
+  // A range that is flat to rounding is widened, so that ticks step through representable values.
+  if (!(hi - lo > 1e-9 * std::max({std::abs(lo), std::abs(hi), 1e-300}))) {
+    const double mid = 0.5 * (lo + hi), d = std::abs(mid) > 0 ? std::abs(mid) * 0.1 : 1.0;
+    lo = mid - d, hi = mid + d;
+  }
+  const double raw = (hi - lo) / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag, step = (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * mag;
+  std::vector<double> t;
+  const double first = std::ceil(lo / step - 1e-9);
+  for (int i = 0; i <= 4 * target; ++i) {
+    const double v = (first + i) * step;
+    if (v > hi + step * 1e-9) break;
+    t.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  }
+  return t;
+}
+
+std::string tick_label(double v) { return fmt::format("{:g}", std::round(v * 1e9) / 1e9); }
+
+struct Frame {
+  double left, top, width, height, x0, x1, y0, y1;
+  double X(double x) const { return left + (x - x0) / (x1 - x0) * width; }
+  double Y(double y) const { return top + height - (y - y0) / (y1 - y0) * height; }
+};
+
+void axes(svg::Canvas& c, const Frame& f, const std::string& title, const std::string& xl, const std::string& yl,
+          bool grid) {
+  c.text(f.left, f.top - 14, title, 14, "#222", "start", R"(font-weight="bold")");
+  for (double t : nice_ticks(f.x0, f.x1)) {
+    if (t < f.x0 || t > f.x1) continue;
+    if (grid) c.line(f.X(t), f.top, f.X(t), f.top + f.height, "#eeeeee", 1);
+    c.line(f.X(t), f.top + f.height, f.X(t), f.top + f.height + 5, "#444", 1);
+    c.text(f.X(t), f.top + f.height + 18, tick_label(t), 11, "#444", "middle");
+  }
+  for (double t : nice_ticks(f.y0, f.y1)) {
+    if (t < f.y0 || t > f.y1) continue;
+    if (grid) c.line(f.left, f.Y(t), f.left + f.width, f.Y(t), "#eeeeee", 1);
+    c.line(f.left - 5, f.Y(t), f.left, f.Y(t), "#444", 1);
+    c.text(f.left - 8, f.Y(t) + 4, tick_label(t), 11, "#444", "end");
+  }
+  c.rect(f.left, f.top, f.width, f.height, "none", "#444", 1);
+  c.text(f.left + f.width / 2, f.top + f.height + 36, xl, 12, "#222", "middle");
+  c.text(16, f.top + f.height / 2, yl, 12, "#222", "middle",
+         fmt::format(R"x(transform="rotate(-90 16 {:.1f})")x", f.top + f.height / 2));
+}
+
+}  // namespace
+
+std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
+  const double W = width_px, H = height_px;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Series& s : p.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  const auto yt = nice_ticks(lo, hi);
+  lo = std::min(lo, yt.front());
+  hi = std::max(hi, yt.back());
+  const double x0 = p.x.empty() ? 0 : p.x.front(), x1 = p.x.empty() ? 1 : p.x.back();
+  Frame f{64, 34, W - 64 - 16, H - 34 - 48 - 18.0 * std::ceil(static_cast<double>(p.series.size()) / 3.0), x0, x1 > x0 ? x1 : x0 + 1, lo, hi};
+  svg::Canvas c(W, H);
+  c.rect(0, 0, W, H, "#ffffff", "none", 0);
+  axes(c, f, p.title, p.x_label, p.y_label, true);
+  if (lo < 0 && hi > 0) c.line(f.left, f.Y(0), f.left + f.width, f.Y(0), "#999", 1);
+  for (const Series& s : p.series) {
+    std::string pts;
+    const auto flush = [&] {
+      if (!pts.empty())
+        c.polyline(pts, s.colour, 2, s.dashed ? R"(stroke-dasharray="6 4")" : "");
+      pts.clear();
+    };
+    for (std::size_t i = 0; i < p.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) {
+        flush();
+        continue;
+      }
+      pts += fmt::format("{:.2f},{:.2f} ", f.X(p.x[i]), f.Y(s.y[i]));
+    }
+    flush();
+  }
+  if (p.marker_x) c.line(f.X(*p.marker_x), f.top, f.X(*p.marker_x), f.top + f.height, "#e63946", 1.5, R"(stroke-dasharray="3 3")");
+  for (std::size_t i = 0; i < p.series.size(); ++i) {
+    const double lx = f.left + static_cast<double>(i % 3) * (f.width / 3), ly = H - 12 - 18.0 * static_cast<double>((p.series.size() - 1) / 3 - i / 3);
+    c.line(lx, ly - 4, lx + 22, ly - 4, p.series[i].colour, 3, p.series[i].dashed ? R"(stroke-dasharray="6 4")" : "");
+    c.text(lx + 28, ly, p.series[i].label, 11);
+  }
+  return c.str();
+}
+
+std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
+  const double W = width_px, H = height_px;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& row : m.v)
+    for (double z : row)
+      if (std::isfinite(z)) lo = std::min(lo, z), hi = std::max(hi, z);
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  if (!(hi > lo)) hi = lo + 1;
+  const double x0 = m.x.front(), x1 = m.x.size() > 1 ? m.x.back() : x0 + 1;
+  const double y0 = m.y.front(), y1 = m.y.size() > 1 ? m.y.back() : y0 + 1;
+  Frame f{70, 34, W - 70 - 90, H - 34 - 50, x0, x1, y0, y1};
+  svg::Canvas c(W, H);
+  c.rect(0, 0, W, H, "#ffffff", "none", 0);
+  // Viridis-like ramp through five stops.
+  const auto colour = [&](double z) {
+    static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    const double t = std::clamp((z - lo) / (hi - lo), 0.0, 1.0) * 4;
+    const int i = std::min(3, static_cast<int>(t));
+    const double u = t - i;
+    return fmt::format("rgb({:.0f},{:.0f},{:.0f})", stops[i][0] + u * (stops[i + 1][0] - stops[i][0]),
+                       stops[i][1] + u * (stops[i + 1][1] - stops[i][1]), stops[i][2] + u * (stops[i + 1][2] - stops[i][2]));
+  };
+  const double cw = f.width / static_cast<double>(m.x.size()), ch = f.height / static_cast<double>(m.y.size());
+  for (std::size_t r = 0; r < m.y.size(); ++r)
+    for (std::size_t k = 0; k < m.x.size(); ++k) {
+      const double z = m.v[r][k];
+      c.rect(f.left + static_cast<double>(k) * cw, f.top + f.height - static_cast<double>(r + 1) * ch, cw + 0.3, ch + 0.3,
+             std::isfinite(z) ? colour(z) : "#d9d9d9", "none", 0);
+    }
+  // Axes over cell centres' range.
+  Frame fa = f;
+  fa.x0 = x0 - (x1 - x0) / (2.0 * std::max<double>(1, static_cast<double>(m.x.size()) - 1));
+  fa.x1 = x1 + (x1 - x0) / (2.0 * std::max<double>(1, static_cast<double>(m.x.size()) - 1));
+  fa.y0 = y0 - (y1 - y0) / (2.0 * std::max<double>(1, static_cast<double>(m.y.size()) - 1));
+  fa.y1 = y1 + (y1 - y0) / (2.0 * std::max<double>(1, static_cast<double>(m.y.size()) - 1));
+  axes(c, fa, m.title, m.x_label, m.y_label, false);
+  // Colour bar.
+  const double bx = f.left + f.width + 18, bw = 16;
+  for (int i = 0; i < 64; ++i) {
+    const double z = lo + (hi - lo) * (i + 0.5) / 64;
+    c.rect(bx, f.top + f.height * (1 - (i + 1) / 64.0), bw, f.height / 64 + 0.5, colour(z), "none", 0);
+  }
+  c.rect(bx, f.top, bw, f.height, "none", "#444", 1);
+  for (double t : nice_ticks(lo, hi, 5)) {
+    if (t < lo || t > hi) continue;
+    const double y = f.top + f.height * (1 - (t - lo) / (hi - lo));
+    c.line(bx + bw, y, bx + bw + 4, y, "#444", 1);
+    c.text(bx + bw + 6, y + 4, tick_label(t), 10, "#444");
+  }
+  c.text(bx, f.top - 8, m.value_label, 11, "#222");
+  c.rect(f.left, H - 18, 10, 10, "#d9d9d9", "#999", 0.5);
+  c.text(f.left + 14, H - 9, "no pose, or no value", 10, "#555");
+  return c.str();
+}
+
+}  // namespace footing

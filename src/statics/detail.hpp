@@ -1,0 +1,94 @@
+// Shared internals of the statics stage: the λ constraints of the cones, the cone generators and
+// the double-description cut used for the support interval and the critical tilt.
+#pragma once
+
+#include <array>
+#include <limits>
+
+#include "footing/statics.hpp"
+
+namespace footing::statics_detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Unit tangent of a normal: the normal rotated clockwise (docs/notation.md).
+inline Vec2 tangent_of(const Vec2& n) { return {n.y(), -n.x()}; }
+
+/// One cone constraint on λ at friction factor k: (a0 + a1·k)·λ + (b0 + b1·k) ≥ 0.
+struct LambdaConstraint {
+  double a0 = 0, a1 = 0, b0 = 0, b1 = 0;
+  int contact = 0;
+  double a(double k) const { return a0 + a1 * k; }
+  double b(double k) const { return b0 + b1 * k; }
+};
+
+/// The constraints of both contacts on the line of equilibria, as functions of the factor k that
+/// scales coefficient[i] (contact i's coefficient is k·coefficient[i]). Contact i's constraints
+/// hold while k·coefficient[i] ≤ lock[i]; above, its cone is the plane and it constrains nothing.
+struct LambdaConstraints {
+  std::array<LambdaConstraint, 6> c{};
+  int n = 0;
+  std::array<double, 2> coefficient{};
+  std::array<double, 2> lock{};  ///< self_locking_mu of each contact
+  bool active(int contact, double k) const { return !(k * coefficient[contact] > lock[contact]); }
+};
+
+LambdaConstraints lambda_constraints(const StaticsProblem& problem, const ForceLine& line,
+                                     const std::array<double, 2>& coefficient);
+
+/// The λ set of the constraints at factor k, with the constraints that bind each end (−1: none).
+struct LambdaBounds {
+  bool empty = false;
+  double lo = -kInf, hi = kInf;
+  int arg_lo = -1, arg_hi = -1;
+};
+LambdaBounds evaluate(const LambdaConstraints& cs, double k);
+
+/// Generators of a cone: its two edges (one for a ray), or three for a half-plane, four for the
+/// plane. Returns how many were written.
+int generators(const ContactCone& cone, std::array<Vec2, 4>& out);
+
+/// The cone spanned by a finite set of planar vectors.
+struct PlanarHull {
+  enum class Kind { zero, pointed, line, half_plane, plane } kind = Kind::zero;
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  ///< pointed / half_plane: edges, lo to hi counter-clockwise
+};
+PlanarHull planar_hull(const Vec2* v, int n);
+/// Membership of w in the hull, decided on the given numbers.
+bool contains(const PlanarHull& hull, const Vec2& w);
+
+/// A set of rays of a polyhedral cone in R^D, fixed capacity (no allocation).
+template <int D>
+struct RaySet {
+  static constexpr int kCapacity = 128;
+  std::array<std::array<double, D>, kCapacity> r{};
+  int n = 0;
+  void push(const std::array<double, D>& v) {
+    if (n < kCapacity) r[n++] = v;
+  }
+};
+
+/// The intersection of cone(in) with the hyperplane h·x = 0, as rays (double description: the rays
+/// on the hyperplane, and each positive ray combined with each negative one).
+template <int D>
+void cut(const RaySet<D>& in, const std::array<double, D>& h, RaySet<D>& out) {
+  std::array<double, RaySet<D>::kCapacity> hv{};
+  out.n = 0;
+  for (int i = 0; i < in.n; ++i) {
+    double s = 0;
+    for (int d = 0; d < D; ++d) s += h[d] * in.r[i][d];
+    hv[i] = s;
+    if (s == 0) out.push(in.r[i]);
+  }
+  for (int i = 0; i < in.n; ++i) {
+    if (!(hv[i] > 0)) continue;
+    for (int j = 0; j < in.n; ++j) {
+      if (!(hv[j] < 0)) continue;
+      std::array<double, D> z{};
+      for (int d = 0; d < D; ++d) z[d] = hv[i] * in.r[j][d] - hv[j] * in.r[i][d];
+      out.push(z);
+    }
+  }
+}
+
+}  // namespace footing::statics_detail

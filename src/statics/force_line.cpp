@@ -1,0 +1,112 @@
+// The line of equilibria and the λ constraints of the cones (MODEL.md §4 items 1 and 3).
+#include <cmath>
+
+#include "statics/detail.hpp"
+
+namespace footing {
+
+using statics_detail::kInf;
+
+ForceLine force_line(const StaticsProblem& pb) {
+  ForceLine line;
+  const Vec2 p_A = pb.contacts[0].point_W, p_B = pb.contacts[1].point_W, G = pb.com_W;
+  const Vec2 w = -pb.weight_W;  // the support the two contacts must give together
+  const Vec2 d = p_B - p_A;
+  if (d.x() == 0 && d.y() == 0) {
+    line.u = Vec2::Zero();
+    if (cross(p_A - G, w) == 0) {
+      line.kind = ParticularKind::coincident;
+      line.particular = std::array<Vec2, 2>{0.5 * w, w - 0.5 * w};
+    } else {
+      line.kind = ParticularKind::none;
+    }
+    return line;
+  }
+  const double len = d.norm();
+  line.u = d / len;
+  const double dw = cross(d, w);
+  if (dw != 0) {
+    // Lever rule: both forces along w, shares from the moment about the other contact.
+    const double alpha = cross(p_B - G, w) / dw;
+    const Vec2 F_A = alpha * w;
+    line.kind = ParticularKind::vertical;
+    line.particular = std::array<Vec2, 2>{F_A, w - F_A};
+    return line;
+  }
+  // The link is parallel to gravity: the moment about p_A fixes F_B's component across the link;
+  // split the along-link component evenly (the least-norm pair on the line).
+  const Vec2 v = perp(line.u);
+  const double beta_B = cross(G - p_A, w) / len;
+  const double along = 0.5 * w.dot(line.u);
+  const Vec2 F_B = beta_B * v + along * line.u;
+  line.kind = ParticularKind::min_norm;
+  line.particular = std::array<Vec2, 2>{w - F_B, F_B};
+  return line;
+}
+
+std::array<Vec2, 2> forces_at(const ForceLine& line, double lambda) {
+  const auto& p = *line.particular;
+  return {p[0] + lambda * line.u, p[1] - lambda * line.u};
+}
+
+namespace statics_detail {
+
+LambdaConstraints lambda_constraints(const StaticsProblem& pb, const ForceLine& line,
+                                     const std::array<double, 2>& coefficient) {
+  LambdaConstraints cs;
+  cs.coefficient = coefficient;
+  const auto& F0 = *line.particular;
+  for (int i = 0; i < 2; ++i) {
+    const FrictionContact& fc = pb.contacts[i];
+    cs.lock[i] = self_locking_mu(fc);
+    const double sigma = i == 0 ? 1.0 : -1.0;  // F_i = F_i⁰ + σ·λ·u
+    const double c = coefficient[i];
+    const Vec2 n1 = fc.n_cw_W, n2 = fc.n_ccw_W, t1 = tangent_of(n1), t2 = tangent_of(n2);
+    const Vec2 m = n1 + n2;
+    // Clockwise edge: k·c·N₁ − f₁ ≥ 0 (the edge n₁ rotated by −atan(k·c), scaled by 1/cos).
+    cs.c[cs.n++] = {-sigma * t1.dot(line.u), sigma * c * n1.dot(line.u), -t1.dot(F0[i]),
+                    c * n1.dot(F0[i]), i};
+    // Counter-clockwise edge: k·c·N₂ + f₂ ≥ 0.
+    cs.c[cs.n++] = {sigma * t2.dot(line.u), sigma * c * n2.dot(line.u), t2.dot(F0[i]),
+                    c * n2.dot(F0[i]), i};
+    // Pointedness: the force is on the sector's side (binding only for a ray, at zero friction).
+    cs.c[cs.n++] = {sigma * m.dot(line.u), 0.0, m.dot(F0[i]), 0.0, i};
+  }
+  return cs;
+}
+
+LambdaBounds evaluate(const LambdaConstraints& cs, double k) {
+  LambdaBounds r;
+  for (int j = 0; j < cs.n; ++j) {
+    const LambdaConstraint& c = cs.c[j];
+    if (!cs.active(c.contact, k)) continue;
+    const double a = c.a(k), b = c.b(k);
+    if (a > 0) {
+      const double v = -b / a;
+      if (v > r.lo || r.arg_lo < 0) r.lo = v, r.arg_lo = j;
+    } else if (a < 0) {
+      const double v = -b / a;
+      if (v < r.hi || r.arg_hi < 0) r.hi = v, r.arg_hi = j;
+    } else if (b < 0) {
+      r.empty = true;
+    }
+  }
+  if (r.lo > r.hi) r.empty = true;
+  return r;
+}
+
+}  // namespace statics_detail
+
+LambdaInterval lambda_interval(const StaticsProblem& pb, const ForceLine& line) {
+  LambdaInterval out;
+  if (line.kind == ParticularKind::none || line.kind == ParticularKind::coincident) return out;
+  const auto cs = statics_detail::lambda_constraints(pb, line, {pb.contacts[0].mu, pb.contacts[1].mu});
+  const auto b = statics_detail::evaluate(cs, 1.0);
+  if (b.empty) return out;
+  out.empty = false;
+  if (b.arg_lo >= 0) out.lo = b.lo;
+  if (b.arg_hi >= 0) out.hi = b.hi;
+  return out;
+}
+
+}  // namespace footing

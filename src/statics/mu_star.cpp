@@ -1,0 +1,247 @@
+// μ* (MODEL.md §4 item 2): the least friction factor at which equilibrium exists.
+//
+// At factor k each cone constraint is a half-line in λ whose end moves with k, and the feasible set
+// only grows with k. Feasibility can change only where two ends meet (a quadratic in k), where an
+// end passes through infinity (a cone edge turns parallel to u: linear in k), where a constraint
+// with no λ in it changes sign, or where a vertex contact turns self-locking. Between consecutive
+// such events it is decided once; μ* is the event that opens the first feasible stretch, and the
+// solution at μ* is the limit of the feasible interval there.
+#include <algorithm>
+#include <cmath>
+
+#include "statics/detail.hpp"
+
+namespace footing {
+
+using statics_detail::kInf;
+using statics_detail::LambdaBounds;
+using statics_detail::LambdaConstraints;
+
+namespace {
+
+/// Candidate factors: the positive, finite event values.
+struct Candidates {
+  std::array<double, 96> k{};
+  int n = 0;
+  void add(double v) {
+    if (v > 0 && v < kInf && n < static_cast<int>(k.size())) k[n++] = v;
+  }
+  /// Roots of d2·k² + d1·k + d0, and the extremum where two nearby roots may merge by rounding.
+  void add_quadratic(double d2, double d1, double d0) {
+    if (d2 == 0) {
+      if (d1 != 0) add(-d0 / d1);
+      return;
+    }
+    add(-d1 / (2 * d2));
+    const double disc = d1 * d1 - 4 * d2 * d0;
+    if (disc < 0) return;
+    const double q = -0.5 * (d1 + std::copysign(std::sqrt(disc), d1));
+    if (q != 0) {
+      add(q / d2);
+      add(d0 / q);
+    } else {
+      add(0.0);
+    }
+  }
+  void sort_unique() {
+    std::sort(k.begin(), k.begin() + n);
+    n = static_cast<int>(std::unique(k.begin(), k.begin() + n) - k.begin());
+  }
+};
+
+double least_squeeze(double lo, double hi) {
+  if (lo > hi) return 0.5 * (lo + hi);  // a single point, split by rounding
+  return std::clamp(0.0, lo, hi);
+}
+
+/// The cone of contact i at factor k.
+ContactCone cone_at(const StaticsProblem& pb, int i, double coefficient) {
+  FrictionContact fc = pb.contacts[i];
+  fc.mu = coefficient;
+  return contact_cone(fc);
+}
+
+statics_detail::PlanarHull sum_hull(const StaticsProblem& pb, const std::array<double, 2>& base,
+                                    double k, std::array<Vec2, 8>& gens, std::array<int, 8>& owner,
+                                    int& n) {
+  n = 0;
+  for (int i = 0; i < 2; ++i) {
+    std::array<Vec2, 4> g;
+    const int m = statics_detail::generators(cone_at(pb, i, k * base[i]), g);
+    for (int j = 0; j < m; ++j) gens[n] = g[j], owner[n] = i, ++n;
+  }
+  return statics_detail::planar_hull(gens.data(), n);
+}
+
+/// Coincident contact points on the gravity line: equilibrium is −W in the sum of the two cones.
+MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
+  const Vec2 w = -pb.weight_W;
+  const auto& base = out.base;
+  // The cone edges, unnormalised and affine in k: e(k) = e0 + k·e1.
+  std::array<Vec2, 4> e0, e1;
+  for (int i = 0; i < 2; ++i) {
+    const FrictionContact& c = pb.contacts[i];
+    e0[2 * i] = c.n_cw_W, e1[2 * i] = -base[i] * perp(c.n_cw_W);
+    e0[2 * i + 1] = c.n_ccw_W, e1[2 * i + 1] = base[i] * perp(c.n_ccw_W);
+  }
+  Candidates cand;
+  for (int i = 0; i < 2; ++i)
+    if (base[i] > 0) cand.add(self_locking_mu(pb.contacts[i]) / base[i]);
+  std::array<double, 4> parallel_to_w{};  // the k at which edge j turns parallel to w
+  for (int j = 0; j < 4; ++j) {
+    const double c1 = cross(e1[j], w);
+    parallel_to_w[j] = c1 != 0 ? -cross(e0[j], w) / c1 : -1.0;
+    cand.add(parallel_to_w[j]);
+    for (int l = j + 1; l < 4; ++l)
+      cand.add_quadratic(cross(e1[j], e1[l]), cross(e0[j], e1[l]) + cross(e1[j], e0[l]),
+                         cross(e0[j], e0[l]));
+  }
+  cand.sort_unique();
+
+  std::array<Vec2, 8> gens;
+  std::array<int, 8> owner;
+  int ng = 0;
+  const auto member = [&](double k) {
+    return statics_detail::contains(sum_hull(pb, base, k, gens, owner, ng), w);
+  };
+  double k_star = -1, k_test = 0;
+  if (member(0.0)) {
+    k_star = 0;
+  } else {
+    for (int j = 0; j <= cand.n; ++j) {
+      const double left = j == 0 ? 0.0 : cand.k[j - 1];
+      const double test = j < cand.n ? 0.5 * (left + cand.k[j]) : 2 * left + 1;
+      if (member(test)) {
+        k_star = left, k_test = test;
+        break;
+      }
+    }
+  }
+  if (k_star < 0) return out;
+  out.factor = k_star;
+  out.mu = std::array<double, 2>{k_star * base[0], k_star * base[1]};
+  // Continuous entry through an edge is attained; a jump of the hull to the plane is attained
+  // only if −W is already in the closed hull at μ*.
+  const bool jump = k_star > 0 && sum_hull(pb, base, k_test, gens, owner, ng).kind ==
+                                      statics_detail::PlanarHull::Kind::plane;
+  const auto hull_star = sum_hull(pb, base, k_star, gens, owner, ng);
+  out.attained = !jump || statics_detail::contains(hull_star, w);
+  if (!out.attained) return out;
+  // Split −W over the generators at μ*: the pair (or single generator) that holds it most firmly.
+  double best = -kInf;
+  Vec2 F_A = Vec2::Zero();
+  const double wn = w.norm();
+  for (int a = 0; a < ng; ++a) {
+    const Vec2& g = gens[a];
+    if (g.dot(w) > 0) {
+      const double score = -std::abs(cross(g, w)) / (g.norm() * wn);
+      if (score > best) best = score, F_A = owner[a] == 0 ? Vec2(g.dot(w) / g.squaredNorm() * g) : Vec2::Zero();
+    }
+    for (int b = a + 1; b < ng; ++b) {
+      const Vec2& h = gens[b];
+      const double gh = cross(g, h);
+      if (gh == 0) continue;
+      const double ca = cross(w, h) / gh, cb = cross(g, w) / gh;
+      const double score = std::min(ca * g.norm(), cb * h.norm()) / wn;
+      if (score > best) {
+        best = score;
+        F_A = Vec2::Zero();
+        if (owner[a] == 0) F_A += std::max(ca, 0.0) * g;
+        if (owner[b] == 0) F_A += std::max(cb, 0.0) * h;
+      }
+    }
+  }
+  out.forces = std::array<Vec2, 2>{F_A, w - F_A};
+  return out;
+}
+
+}  // namespace
+
+MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
+  MuStar out;
+  const double mu_A = pb.contacts[0].mu, mu_B = pb.contacts[1].mu;
+  out.base = mu_A == mu_B ? std::array<double, 2>{1.0, 1.0} : std::array<double, 2>{mu_A, mu_B};
+  if (line.kind == ParticularKind::none) return out;
+  if (line.kind == ParticularKind::coincident) return coincident_mu_star(pb, out);
+
+  const LambdaConstraints cs = statics_detail::lambda_constraints(pb, line, out.base);
+  Candidates cand;
+  for (int i = 0; i < 2; ++i)
+    if (out.base[i] > 0) cand.add(cs.lock[i] / out.base[i]);
+  for (int j = 0; j < cs.n; ++j) {
+    const auto& c = cs.c[j];
+    if (c.a1 != 0) cand.add(-c.a0 / c.a1);
+    if (c.b1 != 0) cand.add(-c.b0 / c.b1);
+    for (int l = j + 1; l < cs.n; ++l) {
+      const auto& d = cs.c[l];
+      // The two ends coincide where a_j·b_l − a_l·b_j = 0.
+      cand.add_quadratic(c.a1 * d.b1 - d.a1 * c.b1, c.a0 * d.b1 + c.a1 * d.b0 - d.a0 * c.b1 - d.a1 * c.b0,
+                         c.a0 * d.b0 - d.a0 * c.b0);
+    }
+  }
+  cand.sort_unique();
+
+  double k_star = -1;
+  double lo = -kInf, hi = kInf;
+  const LambdaBounds b0 = statics_detail::evaluate(cs, 0.0);
+  if (!b0.empty) {
+    k_star = 0, lo = b0.lo, hi = b0.hi;
+    out.attained = true;
+  } else {
+    for (int j = 0; j <= cand.n; ++j) {
+      const double left = j == 0 ? 0.0 : cand.k[j - 1];
+      const double test = j < cand.n ? 0.5 * (left + cand.k[j]) : 2 * left + 1;
+      const LambdaBounds bt = statics_detail::evaluate(cs, test);
+      if (bt.empty) continue;
+      k_star = left;
+      bool jump = false;
+      for (int i = 0; i < 2; ++i) jump |= cs.active(i, left) && !cs.active(i, test);
+      if (jump) {
+        // A vertex turned self-locking just above μ*: equilibrium at μ* itself needs its half-plane.
+        const LambdaBounds bs = statics_detail::evaluate(cs, left);
+        out.attained = !bs.empty;
+        lo = bs.lo, hi = bs.hi;
+        break;
+      }
+      // The limit of the feasible interval as k decreases to μ*: the ends that bind just above.
+      out.attained = true;
+      const auto is_own_pole = [&](const statics_detail::LambdaConstraint& c) {
+        return c.a1 != 0 && -c.a0 / c.a1 == left;
+      };
+      if (bt.arg_lo >= 0) {
+        const auto& c = cs.c[bt.arg_lo];
+        const double a = c.a(left);
+        if (a > 0 && !is_own_pole(c)) lo = -c.b(left) / a;
+        else out.attained = false;  // the lower end comes down from +∞: unbounded squeeze
+      }
+      if (bt.arg_hi >= 0) {
+        const auto& c = cs.c[bt.arg_hi];
+        const double a = c.a(left);
+        if (a < 0 && !is_own_pole(c)) hi = -c.b(left) / a;
+        else out.attained = false;
+      }
+      break;
+    }
+  }
+  if (k_star < 0) return out;
+  out.factor = k_star;
+  out.mu = std::array<double, 2>{k_star * out.base[0], k_star * out.base[1]};
+  if (!out.attained) return out;
+  out.lambda = least_squeeze(lo, hi);
+  out.forces = forces_at(line, *out.lambda);
+  return out;
+}
+
+bool in_equilibrium(const StaticsProblem& pb, const ForceLine& line) {
+  if (line.kind == ParticularKind::none) return false;
+  if (line.kind == ParticularKind::coincident) {
+    std::array<Vec2, 8> gens;
+    std::array<int, 8> owner;
+    int n = 0;
+    const auto hull = sum_hull(pb, {pb.contacts[0].mu, pb.contacts[1].mu}, 1.0, gens, owner, n);
+    return statics_detail::contains(hull, -pb.weight_W);
+  }
+  return !lambda_interval(pb, line).empty;
+}
+
+}  // namespace footing

@@ -1,0 +1,109 @@
+// Stage `statics`: the problem of a pose, leg loads, residuals and the report (MODEL.md §4, §8).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "statics/detail.hpp"
+
+namespace footing {
+
+StaticsProblem statics_problem(const Model& model, const Pose& pose, std::array<double, 2> mu) {
+  if (pose.status != PoseStatus::ok)
+    throw std::invalid_argument("statics: the pose has no contacts (" + describe(pose) + ")");
+  for (int i = 0; i < 2; ++i)
+    if (!(mu[i] >= 0) || !std::isfinite(mu[i]))
+      throw std::invalid_argument("statics: friction coefficient mu[" + std::to_string(i) + "] = " +
+                                  std::to_string(mu[i]) + " must be a finite number >= 0");
+  StaticsProblem pb;
+  for (int i = 0; i < 2; ++i) pb.contacts[i] = friction_contact(pose.contacts[i], mu[i]);
+  pb.com_W = pose.com_W;
+  pb.weight_W = Vec2(0.0, -model.weight());
+  return pb;
+}
+
+double equilibrium_residual(const StaticsProblem& pb, const std::array<Vec2, 2>& F) {
+  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  const double W = pb.weight_W.norm();
+  double ell = std::max({r_A.norm(), r_B.norm(), (r_B - r_A).norm()});
+  if (ell == 0) ell = 1.0;
+  const double force = (F[0] + F[1] + pb.weight_W).norm() / W;
+  const double moment = std::abs(cross(r_A, F[0]) + cross(r_B, F[1])) / (W * ell);
+  return std::max(force, moment);
+}
+
+LegLoad leg_load(const Vec2& F, const Vec2& p, const Vec2& H, double pitch) {
+  const Vec2 x_b = unit(pitch), y_b = perp(x_b);
+  return {F.dot(y_b), F.dot(x_b), cross(p - H, F)};
+}
+
+std::optional<Foot> leg_of(Feature f) {
+  switch (f) {
+    case Feature::A_tip:
+    case Feature::A_leg:
+      return kFootA;
+    case Feature::B_tip:
+    case Feature::B_leg:
+      return kFootB;
+    case Feature::spine:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+Statics statics(const Model& model, const Pose& pose, const StaticsOptions& options) {
+  Statics s;
+  s.mu = options.mu ? *options.mu
+                    : std::array<double, 2>{model.robot.mu_static(kFootA), model.robot.mu_static(kFootB)};
+  const StaticsProblem pb = statics_problem(model, pose, s.mu);
+  s.per_foot = s.mu[0] != s.mu[1];
+
+  const ForceLine line = force_line(pb);
+  s.particular_kind = line.kind;
+  s.u = line.u;
+  s.particular = line.particular;
+  s.vertical_defined = line.kind == ParticularKind::vertical;
+  if (s.vertical_defined) {
+    for (int i = 0; i < 2; ++i) s.vertical_contact_mu[i] = required_mu(pb.contacts[i], (*line.particular)[i]);
+    if (s.vertical_contact_mu[0] && s.vertical_contact_mu[1])
+      s.vertical_mu_required = std::max(*s.vertical_contact_mu[0], *s.vertical_contact_mu[1]);
+  }
+
+  const MuStar ms = mu_star(pb, line);
+  s.mu_star_factor = ms.factor;
+  s.mu_star = ms.mu;
+  s.mu_star_attained = ms.attained;
+  s.lambda_at_mu_star = ms.lambda;
+  s.mu_star_forces = ms.forces;
+
+  const LambdaInterval li = lambda_interval(pb, line);
+  s.interval_empty = li.empty;
+  s.lambda_lo = li.lo;
+  s.lambda_hi = li.hi;
+  s.feasible = in_equilibrium(pb, line);
+
+  const SupportInterval si = support_interval(pb);
+  if (!si.empty) s.support_interval = si;
+  s.margin = support_margin(si, pb.com_W.dot(si.axis_W));
+
+  if (ms.forces) {
+    std::array<LegLoad, 2> legs{};
+    for (int i = 0; i < 2; ++i) {
+      const auto leg = leg_of(pose.contacts[i].feature);
+      if (!leg) continue;  // the spine carries its force itself
+      const LegLoad l = leg_load((*ms.forces)[i], pose.contacts[i].point_W, pose.hips_W[*leg], pose.pitch);
+      legs[*leg].axial += l.axial, legs[*leg].lateral += l.lateral, legs[*leg].hip_moment += l.hip_moment;
+    }
+    s.legs = legs;
+  }
+
+  if (s.feasible) {
+    const CriticalTilt tilt = critical_tilt(pb);
+    // At the edge of equilibrium the two exact tests may disagree by rounding: no room either way.
+    s.critical_tilt_down = tilt.in_equilibrium ? tilt.down : std::optional<double>(0.0);
+    s.critical_tilt_up = tilt.in_equilibrium ? tilt.up : std::optional<double>(0.0);
+  }
+  return s;
+}
+
+}  // namespace footing

@@ -1,0 +1,198 @@
+// The CoM support interval and the critical tilt (MODEL.md §4 items 4 and 7), both from the cone
+// of force pairs in the two contact cones, described by its rays (double description).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "statics/detail.hpp"
+
+namespace footing {
+
+using statics_detail::kInf;
+using statics_detail::PlanarHull;
+using statics_detail::RaySet;
+
+namespace statics_detail {
+
+int generators(const ContactCone& cone, std::array<Vec2, 4>& out) {
+  switch (cone.shape) {
+    case ConeShape::plane:
+      out = {Vec2::UnitX(), Vec2::UnitY(), -Vec2::UnitX(), -Vec2::UnitY()};
+      return 4;
+    case ConeShape::half_plane:
+      out[0] = cone.lo, out[1] = -cone.lo, out[2] = perp(cone.lo);
+      return 3;
+    case ConeShape::pointed:
+      break;
+  }
+  out[0] = cone.lo;
+  if (cone.hi == cone.lo) return 1;
+  out[1] = cone.hi;
+  return 2;
+}
+
+PlanarHull planar_hull(const Vec2* v, int n) {
+  PlanarHull h;
+  std::array<std::pair<double, int>, RaySet<5>::kCapacity> ang{};
+  int m = 0;
+  int ref = -1;
+  for (int j = 0; j < n && m < static_cast<int>(ang.size()); ++j) {
+    if (v[j].x() == 0 && v[j].y() == 0) continue;
+    if (ref < 0) ref = j;
+    ang[m++] = {std::atan2(cross(v[ref], v[j]), v[ref].dot(v[j])), j};
+  }
+  if (m == 0) return h;
+  std::sort(ang.begin(), ang.begin() + m);
+  // The largest empty arc between consecutive directions decides the shape.
+  constexpr double pi = std::numbers::pi;
+  double largest = -1;
+  int at = 0, at_pi = 0;
+  for (int j = 0; j < m; ++j) {
+    const double gap = j + 1 < m ? ang[j + 1].first - ang[j].first : ang[0].first + 2 * pi - ang[j].first;
+    if (gap >= pi) ++at_pi;
+    if (gap > largest) largest = gap, at = j;
+  }
+  h.hi = v[ang[at].second].normalized();
+  h.lo = v[ang[(at + 1) % m].second].normalized();
+  if (largest > pi) h.kind = PlanarHull::Kind::pointed;
+  else if (largest == pi) h.kind = at_pi > 1 ? PlanarHull::Kind::line : PlanarHull::Kind::half_plane;
+  else h.kind = PlanarHull::Kind::plane;
+  return h;
+}
+
+bool contains(const PlanarHull& h, const Vec2& w) {
+  switch (h.kind) {
+    case PlanarHull::Kind::zero:
+      return w.x() == 0 && w.y() == 0;
+    case PlanarHull::Kind::pointed:
+      return cross(h.lo, w) >= 0 && cross(w, h.hi) >= 0 && (h.lo + h.hi).dot(w) >= 0;
+    case PlanarHull::Kind::line:
+      return cross(h.lo, w) == 0;
+    case PlanarHull::Kind::half_plane:
+      return cross(h.lo, w) >= 0;
+    case PlanarHull::Kind::plane:
+      return true;
+  }
+  return false;
+}
+
+}  // namespace statics_detail
+
+namespace {
+
+/// Rays of C_A × C_B as vectors (F_A, F_B, 0, ...) in R^D.
+template <int D>
+void product_rays(const StaticsProblem& pb, RaySet<D>& rays) {
+  rays.n = 0;
+  for (int i = 0; i < 2; ++i) {
+    std::array<Vec2, 4> g;
+    const int m = statics_detail::generators(contact_cone(pb.contacts[i]), g);
+    for (int j = 0; j < m; ++j) {
+      std::array<double, D> r{};
+      r[2 * i] = g[j].x(), r[2 * i + 1] = g[j].y();
+      rays.push(r);
+    }
+  }
+}
+
+}  // namespace
+
+SupportInterval support_interval(const StaticsProblem& pb) {
+  SupportInterval out;
+  const Vec2 w = -pb.weight_W;
+  const double wn = w.norm();
+  const Vec2 w_hat = w / wn;
+  out.axis_W = Vec2(w_hat.y(), -w_hat.x());
+  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  const double s_G = pb.com_W.dot(out.axis_W);
+
+  if (pb.contacts[0].point_W == pb.contacts[1].point_W) {
+    // One point: the gravity line must pass through it, with −W in the sum of the cones.
+    StaticsProblem on_line = pb;
+    on_line.com_W = pb.contacts[0].point_W;
+    if (!in_equilibrium(on_line, force_line(on_line))) return out;
+    out.empty = false;
+    out.lo = out.hi = pb.contacts[0].point_W.dot(out.axis_W);
+    return out;
+  }
+
+  // (F_A, F_B, t) with F_A ∈ C_A, F_B ∈ C_B, t ≥ 0 and F_A + F_B = t·w: rays with t > 0 are the
+  // vertices of the polygon of balancing pairs (scaled by t), rays with t = 0 its recession rays.
+  RaySet<5> q0, q1, q2;
+  product_rays(pb, q0);
+  q0.push({0, 0, 0, 0, 1});
+  statics_detail::cut<5>(q0, {1, 0, 1, 0, -w.x()}, q1);
+  statics_detail::cut<5>(q1, {0, 1, 0, 1, -w.y()}, q2);
+
+  // Moment about G of the pair, over t·|w|, is the CoM's offset along e that the pair balances.
+  double lo = kInf, hi = -kInf;
+  bool open_lo = false, open_hi = false, any = false;
+  for (int j = 0; j < q2.n; ++j) {
+    const auto& r = q2.r[j];
+    const Vec2 F_A(r[0], r[1]), F_B(r[2], r[3]);
+    const double moment = cross(r_A, F_A) + cross(r_B, F_B);
+    if (r[4] > 0) {
+      const double s = moment / (r[4] * wn);
+      lo = std::min(lo, s), hi = std::max(hi, s), any = true;
+    } else if (moment > 0) {
+      open_hi = true;
+    } else if (moment < 0) {
+      open_lo = true;
+    }
+  }
+  if (!any) return out;
+  out.empty = false;
+  if (!open_lo) out.lo = s_G + lo;
+  if (!open_hi) out.hi = s_G + hi;
+  return out;
+}
+
+std::optional<double> support_margin(const SupportInterval& in, double s) {
+  if (in.empty) return std::nullopt;
+  double m = kInf;
+  if (in.lo) m = std::min(m, s - *in.lo);
+  if (in.hi) m = std::min(m, *in.hi - s);
+  return m;
+}
+
+CriticalTilt critical_tilt(const StaticsProblem& pb) {
+  CriticalTilt out;
+  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  // K = {F_A + F_B : F_A ∈ C_A, F_B ∈ C_B, zero moment about G}: the support directions −ĝ for
+  // which equilibrium exists, a convex cone (the conditions are linear and homogeneous).
+  RaySet<4> q0, q1;
+  product_rays(pb, q0);
+  statics_detail::cut<4>(q0, {-r_A.y(), r_A.x(), -r_B.y(), r_B.x()}, q1);
+  std::array<Vec2, RaySet<4>::kCapacity> sums;
+  for (int j = 0; j < q1.n; ++j) sums[j] = Vec2(q1.r[j][0] + q1.r[j][2], q1.r[j][1] + q1.r[j][3]);
+  const PlanarHull K = statics_detail::planar_hull(sums.data(), q1.n);
+
+  const Vec2 w0 = (-pb.weight_W).normalized();
+  constexpr double half_pi = std::numbers::pi / 2;
+  using Kind = PlanarHull::Kind;
+  switch (K.kind) {
+    case Kind::zero:
+      return out;
+    case Kind::plane:
+      out.in_equilibrium = true;
+      return out;
+    case Kind::line:
+      if (cross(K.lo, w0) != 0) return out;
+      out.in_equilibrium = true, out.down = 0.0, out.up = 0.0;
+      return out;
+    case Kind::pointed:
+    case Kind::half_plane:
+      break;
+  }
+  const double opening = K.kind == Kind::half_plane ? std::numbers::pi : std::atan2(cross(K.lo, K.hi), K.lo.dot(K.hi));
+  // Turning the terrain counter-clockwise turns −ĝ clockwise, towards K's clockwise edge lo.
+  const double to_lo = std::atan2(cross(K.lo, w0), K.lo.dot(w0));
+  if (!(to_lo >= 0 && to_lo <= opening)) return out;
+  out.in_equilibrium = true;
+  const double to_hi = std::max(0.0, std::atan2(cross(w0, K.hi), w0.dot(K.hi)));
+  if (to_lo < half_pi) out.up = to_lo;
+  if (to_hi < half_pi) out.down = to_hi;
+  return out;
+}
+
+}  // namespace footing
