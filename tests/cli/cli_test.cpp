@@ -8,6 +8,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -119,6 +122,14 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
       {"pose --set gravity=.nan", "gravity"},
       {"pose --q abc", "q"},
       {"pose --format xml", "format"},
+      {"sweep --q 0:1:0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "COUNT"},
+      {"sweep --q 0:1 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "FROM:TO:COUNT"},
+      {"sweep --q 0:1:5 --out " + (fs::temp_directory_path() / "footing_bad_sweep.txt").string(), ".csv or .json"},
+      {"sweep --q 0:1:5 --shard 3/2 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "K <= N"},
+      {"sweep --q 0:1:5 --set robot.mass=0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+       "robot.mass"},
+      {"map --q 0:1:5 --vary robot.mass --out " + (fs::temp_directory_path() / "footing_bad_map.csv").string(), "KEY=FROM:TO:M"},
+      {"draw --out " + (fs::temp_directory_path() / "footing_bad.png").string(), ".svg"},
       {"frobnicate", "subcommand"},
   };
   for (const BadCase& c : cases) {
@@ -128,6 +139,113 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_NE(r.err.find(c.must_mention), std::string::npos) << r.err;
   }
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Cli, FailedRunsLeaveNoOutputFile) {
+  const fs::path out = fs::temp_directory_path() / "footing_never_written.csv";
+  fs::remove(out);
+  EXPECT_EQ(run("sweep --q 0:1:5 --set robot.mass=-1 --out " + out.string()).code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+TEST(Cli, SweepCsvHasOneRowPerQ) {
+  const fs::path out = fs::temp_directory_path() / "footing_sweep.csv";
+  const Outcome r = run("sweep " + example("sinusoid.yaml") + " --q 0:0.4:41 --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  std::string line;
+  int rows = -1;
+  std::getline(in, line);
+  const auto columns = std::count(line.begin(), line.end(), ',') + 1;
+  EXPECT_EQ(line.rfind("q,status,pitch", 0), 0u);
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns) << line;
+    EXPECT_EQ(line.find(",ok,"), line.find(',')) << line;
+  }
+  EXPECT_EQ(rows + 1, 41);
+}
+
+TEST(Cli, SweepIsIdenticalForAnyThreadCountAndShardsConcatenate) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string base = "sweep " + example("zigzag_ridge.yaml") + " --q -0.1:0.3:1001 --quiet ";
+  for (const std::string ext : {".csv", ".json"}) {
+    const fs::path one = dir / ("footing_t1" + ext), two = dir / ("footing_t2" + ext);
+    ASSERT_EQ(run(base + "--threads 1 --out " + one.string()).code, 0);
+    ASSERT_EQ(run(base + "--threads 2 --out " + two.string()).code, 0);
+    const std::string whole = slurp(one);
+    EXPECT_EQ(whole, slurp(two)) << ext;
+    std::string joined;
+    for (int k = 1; k <= 3; ++k) {
+      const fs::path part = dir / ("footing_shard" + std::to_string(k) + ext);
+      ASSERT_EQ(run(base + "--threads 2 --shard " + std::to_string(k) + "/3 --out " + part.string()).code, 0);
+      joined += slurp(part);
+    }
+    EXPECT_EQ(joined, whole) << ext;
+    if (ext == ".json") {
+      EXPECT_EQ(nlohmann::json::parse(whole).size(), 1001u);
+    }
+  }
+}
+
+TEST(Cli, PoseJsonHasTheDocumentedShape) {
+  const Outcome r = run("pose " + example("zigzag_valley.yaml") + " --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"q", "status", "message", "pose", "contacts", "body_contact", "seed_case", "statics"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"pitch", "com", "hips", "feet"}) EXPECT_TRUE(j["pose"].contains(k)) << k;
+  for (const auto& c : j["contacts"])
+    for (const char* k : {"feature", "point", "normal", "tangent_angle"}) EXPECT_TRUE(c.contains(k)) << k;
+  const auto& s = j["statics"];
+  for (const char* k : {"vertical", "mu_star", "lambda_at_mu_star", "mu", "feasible", "lambda_interval",
+                        "support_interval", "margin", "legs", "dV", "d2V", "critical_tilt"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_TRUE(s["vertical"].contains("forces"));
+  EXPECT_TRUE(s["vertical"].contains("mu_required"));
+  EXPECT_EQ(s["legs"].size(), 2u);
+  EXPECT_EQ(s["critical_tilt"].size(), 2u);
+  // The symmetric-valley story of the seed: the vertical solution needs tan 30°, much more than μ*.
+  EXPECT_NEAR(s["vertical"]["mu_required"].get<double>(), std::tan(std::numbers::pi / 6), 1e-9);
+  EXPECT_LT(s["mu_star"].get<double>(), 0.1);
+  // Per-foot friction is reported as pairs.
+  const Outcome pf = run("pose " + example("zigzag_valley.yaml") + " --set robot.friction.static=[0.6,0.8] --format json");
+  const auto jp = nlohmann::json::parse(pf.out);
+  EXPECT_EQ(jp["statics"]["mu"].size(), 2u);
+  EXPECT_EQ(jp["statics"]["mu_star"].size(), 2u);
+}
+
+TEST(Cli, MapAndDrawWriteTheirFiles) {
+  const fs::path dir = fs::temp_directory_path();
+  const fs::path csv = dir / "footing_map.csv", svg = dir / "footing_map.svg", fbd = dir / "footing_fbd.svg";
+  ASSERT_EQ(run("map " + example("slope_equal_legs.yaml") + " --q -0.1:0.1:5 --vary robot.leg_lengths=0.05:0.15:3 --quiet --out " +
+                csv.string()).code, 0);
+  std::ifstream in(csv);
+  std::string line;
+  int rows = 0;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("robot.leg_lengths,q,status,mu_star", 0), 0u);
+  while (std::getline(in, line)) {
+    ++rows;
+    // On a slope with equal legs and G between the feet, μ* = tan θ whatever the leg length.
+    const auto fields = line.find(",ok,");
+    ASSERT_NE(fields, std::string::npos) << line;
+    EXPECT_NEAR(std::stod(line.substr(fields + 4)), std::tan(20 * std::numbers::pi / 180), 1e-12) << line;
+  }
+  EXPECT_EQ(rows, 15);
+  ASSERT_EQ(run("map " + example("sinusoid.yaml") + " --q 0:0.4:9 --vary terrain.amplitude=0.0:0.03:4 --quiet --out " +
+                svg.string()).code, 0);
+  EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+  ASSERT_EQ(run("draw " + example("cylinders_case2.yaml") + " --out " + fbd.string()).code, 0);
+  const std::string d = slurp(fbd);
+  EXPECT_NE(d.find("<svg"), std::string::npos);
+  EXPECT_NE(d.find("B_leg"), std::string::npos);
 }
 
 }  // namespace
