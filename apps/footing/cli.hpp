@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,17 @@ class Progress {
   bool on_;
   int last_ = -1;
 };
+
+/// Parses an option's text with `parse`, turning its std::invalid_argument into bad input that
+/// names the option.
+template <class Parse>
+auto parse_option(const std::string& option, const std::string& text, Parse parse) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(option + " " + text, 0, option, e.what());
+  }
+}
 
 /// A subcommand: registers itself and returns the action to run when chosen.
 using Action = std::function<int()>;

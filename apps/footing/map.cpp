@@ -52,23 +52,9 @@ Action add_map(CLI::App& app) {
     const auto eq = o->vary.find('=');
     if (eq == std::string::npos) throw InputError("--vary " + o->vary, 0, "--vary", "must be KEY=FROM:TO:M");
     const std::string key = o->vary.substr(0, eq);
-    Range qr, vr;
-    Shard shard;
-    try {
-      qr = parse_range(o->q);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--q " + o->q, 0, "--q", e.what());
-    }
-    try {
-      vr = parse_range(o->vary.substr(eq + 1));
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--vary " + o->vary, 0, "--vary", e.what());
-    }
-    try {
-      shard = parse_shard(o->shard);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--shard " + o->shard, 0, "--shard", e.what());
-    }
+    const Range qr = parse_option("--q", o->q, parse_range);
+    const Range vr = parse_option("--vary", o->vary.substr(eq + 1), parse_range);
+    const Shard shard = parse_option("--shard", o->shard, parse_shard);
     if (ext == ".svg" && shard.count != 1) throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");
     // One compiled model per value of the parameter (each validated like a --set).
     std::vector<Model> models;

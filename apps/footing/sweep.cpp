@@ -36,18 +36,8 @@ Action add_sweep(CLI::App& app) {
   return [o] {
     const bool json = ends_with(o->out, ".json");
     if (!json && !ends_with(o->out, ".csv")) throw InputError("--out " + o->out, 0, "--out", "must end in .csv or .json");
-    Range range;
-    Shard shard;
-    try {
-      range = parse_range(o->q);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--q " + o->q, 0, "--q", e.what());
-    }
-    try {
-      shard = parse_shard(o->shard);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--shard " + o->shard, 0, "--shard", e.what());
-    }
+    const Range range = parse_option("--q", o->q, parse_range);
+    const Shard shard = parse_option("--shard", o->shard, parse_shard);
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
