@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "footing/error.hpp"
 
@@ -112,6 +113,8 @@ struct Field {
   FieldDoc doc;
   std::vector<std::string> types;  // terrain types it applies to; empty: any
   std::function<void(ModelSpec&, const Reader&)> apply;
+  // Per-foot pairs: the pair itself, so that KEY[0] and KEY[1] can set one foot's value.
+  std::function<std::array<double, 2>&(ModelSpec&)> pair;
 };
 
 // Applies `f(spec, value)` to the terrain spec in the variant when it has that member.
@@ -133,7 +136,11 @@ const std::vector<Field>& fields() {
     const SlopeSpec sl;
     std::vector<Field> f;
     const auto add = [&](FieldDoc d, std::vector<std::string> types, auto apply) {
-      f.push_back({std::move(d), std::move(types), apply});
+      f.push_back({std::move(d), std::move(types), apply, {}});
+    };
+    const auto add_pair = [&](FieldDoc d, std::array<double, 2> RobotSpec::*member) {
+      f.push_back({std::move(d), {}, [member](ModelSpec& m, const Reader& v) { m.robot.*member = v.pair(); },
+                   [member](ModelSpec& m) -> std::array<double, 2>& { return m.robot.*member; }});
     };
     add({"q", "number", "m", "0", "",
          "Where foot A stands (its x) when the command line gives no --q."},
@@ -142,26 +149,24 @@ const std::vector<Field>& fields() {
         [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
     add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
         [](ModelSpec& m, const Reader& v) { m.robot.spine_length = v.number(); });
-    add({"robot.leg_lengths", "pair", "m", fmt::format("[{}, {}]", r.leg_lengths[0], r.leg_lengths[1]), "",
-         "L1 (rear leg, foot A) and L2 (front leg, foot B), hip to tip."},
-        {}, [](ModelSpec& m, const Reader& v) { m.robot.leg_lengths = v.pair(); });
-    add({"robot.leg_min", "pair", "m", num(r.leg_min[0]), "", "Shortest length of each leg."}, {},
-        [](ModelSpec& m, const Reader& v) { m.robot.leg_min = v.pair(); });
-    add({"robot.leg_max", "pair", "m", num(r.leg_max[0]), "", "Longest length of each leg."}, {},
-        [](ModelSpec& m, const Reader& v) { m.robot.leg_max = v.pair(); });
+    add_pair({"robot.leg_lengths", "pair", "m", fmt::format("[{}, {}]", r.leg_lengths[0], r.leg_lengths[1]), "",
+              "L1 (rear leg, foot A) and L2 (front leg, foot B), hip to tip."},
+             &RobotSpec::leg_lengths);
+    add_pair({"robot.leg_min", "pair", "m", num(r.leg_min[0]), "", "Shortest length of each leg."}, &RobotSpec::leg_min);
+    add_pair({"robot.leg_max", "pair", "m", num(r.leg_max[0]), "", "Longest length of each leg."}, &RobotSpec::leg_max);
     add({"robot.mass", "number", "kg", num(r.mass), "", "Total mass m."}, {},
         [](ModelSpec& m, const Reader& v) { m.robot.mass = v.number(); });
-    add({"robot.com_offset", "pair", "m", "[0, 0]", "",
-         "Centre of mass from the spine's middle: along the spine, along the spine normal (the seed's d)."},
-        {}, [](ModelSpec& m, const Reader& v) { m.robot.com_offset = v.pair(); });
+    add_pair({"robot.com_offset", "pair", "m", "[0, 0]", "",
+              "Centre of mass from the spine's middle: along the spine, along the spine normal (the seed's d)."},
+             &RobotSpec::com_offset);
     add({"robot.inertia", "number", "kg·m²", "m·Ls²/12", "", "Moment of inertia I_G about the centre of mass."},
         {}, [](ModelSpec& m, const Reader& v) { m.robot.inertia = v.number(); });
-    add({"robot.friction.static", "pair", "", num(r.mu_static[0]), "",
-         "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
-        {}, [](ModelSpec& m, const Reader& v) { m.robot.mu_static = v.pair(); });
-    add({"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
-         "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]."},
-        {}, [](ModelSpec& m, const Reader& v) { m.robot.mu_kinetic = v.pair(); });
+    add_pair({"robot.friction.static", "pair", "", num(r.mu_static[0]), "",
+              "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
+             &RobotSpec::mu_static);
+    add_pair({"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
+              "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]."},
+             &RobotSpec::mu_kinetic);
     add({"terrain.type", "text", "", "slope", "",
          "flat, slope, zigzag, zigzag_fourier, sinusoid, cylinders or polyline."},
         {}, [](ModelSpec&, const Reader&) {});
@@ -328,10 +333,24 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     }
     given[o.substr(0, eq)] = Given{value, src, 0};
   }
-  for (const auto& [key, g] : given) {
+  // KEY[0] / KEY[1]: one foot's value of a per-foot pair, applied after the pairs themselves.
+  std::vector<std::tuple<const Field*, int, Given>> elements;
+  for (auto it = given.begin(); it != given.end();) {
+    const std::string& key = it->first;
     const auto& fs = fields();
-    if (std::none_of(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == key; }))
-      throw InputError(g.source, g.line, key, fmt::format("unknown key; did you mean '{}'?", nearest_key(key)));
+    const auto found = std::find_if(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == key; });
+    if (found != fs.end()) {
+      ++it;
+      continue;
+    }
+    const bool indexed = key.size() > 3 && key[key.size() - 3] == '[' && key.back() == ']' &&
+                         (key[key.size() - 2] == '0' || key[key.size() - 2] == '1');
+    const std::string base = indexed ? key.substr(0, key.size() - 3) : key;
+    const auto pf = std::find_if(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == base && f.pair; });
+    if (!indexed || pf == fs.end())
+      throw InputError(it->second.source, it->second.line, key, fmt::format("unknown key; did you mean '{}'?", nearest_key(base)));
+    elements.emplace_back(&*pf, key[key.size() - 2] - '0', it->second);
+    it = given.erase(it);
   }
   const auto pairs_given = [&](const char* a, const char* b) {
     if (given.count(a) && given.count(b)) {
@@ -363,6 +382,12 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
       r.fail(fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
     f.apply(sc.model, r);
   }
+  for (const auto& [field, index, g] : elements) {
+    const std::string key = fmt::format("{}[{}]", field->doc.key, index);
+    const Reader r{key, g, sc.directory};
+    field->pair(sc.model)[index] = r.number();
+    given[key] = g;
+  }
   if (auto it = given.find("q"); it != given.end()) {
     const Reader r{it->first, it->second, sc.directory};
     sc.q = r.number();
@@ -372,7 +397,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
   try {
     (void)compile(sc.model);
   } catch (const SpecError& e) {
-    std::string key = e.field().substr(0, e.field().find('['));
+    std::string key = given.count(e.field()) ? e.field() : e.field().substr(0, e.field().find('['));
     if (key == "terrain.angle" && !given.count(key)) key = "terrain.angle_deg";
     if (key == "terrain.phase" && !given.count(key)) key = "terrain.phase_deg";
     if (key.rfind("terrain.points", 0) == 0 && given.count("terrain.file")) key = "terrain.file";
@@ -407,7 +432,8 @@ std::string scenario_reference_markdown() {
     s += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", f.key, f.type, f.unit, f.fallback,
                      f.applies.empty() ? "all" : f.applies, f.doc);
   s +=
-      "\nA `pair` is one number for both feet or `[foot A, foot B]`; `points` is `[[x, y], ...]`;\n"
+      "\nA `pair` is one number for both feet or `[foot A, foot B]`; `KEY[0]` or `KEY[1]` sets one foot's\n"
+      "value alone (`--set robot.leg_lengths[1]=0.15`, `--vary robot.leg_lengths[1]=0.1:0.2:11`); `points` is `[[x, y], ...]`;\n"
       "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line; a first line\n"
       "that is not numbers is taken as a header, and lines starting with `#` are skipped.\n";
   return s;

@@ -248,4 +248,23 @@ TEST(Cli, MapAndDrawWriteTheirFiles) {
   EXPECT_NE(d.find("B_leg"), std::string::npos);
 }
 
+TEST(Cli, ScenarioDocsAreGeneratedFromTheParsersFieldList) {
+  const Outcome r = run("scenario-keys");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, slurp(std::string(FOOTING_SOURCE_DIR) + "/docs/scenario.md"))
+      << "regenerate: ./build/release/footing scenario-keys > docs/scenario.md";
+  for (const char* key : {"robot.spine_length", "robot.friction.static", "terrain.harmonics", "terrain.discs", "q"})
+    EXPECT_NE(r.out.find(std::string("`") + key + "`"), std::string::npos) << key;
+}
+
+TEST(Cli, OneFootsValueOfAPair) {
+  const Outcome r = run("pose --set robot.leg_lengths[1]=0.15 --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  // Foot B at distance L_AB = √(Ls² + (L2 − L1)²) from foot A.
+  const auto& f = j["pose"]["feet"];
+  EXPECT_NEAR(std::hypot(f[1][0].get<double>() - f[0][0].get<double>(), f[1][1].get<double>() - f[0][1].get<double>()),
+              std::hypot(0.30, 0.05), 1e-10);
+}
+
 }  // namespace
