@@ -75,5 +75,6 @@ Action add_sweep(CLI::App& app);
 Action add_draw(CLI::App& app);
 Action add_map(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_simulate(CLI::App& app);
 
 }  // namespace footing::cli

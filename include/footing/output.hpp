@@ -5,6 +5,7 @@
 #include <string>
 
 #include "footing/analysis.hpp"
+#include "footing/dynamics.hpp"
 
 namespace footing {
 
@@ -20,6 +21,11 @@ std::string to_table(const Model& model, const Pose& pose);
 nlohmann::ordered_json to_json(const Model& model, const Analysis& analysis);
 /// The pose table followed by the statics table.
 std::string to_table(const Model& model, const Analysis& analysis);
+
+/// The document of `footing simulate --format json`: status, message, samples, events.
+nlohmann::ordered_json to_json(const Simulation& simulation);
+/// Its samples as CSV (t, q, v, N_A, N_B, energy, stuck), header first.
+std::string to_csv(const Simulation& simulation);
 
 /// Sweep rows (CSV): the header line, and one line per analysis appended to `out`. Numbers are
 /// written to round-trip exactly; a missing value is an empty cell.

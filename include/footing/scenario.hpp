@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "footing/dynamics.hpp"
 #include "footing/model.hpp"
 
 namespace footing {
@@ -31,6 +32,7 @@ class InputError : public std::runtime_error {
 struct Scenario {
   ModelSpec model;
   double q = 0;  ///< where foot A stands when the command line does not say (key `q`), m
+  DynamicsOptions dynamics;  ///< keys dynamics.*
   std::string source = "built-in default";
   std::filesystem::path directory;  ///< relative paths in the file are resolved from here
 };

@@ -219,6 +219,30 @@ std::string to_table(const Model& m, const Analysis& a) {
   return s;
 }
 
+ojson to_json(const Simulation& sim) {
+  ojson j;
+  j["status"] = std::string(to_string(sim.status));
+  j["message"] = sim.message;
+  ojson samples = ojson::array();
+  for (const SimulationSample& s : sim.samples)
+    samples.push_back({{"t", s.t}, {"q", s.q}, {"v", s.v}, {"normal_forces", {s.normal_forces[0], s.normal_forces[1]}},
+                       {"energy", s.energy}, {"stuck", s.stuck}});
+  j["samples"] = samples;
+  ojson events = ojson::array();
+  for (const SimulationEvent& e : sim.events)
+    events.push_back({{"t", e.t}, {"kind", std::string(to_string(e.kind))}, {"detail", e.detail}});
+  j["events"] = events;
+  return j;
+}
+
+std::string to_csv(const Simulation& sim) {
+  std::string out = "t,q,v,N_A,N_B,energy,stuck\n";
+  for (const SimulationSample& s : sim.samples)
+    fmt::format_to(std::back_inserter(out), "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.t, s.q, s.v,
+                   s.normal_forces[0], s.normal_forces[1], s.energy, s.stuck ? "true" : "false");
+  return out;
+}
+
 std::string csv_header() {
   return "q,status,pitch,com_x,com_y,foot_A_x,foot_A_y,contact_B_feature,contact_B_x,contact_B_y,body_contact,"
          "seed_case,vertical_N_A,vertical_f_A,vertical_N_B,vertical_f_B,vertical_mu_required,mu_star_A,mu_star_B,"

@@ -145,6 +145,13 @@ const std::vector<Field>& fields() {
     add({"q", "number", "m", "0", "",
          "Where foot A stands (its x) when the command line gives no --q."},
         {}, [](ModelSpec&, const Reader&) {});
+    const DynamicsOptions dyn;
+    add({"dynamics.rtol", "number", "", num(dyn.rtol), "", "Relative tolerance of the integrator (simulate)."}, {},
+        [](ModelSpec&, const Reader&) {});
+    add({"dynamics.atol", "number", "m, m/s", num(dyn.atol), "", "Absolute tolerance of the integrator (simulate)."},
+        {}, [](ModelSpec&, const Reader&) {});
+    add({"dynamics.max_step", "number", "s", num(dyn.max_step), "", "Largest integration step (simulate)."}, {},
+        [](ModelSpec&, const Reader&) {});
     add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."}, {},
         [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
     add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
@@ -387,6 +394,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     const Reader r{key, g, sc.directory};
     field->pair(sc.model)[index] = r.number();
     given[key] = g;
+  }
+  for (auto [key, target] : {std::pair{"dynamics.rtol", &sc.dynamics.rtol}, std::pair{"dynamics.atol", &sc.dynamics.atol},
+                             std::pair{"dynamics.max_step", &sc.dynamics.max_step}}) {
+    if (auto it = given.find(key); it != given.end()) {
+      const Reader r{it->first, it->second, sc.directory};
+      *target = r.number();
+      if (!(*target > 0) || !std::isfinite(*target)) r.fail("must be a finite number > 0");
+    }
   }
   if (auto it = given.find("q"); it != given.end()) {
     const Reader r{it->first, it->second, sc.directory};

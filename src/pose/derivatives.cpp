@@ -1,17 +1,14 @@
 // Stage `pose_derivatives`: β(q) is defined implicitly by the second contact's constraint
 // F(q, β) = 0 with foot A at (q, h(q)); β′ = −F_q/F_β and β″ from differentiating F twice.
 #include <cmath>
+#include <tuple>
 
 #include "footing/pose.hpp"
+#include "pose/implicit.hpp"
 #include "terrain/piece_geometry.hpp"
 
 namespace footing {
 namespace {
-
-// The partial derivatives of F(q, β) up to second order.
-struct Partials {
-  double q, b, qq, qb, bb;
-};
 
 // The rigid point at body offset `rel` from tip A: w = R(β)·rel, dw/dβ = perp(w), d²w/dβ² = −w.
 Vec2 world_offset(const Vec2& rel, double pitch) { return rotate(rel, pitch); }
@@ -37,7 +34,7 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
   const Vec2 dpA(1.0, jA->dh), d2pA(0.0, jA->d2h);
   const Vec2 tipA = r.tip_B(kFootA);
 
-  Partials F{};
+  implicit::Partials F{};
   Vec2 rel_contact;  // body offset (from tip A) of the robot's material point at the contact
   if (c.feature == Feature::B_tip || (c.feature == Feature::spine && !c.on_vertex &&
                                       ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ||
@@ -49,11 +46,7 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
     const Vec2 w = world_offset(rel_contact, beta);
     const auto jP = jet_at_point(t, c.point_W);
     if (!jP) return std::nullopt;
-    F.q = jA->dh - jP->dh;
-    F.b = w.x() + jP->dh * w.y();
-    F.qq = jA->d2h - jP->d2h;
-    F.qb = jP->d2h * w.y();
-    F.bb = -w.y() - jP->d2h * w.y() * w.y() + jP->dh * w.x();
+    F = implicit::point_on_curve(*jA, *jP, w);
   } else {
     // A robot side on a circle (an arc's centre at distance r, or a convex vertex: r = 0):
     // F = n_w(β)·(C − p_A(q)) − c_s − σr, with n_w the segment's normal.
@@ -82,8 +75,7 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
   }
   if (F.b == 0.0 || !std::isfinite(F.b)) return std::nullopt;
   PoseDerivatives d;
-  d.dpitch = -F.q / F.b;
-  d.d2pitch = -(F.qq + 2 * F.qb * d.dpitch + F.bb * d.dpitch * d.dpitch) / F.b;
+  std::tie(d.dpitch, d.d2pitch) = implicit::pitch_slopes(F);
   const Vec2 g = world_offset(r.com_B() - tipA, beta);
   d.dfoot_A = dpA;
   d.d2foot_A = d2pA;

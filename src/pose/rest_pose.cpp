@@ -231,10 +231,18 @@ void Solver::tangency_events() {
 }
 
 // Foot A on a vertex: leg A swinging through the direction of either face leaving the pivot.
+// Along a straight face the leg lies on it; a curved face (a disc at its foot) bends away from
+// its tangent, so the leg touches it at the tip alone (A_tip: no body contact).
 void Solver::pivot_face_events() {
   if (vertex_A_ < 0) return;
   const Vertex& v = ws_.vertices[vertex_A_];
-  for (const Vec2& dir : {Vec2(-v.t_in), v.t_out}) add(angle_of(dir) - kPi / 2, Feature::A_leg, p_A_, vertex_A_, -1);
+  const auto straight = [&](long index) {
+    for (const Piece& pc : ws_.pieces)
+      if (pc.index == index) return pc.kind == PieceKind::line;
+    return true;
+  };
+  add(angle_of(-v.t_in) - kPi / 2, straight(v.piece_in) ? Feature::A_leg : Feature::A_tip, p_A_, vertex_A_, -1);
+  add(angle_of(v.t_out) - kPi / 2, straight(v.piece_out) ? Feature::A_leg : Feature::A_tip, p_A_, vertex_A_, -1);
 }
 
 bool Solver::free_at(double pitch) const {
@@ -282,6 +290,9 @@ void Solver::classify(Pose& pose, double pitch) const {
     if (ev.feature == Feature::A_leg || ev.feature == Feature::spine) pose.body_contact = true;
     if (!best || priority(ev.feature) < priority(best->feature)) best = &ev;
   }
+  // Only leg A, tangent at its own tip to a curved face, holds the nose: a side contact of leg A.
+  const Feature best_feature = best->feature == Feature::A_tip ? Feature::A_leg : best->feature;
+  if (best_feature == Feature::A_leg) pose.body_contact = true;
   Contact& c = pose.contacts[1];
   if (best->feature == Feature::B_tip) {
     const int piece_i = best->piece >= 0 ? best->piece : 0;
@@ -290,10 +301,10 @@ void Solver::classify(Pose& pose, double pitch) const {
     // A robot side resting on a convex vertex: the segment's normal, away from the solid.
     const Vertex& v = ws_.vertices[best->vertex];
     const auto segs = robot_segments(m_.robot, p_A_, pitch);
-    const int k = best->feature == Feature::A_leg ? 0 : best->feature == Feature::B_leg ? 2 : 1;
+    const int k = best_feature == Feature::A_leg ? 0 : best_feature == Feature::B_leg ? 2 : 1;
     Vec2 n = perp((segs[k].b - segs[k].a).normalized());
     if (n.dot(perp(v.t_in) + perp(v.t_out)) < 0) n = -n;
-    c.feature = best->feature;
+    c.feature = best_feature;
     c.point_W = v.point;
     c.normal_W = n;
     c.normals_W = {n, n};

@@ -19,12 +19,25 @@ using statics_detail::LambdaConstraints;
 
 namespace {
 
+/// The largest coefficient μ* can be: larger requirements come only from geometry degenerate to
+/// rounding (a link tangent to both contact faces to within 1e-12 rad), and mean no μ*.
+constexpr double kMaxResolvedMu = 1e12;
+
+/// The test point of the stretch (left, right) between consecutive events: any interior point
+/// decides it; one within a unit of `left` keeps the constraints well apart. The stretch past the
+/// last event is tested no further than the largest resolved factor.
+double test_point(double left, double right, double k_max) {
+  if (right < kInf) return left + std::min(0.5 * (right - left), 1 + left);
+  return std::min(2 * left + 1, k_max);
+}
+
 /// Candidate factors: the positive, finite event values.
 struct Candidates {
   std::array<double, 96> k{};
   int n = 0;
+  double k_max = kInf;  ///< events beyond it are not resolved
   void add(double v) {
-    if (v > 0 && v < kInf && n < static_cast<int>(k.size())) k[n++] = v;
+    if (v > 0 && v < k_max && n < static_cast<int>(k.size())) k[n++] = v;
   }
   /// Roots of d2·k² + d1·k + d0, and the extremum where two nearby roots may merge by rounding.
   void add_quadratic(double d2, double d1, double d0) {
@@ -85,6 +98,7 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
     e0[2 * i + 1] = c.n_ccw_W, e1[2 * i + 1] = base[i] * perp(c.n_ccw_W);
   }
   Candidates cand;
+  cand.k_max = kMaxResolvedMu / std::max(base[0], base[1]);
   for (int i = 0; i < 2; ++i)
     if (base[i] > 0) cand.add(self_locking_mu(pb.contacts[i]) / base[i]);
   std::array<double, 4> parallel_to_w{};  // the k at which edge j turns parallel to w
@@ -110,7 +124,7 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
   } else {
     for (int j = 0; j <= cand.n; ++j) {
       const double left = j == 0 ? 0.0 : cand.k[j - 1];
-      const double test = j < cand.n ? 0.5 * (left + cand.k[j]) : 2 * left + 1;
+      const double test = test_point(left, j < cand.n ? cand.k[j] : kInf, cand.k_max);
       if (member(test)) {
         k_star = left, k_test = test;
         break;
@@ -166,6 +180,7 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
 
   const LambdaConstraints cs = statics_detail::lambda_constraints(pb, line, out.base);
   Candidates cand;
+  cand.k_max = kMaxResolvedMu / std::max(out.base[0], out.base[1]);
   for (int i = 0; i < 2; ++i)
     if (out.base[i] > 0) cand.add(cs.lock[i] / out.base[i]);
   for (int j = 0; j < cs.n; ++j) {
@@ -190,7 +205,7 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
   } else {
     for (int j = 0; j <= cand.n; ++j) {
       const double left = j == 0 ? 0.0 : cand.k[j - 1];
-      const double test = j < cand.n ? 0.5 * (left + cand.k[j]) : 2 * left + 1;
+      const double test = test_point(left, j < cand.n ? cand.k[j] : kInf, cand.k_max);
       const LambdaBounds bt = statics_detail::evaluate(cs, test);
       if (bt.empty) continue;
       k_star = left;

@@ -95,6 +95,36 @@ void product_rays(const StaticsProblem& pb, RaySet<D>& rays) {
   }
 }
 
+/// Which signs the functional F ↦ g·F takes on a cone (besides 0 at its apex).
+struct Signs {
+  bool negative = false, positive = false;
+};
+Signs signs_on(const ContactCone& cone, const Vec2& g) {
+  switch (cone.shape) {
+    case ConeShape::plane: {
+      const bool any = g.x() != 0 || g.y() != 0;
+      return {any, any};
+    }
+    case ConeShape::half_plane: {
+      const Vec2 m = perp(cone.lo);  // inner normal
+      if (cross(g, m) != 0) return {true, true};
+      const double s = g.dot(m);
+      return {s < 0, s > 0};
+    }
+    case ConeShape::pointed:
+      break;
+  }
+  const double a = g.dot(cone.lo), b = g.dot(cone.hi);
+  return {a < 0 || b < 0, a > 0 || b > 0};
+}
+
+/// The contact whose cone is the whole plane, −1 if none (the first if both are).
+int plane_contact(const std::array<ContactCone, 2>& cones) {
+  for (int i = 0; i < 2; ++i)
+    if (cones[i].shape == ConeShape::plane) return i;
+  return -1;
+}
+
 }  // namespace
 
 SupportInterval support_interval(const StaticsProblem& pb) {
@@ -113,6 +143,19 @@ SupportInterval support_interval(const StaticsProblem& pb) {
     if (!in_equilibrium(on_line, force_line(on_line))) return out;
     out.empty = false;
     out.lo = out.hi = pb.contacts[0].point_W.dot(out.axis_W);
+    return out;
+  }
+
+  // A self-locking contact i takes any force: the other contact j must balance the moment about
+  // p_i alone, (p_j − p_i) × F_j = |w|·(s_G − s_i), with F_j anywhere in its cone.
+  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]), contact_cone(pb.contacts[1])};
+  if (const int i = plane_contact(cones); i >= 0) {
+    const int j = 1 - i;
+    const double s_i = pb.contacts[i].point_W.dot(out.axis_W);
+    const Signs v = signs_on(cones[j], perp(pb.contacts[j].point_W - pb.contacts[i].point_W));
+    out.empty = false;
+    if (!v.negative) out.lo = s_i;
+    if (!v.positive) out.hi = s_i;
     return out;
   }
 
@@ -160,12 +203,30 @@ CriticalTilt critical_tilt(const StaticsProblem& pb) {
   const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
   // K = {F_A + F_B : F_A ∈ C_A, F_B ∈ C_B, zero moment about G}: the support directions −ĝ for
   // which equilibrium exists, a convex cone (the conditions are linear and homogeneous).
-  RaySet<4> q0, q1;
-  product_rays(pb, q0);
-  statics_detail::cut<4>(q0, {-r_A.y(), r_A.x(), -r_B.y(), r_B.x()}, q1);
-  std::array<Vec2, RaySet<4>::kCapacity> sums;
-  for (int j = 0; j < q1.n; ++j) sums[j] = Vec2(q1.r[j][0] + q1.r[j][2], q1.r[j][1] + q1.r[j][3]);
-  const PlanarHull K = statics_detail::planar_hull(sums.data(), q1.n);
+  PlanarHull K;
+  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]), contact_cone(pb.contacts[1])};
+  if (const int i = plane_contact(cones); i >= 0) {
+    // Contact i takes any force: w − F_j there balances the moment iff r_i × w = (p_i − p_j) × F_j
+    // for some F_j in the other cone. K is the plane, a half-plane bounded by the line G p_i, or
+    // that line.
+    const int j = 1 - i;
+    const Vec2 r_i = i == 0 ? r_A : r_B;
+    const Signs v = signs_on(cones[j], perp(pb.contacts[i].point_W - pb.contacts[j].point_W));
+    if ((r_i.x() == 0 && r_i.y() == 0) || (v.negative && v.positive)) {
+      K.kind = PlanarHull::Kind::plane;
+    } else {
+      K.lo = (v.positive || !v.negative ? r_i : Vec2(-r_i)).normalized();
+      K.hi = -K.lo;
+      K.kind = v.positive || v.negative ? PlanarHull::Kind::half_plane : PlanarHull::Kind::line;
+    }
+  } else {
+    RaySet<4> q0, q1;
+    product_rays(pb, q0);
+    statics_detail::cut<4>(q0, {-r_A.y(), r_A.x(), -r_B.y(), r_B.x()}, q1);
+    std::array<Vec2, RaySet<4>::kCapacity> sums;
+    for (int j = 0; j < q1.n; ++j) sums[j] = Vec2(q1.r[j][0] + q1.r[j][2], q1.r[j][1] + q1.r[j][3]);
+    K = statics_detail::planar_hull(sums.data(), q1.n);
+  }
 
   const Vec2 w0 = (-pb.weight_W).normalized();
   constexpr double half_pi = std::numbers::pi / 2;

@@ -267,4 +267,24 @@ TEST(Cli, OneFootsValueOfAPair) {
               std::hypot(0.30, 0.05), 1e-10);
 }
 
+TEST(Cli, SimulateJsonHasTheDocumentedShape) {
+  const Outcome r = run("simulate " + example("slope_equal_legs.yaml") +
+                        " --set robot.friction.static=0.2 --set robot.friction.kinetic=0.1 --t-end 0.3 --samples-every 0.1 --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "completed");
+  ASSERT_EQ(j["samples"].size(), 4u);  // t = 0, 0.1, 0.2, 0.3
+  for (const auto& s : j["samples"])
+    for (const char* k : {"t", "q", "v", "normal_forces", "energy"}) EXPECT_TRUE(s.contains(k)) << k;
+  ASSERT_GE(j["events"].size(), 2u);
+  EXPECT_EQ(j["events"].front()["kind"], "slide");
+  EXPECT_EQ(j["events"].back()["kind"], "end_time");
+  // Downhill from rest: q(t) = ½·q̈·t², q̈ = −g·(sin θ − μ_k cos θ)·cos θ (MODEL.md §7).
+  const double th = 20 * std::numbers::pi / 180, qdd = -9.81 * (std::sin(th) - 0.1 * std::cos(th)) * std::cos(th);
+  EXPECT_NEAR(j["samples"][3]["q"].get<double>(), 0.5 * qdd * 0.09, 1e-9);
+  const fs::path csv = fs::temp_directory_path() / "footing_sim.csv";
+  ASSERT_EQ(run("simulate --t-end 0.1 --out " + csv.string()).code, 0);
+  EXPECT_EQ(slurp(csv).rfind("t,q,v,N_A,N_B,energy,stuck\n", 0), 0u);
+}
+
 }  // namespace
