@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "footing/analysis.hpp"
+#include "footing/dynamics.hpp"
 
 namespace footing {
 
@@ -12,6 +13,10 @@ namespace footing {
 /// normals, friction cones at the configured μ, the vertical and μ* force solutions as arrows
 /// with their values, the λ interval, a legend, a length scale and a force scale.
 std::string free_body_diagram_svg(const Model& model, const Analysis& analysis, int width_px = 820);
+
+/// The robot moving along the terrain through a simulation's samples: an animated SVG (SMIL,
+/// plays offline in any browser), looping, in real time (at least 2 s a loop).
+std::string motion_animation_svg(const Model& model, const Simulation& simulation, int width_px = 820);
 
 /// One curve of a line plot; NaN values leave gaps.
 struct Series {

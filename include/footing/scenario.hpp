@@ -33,6 +33,8 @@ struct Scenario {
   ModelSpec model;
   double q = 0;  ///< where foot A stands when the command line does not say (key `q`), m
   DynamicsOptions dynamics;  ///< keys dynamics.*
+  double t_end = 0;  ///< key dynamics.t_end: how long the report simulates this case (0: not), s
+  double v0 = 0;     ///< key dynamics.v0: q̇ at the start of that simulation, m/s
   std::string source = "built-in default";
   std::filesystem::path directory;  ///< relative paths in the file are resolved from here
 };

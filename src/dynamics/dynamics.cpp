@@ -16,14 +16,15 @@ namespace footing {
 namespace {
 
 constexpr int kNewtonIterations = 60;
-constexpr double kPitchTol = 1e-15;  // Newton on the pitch stops below this step, rad
+constexpr double kPitchTol = 1e-14;  // Newton on the pitch stops below this step, rad
 constexpr int kMaxPhases = 100000;   // sliding phases before giving up (a Zeno-like cascade of stops)
 
 // The terrain's height and derivatives at x from the piece there (not at a vertex).
 std::optional<Jet> jet(const Terrain& t, double x) {
   if (!(x >= t.x_min() && x <= t.x_max())) return std::nullopt;
   thread_local std::vector<Piece> ps;
-  t.pieces(x - 1e-3, x + 1e-3, ps);
+  // A wide window: straight pieces clipped to it keep their slope exact to rounding.
+  t.pieces(x - 0.5, x + 0.5, ps);
   for (const Piece& pc : ps)
     if (!piece::vertical(pc) && x >= piece::x_lo(pc) && x <= piece::x_hi(pc)) return piece::jet_at(t, pc, x);
   return std::nullopt;
@@ -81,7 +82,9 @@ std::optional<Kinematics> branch_kinematics(const Model& m, double q, double pit
     if (Fb == 0.0 || !std::isfinite(Fb)) return std::nullopt;
     const double step = F / Fb;
     beta -= step;
-    if (std::abs(step) <= kPitchTol) {
+    // Converged when the step is at rounding level (F itself is only known to rounding).
+    if (std::abs(step) <= kPitchTol * std::max(1.0, std::abs(beta)) ||
+        (i >= 2 && std::abs(F) <= 1e-14 * (1 + std::abs(q) + r.tip_distance()))) {
       converged = true;
       break;
     }
@@ -284,9 +287,12 @@ bool Simulator::phase(double& t, State& x, int dir) {
   };
   while (true) {
     std::pair<double, double> span;
+    const double t_before = stepper.current_time();
     try {
       span = stepper.do_step(rhs);
     } catch (const BranchLost&) {
+      t = t_before;
+      x = stepper.current_state();
       event(t, EventKind::jump, "tip B cannot stay on the terrain (its branch ends)");
       finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
       return false;

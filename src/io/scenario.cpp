@@ -152,6 +152,10 @@ const std::vector<Field>& fields() {
         {}, [](ModelSpec&, const Reader&) {});
     add({"dynamics.max_step", "number", "s", num(dyn.max_step), "", "Largest integration step (simulate)."}, {},
         [](ModelSpec&, const Reader&) {});
+    add({"dynamics.t_end", "number", "s", "0", "", "How long the report simulates this case from the rest pose at q (0: no simulation)."},
+        {}, [](ModelSpec&, const Reader&) {});
+    add({"dynamics.v0", "number", "m/s", "0", "", "q̇ at the start of the report's simulation."}, {},
+        [](ModelSpec&, const Reader&) {});
     add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."}, {},
         [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
     add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
@@ -401,6 +405,13 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
       const Reader r{it->first, it->second, sc.directory};
       *target = r.number();
       if (!(*target > 0) || !std::isfinite(*target)) r.fail("must be a finite number > 0");
+    }
+  }
+  for (auto [key, target] : {std::pair{"dynamics.t_end", &sc.t_end}, std::pair{"dynamics.v0", &sc.v0}}) {
+    if (auto it = given.find(key); it != given.end()) {
+      const Reader r{it->first, it->second, sc.directory};
+      *target = r.number();
+      if (!std::isfinite(*target) || (target == &sc.t_end && *target < 0)) r.fail("must be a finite number (t_end >= 0)");
     }
   }
   if (auto it = given.find("q"); it != given.end()) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "footing/analysis.hpp"
+#include "footing/dynamics.hpp"
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
 #include "report/svg.hpp"
@@ -158,6 +159,31 @@ SweepSeries sweep(const Model& m, double lo, double hi) {
   return s;
 }
 
+// The case's motion from its rest pose: q, q̇, normal forces and energy against time, and the
+// robot moving.
+std::string dynamics_section(const Model& m, const Scenario& sc) {
+  const Simulation sim = simulate(m, sc.q, sc.v0, sc.t_end, sc.t_end / 300, sc.dynamics);
+  std::string s = fmt::format("<h3>Dynamics: released at q = {:g} m with q̇ = {:g} m/s, {:g} s — {}</h3>", sc.q, sc.v0,
+                              sc.t_end, svg::escape(sim.message));
+  if (sim.samples.empty()) return s;
+  std::vector<double> t, q, v, na, nb, e;
+  for (const SimulationSample& x : sim.samples) {
+    t.push_back(x.t), q.push_back(x.q), v.push_back(x.v), na.push_back(x.normal_forces[0]),
+        nb.push_back(x.normal_forces[1]), e.push_back(x.energy);
+  }
+  s += "<div class=\"row\"><div class=\"figure\">" + motion_animation_svg(m, sim, 760) + "</div>";
+  s += "<div><table class=\"grid\"><tr><th>t (s)</th><th>event</th><th>detail</th></tr>";
+  for (const SimulationEvent& ev : sim.events)
+    s += fmt::format("<tr><td>{:.9f}</td><td>{}</td><td>{}</td></tr>", ev.t, to_string(ev.kind), svg::escape(ev.detail));
+  s += "</table></div></div><div class=\"row\">";
+  const auto fig = [&](const Plot& p) { s += "<div class=\"figure\">" + line_plot_svg(p) + "</div>"; };
+  fig({"Position of foot A", "t (s)", "q (m)", t, {{"q", q, "#1d3557", false}}, std::nullopt});
+  fig({"Velocity", "t (s)", "q̇ (m/s)", t, {{"q̇", v, "#457b9d", false}}, std::nullopt});
+  fig({"Normal forces", "t (s)", "N (N)", t, {{"N_A", na, "#9b2226", false}, {"N_B", nb, "#e76f51", false}}, std::nullopt});
+  fig({"Energy T + V (datum y = 0)", "t (s)", "E (J)", t, {{"E", e, "#2a9d8f", false}}, std::nullopt});
+  return s + "</div>";
+}
+
 const char* kStyle = R"css(
 body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; margin: 0; background: #f4f5f7; color: #1d2433; }
 header { background: #1d3557; color: #fff; padding: 22px 32px; }
@@ -264,7 +290,9 @@ std::string report_html(const std::vector<ReportCase>& cases, const std::functio
          c.scenario.q});
     fig({"Margin of the CoM", "q (m)", "margin (mm)", s.q, {{"margin", s.margin, "#2a9d8f", false}}, c.scenario.q});
     fig({"Pitch", "q (m)", "β (°)", s.q, {{"pitch", s.pitch, "#457b9d", false}}, c.scenario.q});
-    body += "</div></section>\n";
+    body += "</div>";
+    if (c.scenario.t_end > 0) body += dynamics_section(m, c.scenario);
+    body += "</section>\n";
     if (progress) progress(++done, static_cast<long>(cases.size()));
   }
   summary += "</table>";

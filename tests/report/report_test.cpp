@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,7 @@ TEST(Report, EveryFigureOfEveryBuiltinCaseIsDrawnInABrowser) {
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("<animate "), std::string::npos);  // the motion plays offline (SMIL)
 
   // A copy with a check that measures every figure once the page has laid out.
   const std::string check = R"(<script>
@@ -72,10 +74,14 @@ window.addEventListener('load', () => {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-check=\"([^\"]*)\""))) << dom.substr(0, 400);
   const auto j = nlohmann::json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\""));
-  const long cases = static_cast<long>(footing::builtin_report_cases().size());
+  const auto builtin = footing::builtin_report_cases();
+  const long cases = static_cast<long>(builtin.size());
+  const long moving = std::count_if(builtin.begin(), builtin.end(), [](const auto& c) { return c.scenario.t_end > 0; });
+  EXPECT_GE(moving, 3);  // the sinusoid, the Fourier zig-zag and a slope
   EXPECT_EQ(j["cases"].get<long>(), cases);
   EXPECT_EQ(j["summary_rows"].get<long>(), cases);
-  EXPECT_EQ(j["figures"].get<long>(), 6 * cases);  // the diagram and five sweep plots per case
+  // Per case the diagram and five sweep plots; per moving case the animation and four time plots.
+  EXPECT_EQ(j["figures"].get<long>(), 6 * cases + 5 * moving);
   EXPECT_EQ(j["undrawn"].get<long>(), 0);
   fs::remove(probe);
 
