@@ -65,6 +65,15 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
     const double kt = i == 0 ? 0.0 : i + 1 == frames.size() ? 1.0 : std::clamp((sim.samples[i].t - t0) / span, 0.0, 1.0);
     key_times += fmt::format("{:.6f}", kt);
   }
+  // The path of the CoM, and the first and last poses as faint ghosts.
+  std::string trace;
+  for (const auto& f : frames) trace += fmt::format("{:.1f},{:.1f} ", X(f[4].x()), Y(f[4].y()));
+  c.polyline(trace, "#2a9d8f", 1.5, R"(stroke-dasharray="4 3")");
+  for (const auto* f : {&frames.front(), &frames.back()}) {
+    std::string ghost;
+    for (int j = 0; j < 4; ++j) ghost += fmt::format("{:.1f},{:.1f} ", X((*f)[j].x()), Y((*f)[j].y()));
+    c.polyline(ghost, "#9aa9bf", 3, R"(stroke-opacity="0.45" stroke-linejoin="round")");
+  }
   const auto& f0 = frames.front();
   std::string first;
   for (int j = 0; j < 4; ++j) first += fmt::format("{:.1f},{:.1f} ", X(f0[j].x()), Y(f0[j].y()));
@@ -74,7 +83,8 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
   c.raw(fmt::format(
       R"(<circle cx="{:.1f}" cy="{:.1f}" r="6" fill="#ffffff" stroke="#333" stroke-width="2"><animate attributeName="cx" dur="{:.3f}s" repeatCount="indefinite" values="{}" keyTimes="{}"/><animate attributeName="cy" dur="{:.3f}s" repeatCount="indefinite" values="{}" keyTimes="{}"/></circle>)",
       X(f0[4].x()), Y(f0[4].y()), loop, cx, key_times, loop, cy, key_times));
-  c.text(12, H + 18, fmt::format("{} · {:.3g} s of motion, looping · {}", to_string(sim.status), span, sim.message), 12, "#333");
+  c.text(12, H + 18, fmt::format("{} · {:.3g} s of motion, looping · {} · faint: first and last pose, dashed: path of G",
+                                 to_string(sim.status), span, sim.message), 12, "#333");
   return c.str();
 }
 
