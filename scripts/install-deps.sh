@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
-  chromium fonts-dejavu-core
+  chromium fonts-dejavu-core libcpp-httplib-dev
 )
 missing=()
 for p in "${packages[@]}"; do

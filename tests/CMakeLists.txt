@@ -10,7 +10,7 @@ foreach(dir ${FOOTING_TEST_MODULES})
     if(sources)
       add_executable(${module}_test ${sources})
       target_link_libraries(${module}_test PRIVATE footing footing_test_support GTest::gtest_main
-                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json)
+                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
       target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})
       target_compile_definitions(${module}_test PRIVATE
         FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOOTING_BINARY_DIR="${PROJECT_BINARY_DIR}")

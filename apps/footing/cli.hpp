@@ -76,5 +76,6 @@ Action add_draw(CLI::App& app);
 Action add_map(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_simulate(CLI::App& app);
+Action add_serve(CLI::App& app);
 
 }  // namespace footing::cli

@@ -32,7 +32,8 @@ struct ContactCone {
   Vec2 lo = Vec2::UnitY();  ///< unit edge at the clockwise end, world frame
   Vec2 hi = Vec2::UnitY();  ///< unit edge at the counter-clockwise end, world frame
   ConeShape shape = ConeShape::pointed;
-  double opening = 0;  ///< δ + 2·atan μ, rad: the angle from lo counter-clockwise to hi (> π: plane)
+  double opening =
+      0;  ///< δ + 2·atan μ, rad: the angle from lo counter-clockwise to hi (> π: plane)
 };
 
 /// A contact as statics sees it: its point, the sector of its terrain normals and its friction.
@@ -75,7 +76,7 @@ std::optional<double> required_mu(const FrictionContact& contact, const Vec2& fo
 struct StaticsProblem {
   std::array<FrictionContact, 2> contacts{};  ///< [0] foot A, [1] the second contact (B)
   Vec2 com_W = Vec2::Zero();                  ///< G, m
-  Vec2 weight_W = Vec2(0.0, -9.81);           ///< the gravity force on the body, m·g·ĝ, N (≠ 0)
+  Vec2 weight_W = Vec2(0.0, -9.81);  ///< the gravity force on the body, m·g·ĝ, N (≠ 0)
 };
 
 /// The problem of a pose: its two contacts and CoM, gravity (0, −m·g), coefficients mu[0] for
@@ -84,11 +85,11 @@ StaticsProblem statics_problem(const Model& model, const Pose& pose, std::array<
 
 /// Which particular solution the line of equilibria is measured from.
 enum class ParticularKind {
-  vertical,  ///< the lever rule: both forces parallel to gravity (defined when x_A ≠ x_B)
-  min_norm,  ///< x_A = x_B (the link is parallel to gravity): the pair of least |F_A|² + |F_B|²
+  vertical,    ///< the lever rule: both forces parallel to gravity (defined when x_A ≠ x_B)
+  min_norm,    ///< x_A = x_B (the link is parallel to gravity): the pair of least |F_A|² + |F_B|²
   coincident,  ///< p_A = p_B on the gravity line through G: a plane of solutions, no line; the
                ///< particular solution is the even split F_A = F_B = −W/2
-  none  ///< p_A = p_B off the gravity line through G: no force pair is in equilibrium
+  none         ///< p_A = p_B off the gravity line through G: no force pair is in equilibrium
 };
 
 /// The solutions of the three equilibrium equations: F_A = F_A⁰ + λ·u, F_B = F_B⁰ − λ·u.
@@ -123,7 +124,8 @@ bool in_equilibrium(const StaticsProblem& problem, const ForceLine& line);
 /// μ*: the least friction at which equilibrium exists (MODEL.md §4 item 2, §8).
 struct MuStar {
   /// k: the infimum of the factors for which (k·base[0], k·base[1]) gives equilibrium; null when
-  /// no friction does.
+  /// no friction does, or only coefficients above 1e12 would (geometry degenerate to rounding,
+  /// such as a link tangent to both contact faces).
   std::optional<double> factor;
   /// The coefficients the factor scales: the contacts' own (μ_A, μ_B) when they differ, (1, 1)
   /// when they are equal (then the factor is μ* itself, whatever the configured value).
@@ -137,7 +139,8 @@ struct MuStar {
   /// the lever rule, λ·u_x is the horizontal force the feet exchange through the terrain). Null
   /// when not attained, and for coincident points (no line).
   std::optional<double> lambda;
-  std::optional<std::array<Vec2, 2>> forces;  ///< the μ* solution F_A, F_B, N; null when not attained
+  std::optional<std::array<Vec2, 2>>
+      forces;  ///< the μ* solution F_A, F_B, N; null when not attained
 };
 
 /// μ* of the problem, exact: the factor at which the λ interval first becomes non-empty, found
@@ -179,7 +182,8 @@ struct CriticalTilt {
 CriticalTilt critical_tilt(const StaticsProblem& problem);
 
 /// Equilibrium residual of a force pair relative to m·g: the larger of |F_A + F_B + W|/|W| and
-/// |moment about G|/(|W|·ℓ), with ℓ the largest distance among p_A, p_B and G (1 m if all coincide).
+/// |moment about G|/(|W|·ℓ), with ℓ the largest distance among p_A, p_B and G (1 m if all
+/// coincide).
 double equilibrium_residual(const StaticsProblem& problem, const std::array<Vec2, 2>& forces);
 
 // ---------------------------------------------------------------------------------------------
@@ -218,7 +222,8 @@ struct Statics {
   // The line of equilibria.
   ParticularKind particular_kind = ParticularKind::vertical;
   Vec2 u = Vec2::UnitX();  ///< unit p_A → p_B (second contact point); zero for coincident points
-  std::optional<std::array<Vec2, 2>> particular;  ///< F_A⁰, F_B⁰, N (the vertical solution when vertical_defined)
+  std::optional<std::array<Vec2, 2>>
+      particular;  ///< F_A⁰, F_B⁰, N (the vertical solution when vertical_defined)
 
   // MODEL.md §4 item 1: the vertical (lever-rule) solution and the friction it needs.
   bool vertical_defined = false;  ///< x_A ≠ x_B: the lever rule exists

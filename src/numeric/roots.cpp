@@ -22,9 +22,19 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi) {
 
 bool opposite(double u, double v) { return (u < 0 && v > 0) || (u > 0 && v < 0); }
 
-// Searches one cell [x0, x1] for roots of f; f′ values given at the ends.
-void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
-                std::vector<double>& out) {
+// Where f″ is given and changes sign over [x0, x1], the extremum of f′ inside: there f′ is
+// monotone on either side.
+bool split_at_slope_extremum(const Function& f, double x0, double x1, const ValueSlope& s0,
+                             const ValueSlope& s1, double& xm, ValueSlope& sm) {
+  if (!opposite(s0.d2f, s1.d2f)) return false;
+  xm = bracketed_root([&](double x) { return f(x).d2f; }, x0, x1, s0.d2f, s1.d2f);
+  sm = f(xm);
+  return xm > x0 && xm < x1;
+}
+
+// Searches one cell [x0, x1] over which f′ is monotone for roots of f.
+void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
+                               std::vector<double>& out) {
   const auto fval = [&](double x) { return f(x).f; };
   if (opposite(s0.df, s1.df)) {
     const double xe =
@@ -41,6 +51,19 @@ void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlo
     return;
   }
   if (opposite(s0.f, s1.f) || s0.f == 0.0) out.push_back(bracketed_root(fval, x0, x1, s0.f, s1.f));
+}
+
+// Searches one cell [x0, x1] for roots of f, split first where f′ has an extremum inside.
+void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
+                std::vector<double>& out) {
+  double xm;
+  ValueSlope sm{0, 0};
+  if (split_at_slope_extremum(f, x0, x1, s0, s1, xm, sm)) {
+    monotone_slope_cell_roots(f, x0, xm, s0, sm, out);
+    monotone_slope_cell_roots(f, xm, x1, sm, s1, out);
+    return;
+  }
+  monotone_slope_cell_roots(f, x0, x1, s0, s1, out);
 }
 
 }  // namespace
@@ -78,10 +101,20 @@ double find_minimum(const Function& f, double a, double b, double step) {
     const double x1 = i == cells ? b : a + h * static_cast<double>(i);
     const ValueSlope s1 = f(x1);
     if (s1.f < best_f) best_f = s1.f, best_x = x1;
-    if (s0.df < 0 && s1.df > 0) {
-      const double xe = bracketed_root([&](double x) { return f(x).df; }, x0, x1, s0.df, s1.df);
+    const auto refine = [&](double lo, double hi, const ValueSlope& slo, const ValueSlope& shi) {
+      if (!(slo.df < 0 && shi.df > 0)) return;
+      const double xe = bracketed_root([&](double x) { return f(x).df; }, lo, hi, slo.df, shi.df);
       const double fe = f(xe).f;
       if (fe < best_f) best_f = fe, best_x = xe;
+    };
+    double xm;
+    ValueSlope sm{0, 0};
+    if (split_at_slope_extremum(f, x0, x1, s0, s1, xm, sm)) {
+      if (sm.f < best_f) best_f = sm.f, best_x = xm;
+      refine(x0, xm, s0, sm);
+      refine(xm, x1, sm, s1);
+    } else {
+      refine(x0, x1, s0, s1);
     }
     x0 = x1;
     s0 = s1;

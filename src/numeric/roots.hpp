@@ -2,13 +2,18 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace footing::numeric {
 
-/// f and its exact derivative at x.
+/// f and its exact derivative at x; optionally its second derivative. Where given, a cell in which
+/// f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one sampling
+/// step (a segment nearly tangent to the terrain near an inflection) without a root or minimum
+/// being missed.
 struct ValueSlope {
   double f, df;
+  double d2f = std::numeric_limits<double>::quiet_NaN();
 };
 using Function = std::function<ValueSlope(double)>;
 

@@ -214,9 +214,19 @@ void Solver::tangency_events() {
           return numeric::ValueSlope{v - sign * c_s, dv};
         };
         const double a = std::max(pc.p0.x(), p_A_.x() - reach), b = std::min(pc.p1.x(), p_A_.x() + reach);
+        // Leg A's line passes through the pivot, where ψ has a double root: search either side of
+        // it, so that a tangency near the pivot (A close to an inflection) is not in a sampling
+        // cell holding that root too, where ψ′ would change sign twice.
+        const double gap = k == 0 ? 1e-9 * (1 + std::abs(p_A_.x())) : 0.0;
         for (double sign : {1.0, -1.0}) {
           ws_.samples.clear();
-          numeric::find_roots([&](double x) { return psi(x, sign); }, a, b, t_.sample_step(), ws_.samples);
+          const auto f = [&](double x) { return psi(x, sign); };
+          if (k == 0 && a < p_A_.x() && p_A_.x() < b) {
+            numeric::find_roots(f, a, p_A_.x() - gap, t_.sample_step(), ws_.samples);
+            numeric::find_roots(f, p_A_.x() + gap, b, t_.sample_step(), ws_.samples);
+          } else {
+            numeric::find_roots(f, a, b, t_.sample_step(), ws_.samples);
+          }
           for (double x : ws_.samples) {
             if (std::abs(x - p_A_.x()) < 1e-9) continue;  // the pivot itself
             const Jet j = t_.smooth_jet(x);

@@ -28,7 +28,8 @@ FrictionContact friction_contact(const Contact& contact, double mu) {
     fc.n_cw_W = fc.n_ccw_W = n1;
   } else {
     // Opposite normals: the sector is a half-plane; take the one that holds world up (solid below).
-    const bool n1_first = cross(n1, Vec2::UnitY()) > 0 || (cross(n1, Vec2::UnitY()) == 0 && n1.y() < 0);
+    const bool n1_first =
+        cross(n1, Vec2::UnitY()) > 0 || (cross(n1, Vec2::UnitY()) == 0 && n1.y() < 0);
     fc.n_cw_W = n1_first ? n1 : n2;
     fc.n_ccw_W = n1_first ? n2 : n1;
   }
@@ -45,7 +46,8 @@ double self_locking_mu(const FrictionContact& c) {
 ContactCone contact_cone(const FrictionContact& c) {
   ContactCone cone;
   const double phi = std::atan(c.mu);
-  const double delta = std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
+  const double delta =
+      std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
   cone.lo = rotate(c.n_cw_W, -phi);
   cone.hi = rotate(c.n_ccw_W, phi);
   cone.opening = delta + 2 * phi;
@@ -80,7 +82,7 @@ bool contains(const ContactCone& cone, const Vec2& f) {
 std::optional<double> required_mu(const FrictionContact& c, const Vec2& f) {
   if (f.x() == 0 && f.y() == 0) return 0.0;
   const Vec2 t1 = statics_detail::tangent_of(c.n_cw_W), t2 = statics_detail::tangent_of(c.n_ccw_W);
-  const double n1 = c.n_cw_W.dot(f), f1 = t1.dot(f);  // f1 > 0: clockwise of the sector's cw end
+  const double n1 = c.n_cw_W.dot(f), f1 = t1.dot(f);   // f1 > 0: clockwise of the sector's cw end
   const double n2 = c.n_ccw_W.dot(f), f2 = t2.dot(f);  // f2 < 0: counter-clockwise of its ccw end
   const double lock = self_locking_mu(c);
   if (lock == kInf) {  // one normal: |f|/N
@@ -90,8 +92,8 @@ std::optional<double> required_mu(const FrictionContact& c, const Vec2& f) {
   if (f1 <= 0 && f2 >= 0 && (c.n_cw_W + c.n_ccw_W).dot(f) >= 0) return 0.0;  // inside the sector
   // Outside: the angle to the nearer end of the sector, measured from that end's normal.
   const double a1 = std::atan2(f1, n1), a2 = std::atan2(-f2, n2);  // > 0 outside that end
-  const double tan_psi = (a1 > 0 && (a2 <= 0 || a1 <= a2)) ? (n1 > 0 ? f1 / n1 : kInf)
-                                                            : (n2 > 0 ? -f2 / n2 : kInf);
+  const double tan_psi =
+      (a1 > 0 && (a2 <= 0 || a1 <= a2)) ? (n1 > 0 ? f1 / n1 : kInf) : (n2 > 0 ? -f2 / n2 : kInf);
   return std::min(tan_psi, lock);
 }
 

@@ -51,7 +51,8 @@ int generators(const ContactCone& cone, std::array<Vec2, 4>& out);
 /// The cone spanned by a finite set of planar vectors.
 struct PlanarHull {
   enum class Kind { zero, pointed, line, half_plane, plane } kind = Kind::zero;
-  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  ///< pointed / half_plane: edges, lo to hi counter-clockwise
+  Vec2 lo = Vec2::Zero(),
+       hi = Vec2::Zero();  ///< pointed / half_plane: edges, lo to hi counter-clockwise
 };
 PlanarHull planar_hull(const Vec2* v, int n);
 /// Membership of w in the hull, decided on the given numbers.

@@ -100,7 +100,8 @@ LambdaBounds evaluate(const LambdaConstraints& cs, double k) {
 LambdaInterval lambda_interval(const StaticsProblem& pb, const ForceLine& line) {
   LambdaInterval out;
   if (line.kind == ParticularKind::none || line.kind == ParticularKind::coincident) return out;
-  const auto cs = statics_detail::lambda_constraints(pb, line, {pb.contacts[0].mu, pb.contacts[1].mu});
+  const auto cs =
+      statics_detail::lambda_constraints(pb, line, {pb.contacts[0].mu, pb.contacts[1].mu});
   const auto b = statics_detail::evaluate(cs, 1.0);
   if (b.empty) return out;
   out.empty = false;

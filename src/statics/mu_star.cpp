@@ -101,11 +101,9 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
   cand.k_max = kMaxResolvedMu / std::max(base[0], base[1]);
   for (int i = 0; i < 2; ++i)
     if (base[i] > 0) cand.add(self_locking_mu(pb.contacts[i]) / base[i]);
-  std::array<double, 4> parallel_to_w{};  // the k at which edge j turns parallel to w
   for (int j = 0; j < 4; ++j) {
-    const double c1 = cross(e1[j], w);
-    parallel_to_w[j] = c1 != 0 ? -cross(e0[j], w) / c1 : -1.0;
-    cand.add(parallel_to_w[j]);
+    // Edge j turns parallel to w; edges j and l turn parallel (the hull changes its edges).
+    if (const double c1 = cross(e1[j], w); c1 != 0) cand.add(-cross(e0[j], w) / c1);
     for (int l = j + 1; l < 4; ++l)
       cand.add_quadratic(cross(e1[j], e1[l]), cross(e0[j], e1[l]) + cross(e1[j], e0[l]),
                          cross(e0[j], e0[l]));
@@ -149,7 +147,8 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
     const Vec2& g = gens[a];
     if (g.dot(w) > 0) {
       const double score = -std::abs(cross(g, w)) / (g.norm() * wn);
-      if (score > best) best = score, F_A = owner[a] == 0 ? Vec2(g.dot(w) / g.squaredNorm() * g) : Vec2::Zero();
+      if (score > best)
+        best = score, F_A = owner[a] == 0 ? Vec2(g.dot(w) / g.squaredNorm() * g) : Vec2::Zero();
     }
     for (int b = a + 1; b < ng; ++b) {
       const Vec2& h = gens[b];
@@ -190,7 +189,8 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
     for (int l = j + 1; l < cs.n; ++l) {
       const auto& d = cs.c[l];
       // The two ends coincide where a_j·b_l − a_l·b_j = 0.
-      cand.add_quadratic(c.a1 * d.b1 - d.a1 * c.b1, c.a0 * d.b1 + c.a1 * d.b0 - d.a0 * c.b1 - d.a1 * c.b0,
+      cand.add_quadratic(c.a1 * d.b1 - d.a1 * c.b1,
+                         c.a0 * d.b1 + c.a1 * d.b0 - d.a0 * c.b1 - d.a1 * c.b0,
                          c.a0 * d.b0 - d.a0 * c.b0);
     }
   }
@@ -212,7 +212,8 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
       bool jump = false;
       for (int i = 0; i < 2; ++i) jump |= cs.active(i, left) && !cs.active(i, test);
       if (jump) {
-        // A vertex turned self-locking just above μ*: equilibrium at μ* itself needs its half-plane.
+        // A vertex turned self-locking just above μ*: equilibrium at μ* itself needs its
+        // half-plane.
         const LambdaBounds bs = statics_detail::evaluate(cs, left);
         out.attained = !bs.empty;
         lo = bs.lo, hi = bs.hi;
@@ -226,14 +227,18 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
       if (bt.arg_lo >= 0) {
         const auto& c = cs.c[bt.arg_lo];
         const double a = c.a(left);
-        if (a > 0 && !is_own_pole(c)) lo = -c.b(left) / a;
-        else out.attained = false;  // the lower end comes down from +∞: unbounded squeeze
+        if (a > 0 && !is_own_pole(c))
+          lo = -c.b(left) / a;
+        else
+          out.attained = false;  // the lower end comes down from +∞: unbounded squeeze
       }
       if (bt.arg_hi >= 0) {
         const auto& c = cs.c[bt.arg_hi];
         const double a = c.a(left);
-        if (a < 0 && !is_own_pole(c)) hi = -c.b(left) / a;
-        else out.attained = false;
+        if (a < 0 && !is_own_pole(c))
+          hi = -c.b(left) / a;
+        else
+          out.attained = false;
       }
       break;
     }

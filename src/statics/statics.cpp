@@ -13,8 +13,8 @@ StaticsProblem statics_problem(const Model& model, const Pose& pose, std::array<
     throw std::invalid_argument("statics: the pose has no contacts (" + describe(pose) + ")");
   for (int i = 0; i < 2; ++i)
     if (!(mu[i] >= 0) || !std::isfinite(mu[i]))
-      throw std::invalid_argument("statics: friction coefficient mu[" + std::to_string(i) + "] = " +
-                                  std::to_string(mu[i]) + " must be a finite number >= 0");
+      throw std::invalid_argument("statics: friction coefficient mu[" + std::to_string(i) +
+                                  "] = " + std::to_string(mu[i]) + " must be a finite number >= 0");
   StaticsProblem pb;
   for (int i = 0; i < 2; ++i) pb.contacts[i] = friction_contact(pose.contacts[i], mu[i]);
   pb.com_W = pose.com_W;
@@ -53,8 +53,9 @@ std::optional<Foot> leg_of(Feature f) {
 
 Statics statics(const Model& model, const Pose& pose, const StaticsOptions& options) {
   Statics s;
-  s.mu = options.mu ? *options.mu
-                    : std::array<double, 2>{model.robot.mu_static(kFootA), model.robot.mu_static(kFootB)};
+  s.mu = options.mu
+             ? *options.mu
+             : std::array<double, 2>{model.robot.mu_static(kFootA), model.robot.mu_static(kFootB)};
   const StaticsProblem pb = statics_problem(model, pose, s.mu);
   s.per_foot = s.mu[0] != s.mu[1];
 
@@ -64,7 +65,8 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
   s.particular = line.particular;
   s.vertical_defined = line.kind == ParticularKind::vertical;
   if (s.vertical_defined) {
-    for (int i = 0; i < 2; ++i) s.vertical_contact_mu[i] = required_mu(pb.contacts[i], (*line.particular)[i]);
+    for (int i = 0; i < 2; ++i)
+      s.vertical_contact_mu[i] = required_mu(pb.contacts[i], (*line.particular)[i]);
     if (s.vertical_contact_mu[0] && s.vertical_contact_mu[1])
       s.vertical_mu_required = std::max(*s.vertical_contact_mu[0], *s.vertical_contact_mu[1]);
   }
@@ -80,7 +82,7 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
   s.interval_empty = li.empty;
   s.lambda_lo = li.lo;
   s.lambda_hi = li.hi;
-  s.feasible = in_equilibrium(pb, line);
+  s.feasible = line.kind == ParticularKind::coincident ? in_equilibrium(pb, line) : !li.empty;
 
   const SupportInterval si = support_interval(pb);
   if (!si.empty) s.support_interval = si;
@@ -91,8 +93,10 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
     for (int i = 0; i < 2; ++i) {
       const auto leg = leg_of(pose.contacts[i].feature);
       if (!leg) continue;  // the spine carries its force itself
-      const LegLoad l = leg_load((*ms.forces)[i], pose.contacts[i].point_W, pose.hips_W[*leg], pose.pitch);
-      legs[*leg].axial += l.axial, legs[*leg].lateral += l.lateral, legs[*leg].hip_moment += l.hip_moment;
+      const LegLoad l =
+          leg_load((*ms.forces)[i], pose.contacts[i].point_W, pose.hips_W[*leg], pose.pitch);
+      legs[*leg].axial += l.axial, legs[*leg].lateral += l.lateral,
+          legs[*leg].hip_moment += l.hip_moment;
     }
     s.legs = legs;
   }

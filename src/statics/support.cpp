@@ -48,15 +48,19 @@ PlanarHull planar_hull(const Vec2* v, int n) {
   double largest = -1;
   int at = 0, at_pi = 0;
   for (int j = 0; j < m; ++j) {
-    const double gap = j + 1 < m ? ang[j + 1].first - ang[j].first : ang[0].first + 2 * pi - ang[j].first;
+    const double gap =
+        j + 1 < m ? ang[j + 1].first - ang[j].first : ang[0].first + 2 * pi - ang[j].first;
     if (gap >= pi) ++at_pi;
     if (gap > largest) largest = gap, at = j;
   }
   h.hi = v[ang[at].second].normalized();
   h.lo = v[ang[(at + 1) % m].second].normalized();
-  if (largest > pi) h.kind = PlanarHull::Kind::pointed;
-  else if (largest == pi) h.kind = at_pi > 1 ? PlanarHull::Kind::line : PlanarHull::Kind::half_plane;
-  else h.kind = PlanarHull::Kind::plane;
+  if (largest > pi)
+    h.kind = PlanarHull::Kind::pointed;
+  else if (largest == pi)
+    h.kind = at_pi > 1 ? PlanarHull::Kind::line : PlanarHull::Kind::half_plane;
+  else
+    h.kind = PlanarHull::Kind::plane;
   return h;
 }
 
@@ -109,13 +113,13 @@ Signs signs_on(const ContactCone& cone, const Vec2& g) {
       const Vec2 m = perp(cone.lo);  // inner normal
       if (cross(g, m) != 0) return {true, true};
       const double s = g.dot(m);
-      return {s < 0, s > 0};
+      return {s<0, s> 0};
     }
     case ConeShape::pointed:
       break;
   }
   const double a = g.dot(cone.lo), b = g.dot(cone.hi);
-  return {a < 0 || b < 0, a > 0 || b > 0};
+  return {a < 0 || b<0, a> 0 || b > 0};
 }
 
 /// The contact whose cone is the whole plane, −1 if none (the first if both are).
@@ -148,7 +152,8 @@ SupportInterval support_interval(const StaticsProblem& pb) {
 
   // A self-locking contact i takes any force: the other contact j must balance the moment about
   // p_i alone, (p_j − p_i) × F_j = |w|·(s_G − s_i), with F_j anywhere in its cone.
-  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]), contact_cone(pb.contacts[1])};
+  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]),
+                                         contact_cone(pb.contacts[1])};
   if (const int i = plane_contact(cones); i >= 0) {
     const int j = 1 - i;
     const double s_i = pb.contacts[i].point_W.dot(out.axis_W);
@@ -204,7 +209,8 @@ CriticalTilt critical_tilt(const StaticsProblem& pb) {
   // K = {F_A + F_B : F_A ∈ C_A, F_B ∈ C_B, zero moment about G}: the support directions −ĝ for
   // which equilibrium exists, a convex cone (the conditions are linear and homogeneous).
   PlanarHull K;
-  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]), contact_cone(pb.contacts[1])};
+  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]),
+                                         contact_cone(pb.contacts[1])};
   if (const int i = plane_contact(cones); i >= 0) {
     // Contact i takes any force: w − F_j there balances the moment iff r_i × w = (p_i − p_j) × F_j
     // for some F_j in the other cone. K is the plane, a half-plane bounded by the line G p_i, or
@@ -245,7 +251,8 @@ CriticalTilt critical_tilt(const StaticsProblem& pb) {
     case Kind::half_plane:
       break;
   }
-  const double opening = K.kind == Kind::half_plane ? std::numbers::pi : std::atan2(cross(K.lo, K.hi), K.lo.dot(K.hi));
+  const double opening =
+      K.kind == Kind::half_plane ? std::numbers::pi : std::atan2(cross(K.lo, K.hi), K.lo.dot(K.hi));
   // Turning the terrain counter-clockwise turns −ĝ clockwise, towards K's clockwise edge lo.
   const double to_lo = std::atan2(cross(K.lo, w0), K.lo.dot(w0));
   if (!(to_lo >= 0 && to_lo <= opening)) return out;

@@ -104,7 +104,8 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
           [&](double x) {
             const Jet j = t.smooth_jet(x);
             const double dx = x - centre.x(), dy = j.h - centre.y();
-            return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh)};
+            return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh),
+                                       2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
           },
           lo, hi, t.sample_step(), xs);
       for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);
@@ -141,7 +142,7 @@ double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segme
       const double x = numeric::find_minimum(
           [&](double xx) {
             const Jet j = t.smooth_jet(xx);
-            return numeric::ValueSlope{ys(xx) - j.h, m - j.dh};
+            return numeric::ValueSlope{ys(xx) - j.h, m - j.dh, -j.d2h};
           },
           lo, hi, t.sample_step());
       gap = std::min(gap, f(x));
@@ -159,7 +160,8 @@ double distance(const Terrain& t, const Piece& pc, const Vec2& p) {
           [&](double xx) {
             const Jet j = t.smooth_jet(xx);
             const double dx = xx - p.x(), dy = j.h - p.y();
-            return numeric::ValueSlope{dx * dx + dy * dy, 2.0 * (dx + dy * j.dh)};
+            return numeric::ValueSlope{dx * dx + dy * dy, 2.0 * (dx + dy * j.dh),
+                                       2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
           },
           pc.p0.x(), pc.p1.x(), t.sample_step());
       return (Vec2(x, t.smooth_jet(x).h) - p).norm();

@@ -1,0 +1,112 @@
+// The viewer's API: every request is a scenario (base + "set" overrides) and a question about it.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "footing/error.hpp"
+#include "footing/figures.hpp"
+#include "footing/output.hpp"
+#include "footing/report.hpp"
+#include "footing/server.hpp"
+
+namespace footing {
+
+extern const char* const kViewerPage;  // viewer.html, built in
+
+namespace {
+
+using json = nlohmann::json;
+
+struct BadRequest {
+  std::string key, message;
+};
+
+ApiResponse error(int status, const std::string& key, const std::string& message) {
+  return {status, "application/json", json{{"error", message}, {"key", key}}.dump()};
+}
+
+double number(const json& j, const char* key, double fallback, double lo, double hi) {
+  if (!j.contains(key)) return fallback;
+  if (!j[key].is_number()) throw BadRequest{key, fmt::format("{}: must be a number", key)};
+  const double v = j[key].get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi)
+    throw BadRequest{key, fmt::format("{} = {}: must be in [{}, {}]", key, v, lo, hi)};
+  return v;
+}
+
+Scenario scenario_of(const json& j, const ViewerBase& base) {
+  std::vector<std::string> sets;
+  if (j.contains("set")) {
+    if (!j["set"].is_array()) throw BadRequest{"set", "set: must be a list of \"KEY=VALUE\" strings"};
+    for (const auto& s : j["set"]) {
+      if (!s.is_string()) throw BadRequest{"set", "set: must be a list of \"KEY=VALUE\" strings"};
+      sets.push_back(s.get<std::string>());
+      // The page describes scenarios by value; the server reads no file a request names.
+      if (sets.back().rfind("terrain.file", 0) == 0) throw BadRequest{"terrain.file", "terrain.file: the viewer reads no files; give terrain.points"};
+    }
+  }
+  return load_scenario_text(base.yaml, base.source, base.directory, sets);
+}
+
+ApiResponse answer(const std::string& path, const json& j, const ViewerBase& base, const ApiLimits& lim) {
+  const Scenario sc = scenario_of(j, base);
+  const Model model = compile(sc.model);
+  Workspace ws;
+  if (path == "/api/pose" || path == "/api/draw") {
+    const Analysis a = analyze(model, ws, number(j, "q", sc.q, -1e6, 1e6));
+    if (path == "/api/pose") return {200, "application/json", to_json(model, a).dump()};
+    return {200, "image/svg+xml", free_body_diagram_svg(model, a)};
+  }
+  if (path == "/api/sweep") {
+    const auto [lo, hi] = period_window(model, sc.q);
+    const double from = number(j, "from", lo, -1e6, 1e6), to = number(j, "to", hi, -1e6, 1e6);
+    const long count = static_cast<long>(number(j, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+    std::string out = "[";
+    for (long i = 0; i < count; ++i) {
+      const double q = count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+      if (i) out += ",";
+      out += to_json(model, analyze(model, ws, q)).dump();
+    }
+    return {200, "application/json", out + "]"};
+  }
+  if (path == "/api/simulate" || path == "/api/animate") {
+    const double t_end = number(j, "t_end", 2.0, 1e-6, lim.max_t_end);
+    const double every = number(j, "samples_every", t_end / 200, t_end / static_cast<double>(lim.max_samples), t_end);
+    const Simulation sim = simulate(model, number(j, "q0", sc.q, -1e6, 1e6), number(j, "v0", 0, -1e3, 1e3), t_end,
+                                    every, sc.dynamics);
+    if (path == "/api/simulate") return {200, "application/json", to_json(sim).dump()};
+    return {200, "image/svg+xml", motion_animation_svg(model, sim)};
+  }
+  return error(404, "path", "no such endpoint: " + path);
+}
+
+}  // namespace
+
+ApiResponse handle_request(const std::string& method, const std::string& path, const std::string& body,
+                           const ViewerBase& base, const ApiLimits& lim) {
+  if (method == "GET" && (path == "/" || path == "/index.html")) return {200, "text/html; charset=utf-8", kViewerPage};
+  if (path.rfind("/api/", 0) != 0) return error(404, "path", "not found: " + path);
+  if (method != "POST") return error(405, "method", "the API takes POST with a JSON body");
+  if (body.size() > lim.max_body) return error(413, "body", fmt::format("the request is larger than {} bytes", lim.max_body));
+  json j;
+  try {
+    j = body.empty() ? json::object() : json::parse(body);
+  } catch (const json::exception&) {
+    return error(400, "body", "the body is not valid JSON");
+  }
+  if (!j.is_object()) return error(400, "body", "the body must be a JSON object");
+  try {
+    return answer(path, j, base, lim);
+  } catch (const BadRequest& e) {
+    return error(400, e.key, e.message);
+  } catch (const InputError& e) {
+    return error(400, e.key(), e.what());
+  } catch (const SpecError& e) {
+    return error(400, e.field(), e.what());
+  } catch (const std::exception& e) {
+    return error(500, "internal", std::string("internal error: ") + e.what());
+  }
+}
+
+}  // namespace footing

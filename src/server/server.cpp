@@ -1,0 +1,36 @@
+// The HTTP edge of the viewer (cpp-httplib): every request goes to handle_request.
+#include <httplib.h>
+
+#include "footing/server.hpp"
+
+namespace footing {
+
+bool serve(const std::string& host, int port, const ViewerBase& base, const std::function<void(int)>& on_listening,
+           const std::function<void(std::function<void()>)>& stop) {
+  httplib::Server server;
+  const ApiLimits limits;
+  server.set_payload_max_length(limits.max_body);
+  server.set_read_timeout(5, 0);
+  server.set_write_timeout(5, 0);
+  const auto handler = [&](const httplib::Request& req, httplib::Response& res) {
+    const ApiResponse r = handle_request(req.method, req.path, req.body, base, limits);
+    res.status = r.status;
+    res.set_content(r.body, r.content_type.c_str());
+    res.set_header("Cache-Control", "no-store");
+    res.set_header("X-Content-Type-Options", "nosniff");
+  };
+  server.Get(".*", handler);
+  server.Post(".*", handler);
+  server.Put(".*", handler);
+  server.Delete(".*", handler);
+  server.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (res.body.empty()) res.set_content("{\"error\": \"bad request\", \"key\": \"request\"}", "application/json");
+  });
+  const int bound = port == 0 ? server.bind_to_any_port(host) : (server.bind_to_port(host, port) ? port : -1);
+  if (bound < 0) return false;
+  if (stop) stop([&server] { server.stop(); });
+  if (on_listening) on_listening(bound);
+  return server.listen_after_bind();
+}
+
+}  // namespace footing

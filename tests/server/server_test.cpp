@@ -1,0 +1,235 @@
+// The viewer's server: its API answers with the command line's documents and messages, it serves
+// nothing but the page, it survives hostile requests, and the page works in a real browser.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <regex>
+#include <thread>
+
+#include "footing/server.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string capture(const std::string& cmd, int* code = nullptr) {
+  std::string out;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = ::pclose(p);
+  if (code) *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+std::string cli() { return std::string(FOOTING_BINARY_DIR) + "/footing"; }
+
+std::string shell_quote(const std::string& s) { return "'" + std::regex_replace(s, std::regex("'"), "'\\''") + "'"; }
+
+std::string cli_sets(const std::vector<std::string>& sets) {
+  std::string s;
+  for (const auto& x : sets) s += " --set " + shell_quote(x);
+  return s;
+}
+
+const footing::ViewerBase kBase{};
+
+TEST(Api, PoseIsTheCommandLinesDocument) {
+  const std::vector<std::string> sets = {"terrain.type=zigzag", "robot.leg_lengths[1]=0.14"};
+  const auto r = footing::handle_request("POST", "/api/pose", json{{"set", sets}, {"q", 0.07}}.dump(), kBase);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json api = json::parse(r.body);
+  const json cmd = json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(sets)));
+  EXPECT_EQ(api, cmd);
+}
+
+TEST(Api, SweepIsTheCommandLinesDocument) {
+  const std::vector<std::string> sets = {"terrain.type=sinusoid"};
+  const auto r = footing::handle_request("POST", "/api/sweep", json{{"set", sets}, {"from", 0.0}, {"to", 0.2}, {"count", 5}}.dump(), kBase);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const fs::path out = fs::temp_directory_path() / "footing_api_sweep.json";
+  capture(cli() + " sweep --q 0:0.2:5 --quiet --out " + out.string() + cli_sets(sets));
+  std::ifstream in(out);
+  EXPECT_EQ(json::parse(r.body), json::parse(in));
+}
+
+TEST(Api, BadValuesGetTheCommandLinesMessage) {
+  for (const std::string set : {"robot.mass=-1", "robot.leg_lengths[1]=9", "terrain.type=moon", "robot.spine_lenght=1",
+                                "terrain.period=0"}) {
+    const auto r = footing::handle_request("POST", "/api/pose", json{{"set", {set}}}.dump(), kBase);
+    EXPECT_EQ(r.status, 400) << set;
+    int code = 0;
+    const std::string msg = capture(cli() + " pose --set " + shell_quote(set) + " 2>&1 >/dev/null", &code);
+    EXPECT_EQ(code, 2);
+    EXPECT_EQ("footing: " + json::parse(r.body)["error"].get<std::string>() + "\n", msg) << set;
+  }
+}
+
+TEST(Api, OnlyThePageAndTheApiAreServed) {
+  EXPECT_EQ(footing::handle_request("GET", "/", "", kBase).status, 200);
+  EXPECT_NE(footing::handle_request("GET", "/", "", kBase).body.find("footing viewer"), std::string::npos);
+  for (const std::string path : {"/../../etc/passwd", "/etc/passwd", "/index.html/../x", "/api", "/favicon.ico", "/%2e%2e/"})
+    EXPECT_EQ(footing::handle_request("GET", path, "", kBase).status, 404) << path;
+  EXPECT_EQ(footing::handle_request("GET", "/api/pose", "", kBase).status, 405);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", "{not json", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", "[1,2]", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", std::string(70000, ' '), kBase).status, 413);
+  EXPECT_EQ(footing::handle_request("POST", "/api/sweep", R"({"count": 100000})", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/simulate", R"({"t_end": 1e9})", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"set": "robot.mass=2"})", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"q": "left"})", kBase).status, 400);
+  // No request makes the server read a file.
+  const auto file = footing::handle_request(
+      "POST", "/api/pose", R"({"set": ["terrain.type=polyline", "terrain.file=/etc/passwd"]})", kBase);
+  EXPECT_EQ(file.status, 400);
+  EXPECT_EQ(json::parse(file.body)["key"], "terrain.file");
+}
+
+// A server on a free loopback port for the duration of a test.
+class LiveServer {
+ public:
+  LiveServer() {
+    std::promise<int> bound;
+    auto port = bound.get_future();
+    thread_ = std::thread([this, &bound] {
+      footing::serve("127.0.0.1", 0, kBase, [&](int p) { bound.set_value(p); },
+                     [this](std::function<void()> s) { stop_ = std::move(s); });
+    });
+    port_ = port.get();
+  }
+  ~LiveServer() {
+    stop_();
+    thread_.join();
+  }
+  int port() const { return port_; }
+
+ private:
+  std::thread thread_;
+  std::function<void()> stop_;
+  int port_ = 0;
+};
+
+// Raw bytes to the port: whatever the server makes of them, it must not fall over.
+void send_raw(int port, const std::string& bytes) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  timeval tv{0, 200000};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) {
+    (void)!::write(fd, bytes.data(), bytes.size());
+    ::shutdown(fd, SHUT_WR);
+    char buf[512];
+    while (::read(fd, buf, sizeof buf) > 0) {
+    }
+  }
+  ::close(fd);
+}
+
+TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
+  LiveServer server;
+  httplib::Client client("127.0.0.1", server.port());
+  client.set_read_timeout(5, 0);
+  std::mt19937 rng(7);
+  const std::vector<std::string> paths = {"/", "/api/pose", "/api/draw", "/api/sweep", "/api/simulate", "/api/animate",
+                                          "/api/../..", "/%00", "/" + std::string(3000, 'a')};
+  const std::vector<std::string> bodies = {
+      "", "{", "null", "[]", "{\"q\": 1e308}", "{\"q\": -1e308}", "{\"set\": [1, 2]}", "{\"set\": [\"=\"]}",
+      "{\"set\": [\"robot.mass=[1,[2]]\"]}", "{\"set\": [\"terrain.type=polyline\", \"terrain.file=/etc/passwd\"]}",
+      "{\"count\": -5}", "{\"count\": 1e300}", "{\"t_end\": -1}", "{\"samples_every\": 0}", "{\"from\": \"x\"}",
+      "{\"set\": [\"terrain.harmonics=100000000\"]}", "{\"set\": [\"robot.leg_lengths=[1e-300, 1e300]\"]}"};
+  int answered = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const std::string& path = paths[rng() % paths.size()];
+    std::string body = bodies[rng() % bodies.size()];
+    if (rng() % 3 == 0) {  // random bytes
+      body.clear();
+      for (int k = 0, n = static_cast<int>(rng() % 200); k < n; ++k) body += static_cast<char>(rng() % 256);
+    }
+    const auto res = rng() % 2 ? client.Post(path.c_str(), body, "application/json") : client.Get(path.c_str());
+    if (res) {
+      ++answered;
+      EXPECT_NE(res->status, 500) << path << " " << body;
+    }
+  }
+  for (int i = 0; i < 1500; ++i) {
+    std::string bytes;
+    switch (rng() % 4) {
+      case 0: for (int k = 0, n = static_cast<int>(rng() % 400); k < n; ++k) bytes += static_cast<char>(rng() % 256); break;
+      case 1: bytes = "POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n{"; break;
+      case 2: bytes = "GET /" + std::string(rng() % 20000, '/') + " HTTP/1.1\r\n\r\n"; break;
+      default: bytes = "POST /api/pose HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nZZ\r\n"; break;
+    }
+    send_raw(server.port(), bytes);
+  }
+  EXPECT_GT(answered, 1400);
+  const auto after = client.Post("/api/pose", R"({"q": 0.02})", "application/json");
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->status, 200);
+  EXPECT_EQ(json::parse(after->body)["status"], "ok");
+}
+
+TEST(Viewer, SlidersMoveThePoseInARealBrowser) {
+  LiveServer server;
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/";
+  const fs::path dir = fs::path(FOOTING_BINARY_DIR) / "viewer";
+  fs::create_directories(dir);
+  const std::string flags =
+      "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
+      "--disable-component-update --disable-sync --hide-scrollbars ";
+  int code = 0;
+  const std::string dom = capture(flags + "--user-data-dir=" + (dir / "profile1").string() +
+                                      " --virtual-time-budget=15000 --dump-dom '" + url + "?selftest=1' 2>/dev/null",
+                                  &code);
+  ASSERT_EQ(code, 0) << "chromium failed: is Debian's chromium installed (scripts/install-deps.sh)?";
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-selftest=\"([^\"]*)\""))) << dom.substr(0, 500);
+  const json j = json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\""));
+  const auto& steps = j["steps"];
+  ASSERT_EQ(steps.size(), 3u);
+  // Each slider move changed the pose and the drawing shows it.
+  EXPECT_NE(steps[0]["pitch"], steps[1]["pitch"]);
+  EXPECT_NE(steps[1]["pitch"], steps[2]["pitch"]);
+  for (const auto& s : steps) {
+    EXPECT_GT(s["diagram"].get<int>(), 1000);
+    // The value shown is the pose's pitch in degrees.
+    EXPECT_EQ(s["pitch_shown"].get<std::string>(), fmt::format("{:.3f}°", s["pitch"].get<double>() * 180 / M_PI));
+  }
+  // And each agrees with `footing pose --format json` for the page's parameters.
+  std::vector<std::string> sets = j["sets"];
+  for (int k = 1; k <= 2; ++k) {
+    std::vector<std::string> at = sets;
+    for (auto& s : at)
+      if (s.rfind("robot.leg_lengths[1]=", 0) == 0) s = fmt::format("robot.leg_lengths[1]={}", steps[k]["l2"].get<double>());
+    const json cmd = json::parse(capture(cli() + fmt::format(" pose --q {} --format json", steps[k]["q"].get<double>()) + cli_sets(at)));
+    EXPECT_DOUBLE_EQ(cmd["pose"]["pitch"].get<double>(), steps[k]["pitch"].get<double>()) << k;
+    EXPECT_EQ(cmd["statics"]["mu_star"], steps[k]["mu_star"]) << k;
+  }
+  const fs::path shot = dir / "viewer.png";
+  fs::remove(shot);
+  capture(flags + "--user-data-dir=" + (dir / "profile2").string() + " --virtual-time-budget=8000 --window-size=1400,1100 --screenshot=" +
+          shot.string() + " '" + url + "' 2>/dev/null");
+  EXPECT_TRUE(fs::exists(shot));
+  fs::remove_all(dir / "profile1");
+  fs::remove_all(dir / "profile2");
+}
+
+}  // namespace
