@@ -14,7 +14,7 @@ foreach(dir ${FOOTING_TEST_MODULES})
       target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})
       target_compile_definitions(${module}_test PRIVATE
         FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOOTING_BINARY_DIR="${PROJECT_BINARY_DIR}")
-      gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(${module}_test TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
     endif()
   endif()
 endforeach()
