@@ -1,0 +1,63 @@
+// ns per full analysis (rest pose + statics + μ* + support interval + tilt) on each built-in
+// terrain, and sweep throughput against the thread count.
+#include <benchmark/benchmark.h>
+
+#include "footing/analysis.hpp"
+#include "footing/scenario.hpp"
+#include "footing/sweep.hpp"
+
+namespace {
+
+footing::Model model_of(const char* example) {
+  return footing::compile(
+      footing::load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + example).model);
+}
+
+void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
+  const footing::Model model = model_of(example);
+  footing::Workspace ws;
+  constexpr int kSteps = 257;
+  int i = 0;
+  for (auto _ : state) {
+    const double q = q_from + (q_to - q_from) * (i % kSteps) / (kSteps - 1);
+    benchmark::DoNotOptimize(footing::analyze(model, ws, q));
+    ++i;
+  }
+}
+
+struct Context : footing::ItemContext {
+  footing::Workspace ws;
+};
+
+// A 20 000-pose sweep through the ordered runner, formatting each row as CSV; items per second.
+void sweep_threads(benchmark::State& state) {
+  const footing::Model model = model_of("zigzag_ridge.yaml");
+  const footing::Range range{0.0, 0.25, 20000};
+  footing::RunOptions opt;
+  opt.threads = static_cast<int>(state.range(0));
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    footing::run_ordered(
+        0, range.count, opt, [] { return std::make_unique<Context>(); },
+        [&](long i, footing::ItemContext& ctx, std::string& out) {
+          const auto a = footing::analyze(model, static_cast<Context&>(ctx).ws, range.at(i));
+          out += std::to_string(a.pose.pitch);
+          out += '\n';
+        },
+        [&](const std::string& text) { bytes += text.size(); });
+  }
+  benchmark::DoNotOptimize(bytes);
+  state.SetItemsProcessed(state.iterations() * range.count);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(full_analysis, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
+BENCHMARK_CAPTURE(full_analysis, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);
+BENCHMARK_CAPTURE(full_analysis, cylinders, "cylinders_case1.yaml", 0.0, 0.15);
+BENCHMARK_CAPTURE(full_analysis, step, "step.yaml", -0.2, 0.3);
+BENCHMARK_CAPTURE(full_analysis, sinusoid, "sinusoid.yaml", 0.0, 0.4);
+BENCHMARK_CAPTURE(full_analysis, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
+BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
