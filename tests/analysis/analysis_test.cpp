@@ -1,0 +1,112 @@
+// The pipeline pose → pose_derivatives → statics: V′ and V″ along q against MODEL.md §7 and
+// against the rest pose itself, and equilibrium of every reported solution on every example.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "footing/analysis.hpp"
+#include "footing/scenario.hpp"
+#include "support/tolerances.hpp"
+
+namespace {
+
+using namespace footing;
+
+// A symmetric V valley or ridge of zig-zag faces at θ, with equal legs and G on the spine's
+// middle at height d above the spine; foot A placed so that the pose is symmetric.
+Model symmetric(double theta, double legs, double d) {
+  ModelSpec s;
+  s.robot.spine_length = 0.30;
+  s.robot.leg_lengths = {legs, legs};
+  s.robot.com_offset = {0.0, d};
+  // Big triangles (r = 0.4): the feet stay on the two faces that meet at x = r (ridge) or x = 2r.
+  s.terrain = ZigzagSpec{theta, 0.4, 0.0};
+  return compile(s);
+}
+
+// V″ = ∓4·mg·t²·(t/2 ∓ e/L)/L (MODEL.md §7) with e the height of G above the feet's line.
+TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
+  const double theta = 20 * std::numbers::pi / 180, t = std::tan(theta), L = 0.30;
+  for (bool ridge : {false, true}) {
+    for (double d : {0.0, 0.03, -0.05}) {
+      const double legs = ridge ? 0.12 : 0.10;
+      const Model m = symmetric(theta, legs, d);
+      Workspace ws;
+      // Equal legs: the feet are L apart and level; the axis is the vertex at x = r (ridge) or 2r.
+      const double axis = ridge ? 0.4 : 0.8;
+      const Analysis a = analyze(m, ws, axis - L / 2);
+      ASSERT_EQ(a.pose.status, PoseStatus::ok);
+      ASSERT_EQ(a.pose.contacts[1].feature, Feature::B_tip);
+      ASSERT_NEAR(a.pose.feet_W[1].x(), axis + L / 2, 1e-12);
+      ASSERT_TRUE(a.d2V && a.dV);
+      const double e = legs + d;  // the spine is level: G is L1 + d above the feet
+      const double mg = m.weight();
+      const double expected = ridge ? 4 * mg * t * t * (t / 2 - e / L) / L : -4 * mg * t * t * (t / 2 + e / L) / L;
+      EXPECT_NEAR(*a.dV, 0.0, 1e-12 * mg);
+      EXPECT_NEAR(*a.d2V, expected, 1e-9 * std::abs(expected)) << (ridge ? "ridge" : "valley") << " d = " << d;
+      // μ* = 0 in both (MODEL.md §7).
+      ASSERT_TRUE(a.statics && a.statics->mu_star);
+      EXPECT_NEAR((*a.statics->mu_star)[0], 0.0, 1e-12);
+    }
+  }
+}
+
+// V′ and V″ against central differences of m·g·y_G of the rest pose itself on smooth terrains.
+TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
+  for (const char* name : {"sinusoid.yaml", "zigzag_fourier.yaml", "cylinders_case2.yaml", "slope_unequal_legs.yaml"}) {
+    const Scenario sc = load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + name);
+    const Model m = compile(sc.model);
+    Workspace ws;
+    const double h = 1e-5;
+    const Analysis a = analyze(m, ws, sc.q);
+    ASSERT_TRUE(a.dV && a.d2V) << name;
+    const double yp = rest_pose(m, ws, sc.q + h).com_W.y(), y0 = a.pose.com_W.y(), ym = rest_pose(m, ws, sc.q - h).com_W.y();
+    const double mg = m.weight();
+    EXPECT_NEAR(*a.dV, mg * (yp - ym) / (2 * h), 1e-6 * mg) << name;
+    EXPECT_NEAR(*a.d2V, mg * (yp - 2 * y0 + ym) / (h * h), 1e-3 * std::max(1.0, std::abs(*a.d2V))) << name;
+  }
+}
+
+TEST(Potential, NullWhereThePoseIsNotDifferentiable) {
+  // Foot A on a zig-zag peak (a vertex).
+  ModelSpec s;
+  s.terrain = ZigzagSpec{};
+  const Model m = compile(s);
+  Workspace ws;
+  const Analysis a = analyze(m, ws, 0.10);
+  ASSERT_EQ(a.pose.status, PoseStatus::ok);
+  ASSERT_TRUE(a.pose.contacts[0].on_vertex);
+  EXPECT_FALSE(a.dV);
+  EXPECT_FALSE(a.d2V);
+}
+
+TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+    const Scenario sc = load_scenario(entry.path());
+    const Model m = compile(sc.model);
+    Workspace ws;
+    for (int i = 0; i <= 40; ++i) {
+      const double q = sc.q - 0.1 + 0.005 * i;
+      const Analysis a = analyze(m, ws, q);
+      if (!a.statics) continue;
+      const StaticsProblem prob = statics_problem(m, a.pose, a.statics->mu);
+      for (const auto& f : {a.statics->vertical_defined ? a.statics->particular : std::nullopt, a.statics->mu_star_forces}) {
+        if (!f) continue;
+        // Σ F + W = 0 and Σ (p − G) × F = 0, written out here.
+        const Vec2 W(0, -m.weight());
+        const Vec2 sum = (*f)[0] + (*f)[1] + W;
+        const double moment = cross(a.pose.contacts[0].point_W - a.pose.com_W, (*f)[0]) +
+                              cross(a.pose.contacts[1].point_W - a.pose.com_W, (*f)[1]);
+        EXPECT_LE(sum.norm(), test::kEquilibriumTol * m.weight()) << entry.path() << " q = " << q;
+        EXPECT_LE(std::abs(moment), test::kEquilibriumTol * m.weight() * m.robot.spine_length()) << entry.path();
+        EXPECT_LE(equilibrium_residual(prob, *f), test::kEquilibriumTol);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+}  // namespace
