@@ -21,6 +21,7 @@ constexpr double kVertexSnap = 1e-12;  // q this close to a vertex's x stands on
 constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex is on it, m
 constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
+constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 
 // Body-frame points relative to tip A (the pivot).
 struct Relative {
@@ -342,7 +343,7 @@ void Solver::classify(Pose& pose, double pitch) const {
 Pose Solver::solve(double q) {
   Pose pose;
   pose.q = q;
-  if (!std::isfinite(q) || q < t_.x_min() || q > t_.x_max()) {
+  if (!std::isfinite(q) || std::abs(q) > kMaxCoordinate || q < t_.x_min() || q > t_.x_max()) {
     pose.reason = NoPoseReason::outside_terrain;
     return pose;
   }
