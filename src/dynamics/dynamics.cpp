@@ -416,10 +416,22 @@ Simulation Simulator::run(double q0, double v0) {
         finish(SimulationStatus::completed, "at rest: the robot sticks");
         return sim_;
       }
-      int found = 0;
+      // A direction is consistent when q̈ points along it with both tips pressing; one whose q̈
+      // points along it but needs a tip to pull is a lift-off at once.
+      int found = 0, lifting = 0, lift_dir = 0;
       for (int d : {1, -1}) {
         const Sliding s = sliding_dynamics(m_, *k, 0.0, slip_signs(*k, d));
-        if (s.solvable && s.qdd * d > 0 && s.normal[0] >= 0 && s.normal[1] >= 0) dir = d, ++found;
+        if (!s.solvable || !(s.qdd * d > 0)) continue;
+        if (s.normal[0] >= 0 && s.normal[1] >= 0) dir = d, ++found;
+        else lift_dir = d, ++lifting;
+      }
+      if (found == 0 && lifting == 1) {
+        slip_ = slip_signs(*k, lift_dir);
+        const Sliding s = sliding_dynamics(m_, *k, 0.0, slip_);
+        if (last_sample_t_ < t) sample(t, x, false);
+        event(t, EventKind::lift_off, s.normal[0] < 0 ? "N_A < 0: foot A lifts off" : "N_B < 0: foot B lifts off");
+        finish(SimulationStatus::lift_off, "a foot lifts off: the one-coordinate model ends");
+        return sim_;
       }
       if (found != 1) {
         event(t, EventKind::painleve, found == 0 ? "no sliding direction is consistent" : "both sliding directions are consistent");
