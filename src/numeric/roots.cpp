@@ -33,8 +33,8 @@ bool split_at_slope_extremum(const Function& f, double x0, double x1, const Valu
 }
 
 // Searches one cell [x0, x1] over which f′ is monotone for roots of f.
-void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
-                               std::vector<double>& out) {
+void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlope s0,
+                               ValueSlope s1, std::vector<double>& out) {
   const auto fval = [&](double x) { return f(x).f; };
   if (opposite(s0.df, s1.df)) {
     const double xe =

@@ -7,10 +7,10 @@
 
 namespace footing::numeric {
 
-/// f and its exact derivative at x; optionally its second derivative. Where given, a cell in which
-/// f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one sampling
-/// step (a segment nearly tangent to the terrain near an inflection) without a root or minimum
-/// being missed.
+/// f and its exact derivative at x; optionally its second derivative. Where given, a cell in
+/// which f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one
+/// sampling step (a segment nearly tangent to the terrain near an inflection) without a root or
+/// minimum being missed.
 struct ValueSlope {
   double f, df;
   double d2f = std::numeric_limits<double>::quiet_NaN();

@@ -252,8 +252,9 @@ void Solver::pivot_face_events() {
       if (pc.index == index) return pc.kind == PieceKind::line;
     return true;
   };
-  add(angle_of(-v.t_in) - kPi / 2, straight(v.piece_in) ? Feature::A_leg : Feature::A_tip, p_A_, vertex_A_, -1);
-  add(angle_of(v.t_out) - kPi / 2, straight(v.piece_out) ? Feature::A_leg : Feature::A_tip, p_A_, vertex_A_, -1);
+  const auto leg = [&](long index) { return straight(index) ? Feature::A_leg : Feature::A_tip; };
+  add(angle_of(-v.t_in) - kPi / 2, leg(v.piece_in), p_A_, vertex_A_, -1);
+  add(angle_of(v.t_out) - kPi / 2, leg(v.piece_out), p_A_, vertex_A_, -1);
 }
 
 bool Solver::free_at(double pitch) const {

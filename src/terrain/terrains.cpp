@@ -331,8 +331,9 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
       }
       std::vector<std::size_t> order(s.discs.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::sort(order.begin(), order.end(),
-                [&](std::size_t a, std::size_t b) { return s.discs[a].centre < s.discs[b].centre; });
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return s.discs[a].centre < s.discs[b].centre;
+      });
       for (std::size_t k = 1; k < order.size(); ++k) {
         const Disc &prev = s.discs[order[k - 1]], &d = s.discs[order[k]];
         // Touching discs written in decimal may overlap by a rounding error; the pieces join

@@ -1,5 +1,7 @@
 // Robot: validation of every field (SpecError naming it, docs/scenario.md keys) and the rigid
 // geometry of MODEL.md §1 derived by hand.
+#include "footing/robot.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "footing/error.hpp"
 #include "footing/model.hpp"
 #include "footing/pose.hpp"
-#include "footing/robot.hpp"
 #include "support/tolerances.hpp"
 
 namespace footing {
@@ -195,7 +196,7 @@ TEST(RobotGeometry, BodyFramePoints) {
 // seed's Ls²/sqrt(Ls² + (L2 − L1)²)); γ = atan2(−(L2 − L1), Ls); on flat ground the link is level,
 // β + γ = 0, so tan β = (L2 − L1)/Ls (MODEL.md §7).
 TEST(RobotGeometry, VirtualLinkAndFlatGroundPitch) {
-  const double cases[][3] = {{0.3, 0.1, 0.12}, {0.3, 0.12, 0.1}, {0.2, 0.1, 0.1},
+  const double cases[][3] = {{0.3, 0.1, 0.12},  {0.3, 0.12, 0.1}, {0.2, 0.1, 0.1},
                              {0.5, 0.05, 0.45}, {0.1, 0.3, 0.02}, {0.25, 0.15, 0.08}};
   for (const auto& c : cases) {
     RobotSpec s;
