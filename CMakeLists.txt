@@ -15,6 +15,8 @@ option(FOOTING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 set(FOOTING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
 add_compile_options(-ffp-contract=off)
 if(FOOTING_SANITIZE)
+  # GCC 12 reports false "may be used uninitialized" in the standard library under the sanitizers.
+  list(APPEND FOOTING_WARNINGS -Wno-maybe-uninitialized)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
