@@ -12,21 +12,13 @@
 #include <string>
 
 #include "footing/report.hpp"
+#include "support/process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string capture(const std::string& cmd, int& code) {
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = ::pclose(p);
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using footing::test::capture;
 
 std::string chromium(const std::string& args) {
   const fs::path profile = fs::temp_directory_path() / ("footing-chromium-" + std::to_string(::getpid()));
@@ -35,7 +27,7 @@ std::string chromium(const std::string& args) {
       "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
       "--disable-component-update --disable-sync --hide-scrollbars --user-data-dir=" + profile.string() + " " + args +
           " 2>/dev/null",
-      code);
+      &code);
   fs::remove_all(profile);
   EXPECT_EQ(code, 0) << "chromium failed: is Debian's chromium installed (scripts/install-deps.sh)?";
   return out;
@@ -45,7 +37,7 @@ TEST(Report, EveryFigureOfEveryBuiltinCaseIsDrawnInABrowser) {
   const fs::path dir = fs::path(FOOTING_BINARY_DIR) / "report";
   fs::create_directories(dir);
   int code = 0;
-  const std::string said = capture(std::string(FOOTING_BINARY_DIR) + "/footing report --out " + dir.string(), code);
+  const std::string said = capture(std::string(FOOTING_BINARY_DIR) + "/footing report --out " + dir.string(), &code);
   ASSERT_EQ(code, 0);
   EXPECT_NE(said.find("index.html"), std::string::npos);
   std::ifstream in(dir / "index.html");

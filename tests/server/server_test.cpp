@@ -21,22 +21,14 @@
 #include <thread>
 
 #include "footing/server.hpp"
+#include "support/process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string capture(const std::string& cmd, int* code = nullptr) {
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = ::pclose(p);
-  if (code) *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using footing::test::capture;
 
 std::string cli() { return std::string(FOOTING_BINARY_DIR) + "/footing"; }
 
