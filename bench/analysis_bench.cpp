@@ -1,5 +1,5 @@
-// ns per full analysis (rest pose + statics + μ* + support interval + tilt) on each built-in
-// terrain, and sweep throughput against the thread count.
+// ns per rest pose and per full analysis (rest pose + derivatives + statics: μ*, λ and support
+// intervals, tilt) on each built-in terrain, and sweep throughput against the thread count.
 #include <benchmark/benchmark.h>
 
 #include "footing/analysis.hpp"
@@ -13,16 +13,26 @@ footing::Model model_of(const char* example) {
       footing::load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + example).model);
 }
 
-void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
+// Runs `stage(model, ws, q)` once per iteration, q stepping over [q_from, q_to].
+template <class Stage>
+void over_q(benchmark::State& state, const char* example, double q_from, double q_to, Stage stage) {
   const footing::Model model = model_of(example);
   footing::Workspace ws;
   constexpr int kSteps = 257;
   int i = 0;
   for (auto _ : state) {
     const double q = q_from + (q_to - q_from) * (i % kSteps) / (kSteps - 1);
-    benchmark::DoNotOptimize(footing::analyze(model, ws, q));
+    benchmark::DoNotOptimize(stage(model, ws, q));
     ++i;
   }
+}
+
+void rest_pose(benchmark::State& state, const char* example, double q_from, double q_to) {
+  over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::rest_pose(m, ws, q); });
+}
+
+void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
+  over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); });
 }
 
 struct Context : footing::ItemContext {
@@ -52,6 +62,12 @@ void sweep_threads(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(rest_pose, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
+BENCHMARK_CAPTURE(rest_pose, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);
+BENCHMARK_CAPTURE(rest_pose, cylinders, "cylinders_case1.yaml", 0.0, 0.15);
+BENCHMARK_CAPTURE(rest_pose, step, "step.yaml", -0.2, 0.3);
+BENCHMARK_CAPTURE(rest_pose, sinusoid, "sinusoid.yaml", 0.0, 0.4);
+BENCHMARK_CAPTURE(rest_pose, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
 BENCHMARK_CAPTURE(full_analysis, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
 BENCHMARK_CAPTURE(full_analysis, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);
 BENCHMARK_CAPTURE(full_analysis, cylinders, "cylinders_case1.yaml", 0.0, 0.15);
