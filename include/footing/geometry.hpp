@@ -26,6 +26,13 @@ inline Vec2 rotate(const Vec2& a, double angle) {
   return {c * a.x() - s * a.y(), s * a.x() + c * a.y()};
 }
 
+/// A rotation by a fixed angle, its cosine and sine computed once for many vectors.
+struct Rotation {
+  double c = 1.0, s = 0.0;
+  explicit Rotation(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
+  Vec2 operator()(const Vec2& a) const { return {c * a.x() - s * a.y(), s * a.x() + c * a.y()}; }
+};
+
 /// Angle of a vector, rad, in (−π, π].
 inline double angle_of(const Vec2& a) { return std::atan2(a.y(), a.x()); }
 

@@ -93,6 +93,13 @@ struct Jet {
   double h = 0, dh = 0, d2h = 0;
 };
 
+/// Bounds that hold everywhere on an analytic graph: h in [h_lo, h_hi], |h′| ≤ d1, |h″| ≤ d2,
+/// |h‴| ≤ d3. They certify root isolation: a function of the terrain whose second derivative is
+/// bounded on an interval has no root there once its value outweighs its slope and curvature.
+struct JetBounds {
+  double h_lo = 0, h_hi = 0, d1 = 0, d2 = 0, d3 = 0;
+};
+
 /// A point where the terrain's tangent jumps. t_in, t_out: unit tangents arriving and leaving
 /// (left to right). Concave: the solid turns up (a valley, a foot can be held between two faces).
 struct Vertex {
@@ -117,6 +124,8 @@ class Terrain {
   /// Spacing at which an analytic terrain is sampled to bracket roots: well below its finest
   /// feature, so that a function built from it changes monotonicity at most once per step.
   virtual double sample_step() const { return std::numeric_limits<double>::infinity(); }
+  /// Global bounds of the analytic graph and its derivatives (smooth pieces only).
+  virtual JetBounds smooth_bounds() const { return {}; }
   /// The spec the terrain was compiled from.
   virtual const TerrainSpec& spec() const = 0;
 };

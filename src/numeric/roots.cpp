@@ -66,7 +66,91 @@ void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlo
   monotone_slope_cell_roots(f, x0, x1, s0, s1, out);
 }
 
+// Relative slack on the certified bounds, so that rounding in f never drops a cell holding a root.
+constexpr double kBoundSlack = 1e-9;
+
+// Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
+// method from x (f there is fx), kept inside the shrinking bracket by bisection.
+double newton_in_bracket(const Function& f, double a, double b, double fa, double x, ValueSlope fx) {
+  const bool negative_at_a = fa < 0;
+  for (int i = 0; i < 200; ++i) {
+    if (fx.f == 0.0) return x;
+    if ((fx.f < 0) == negative_at_a) a = x;
+    else b = x;
+    double next = x - fx.f / fx.df;
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - x) <= 4e-16 * std::max(1.0, std::abs(x)) || !(b > a)) return next;
+    x = next;
+    fx = f(x);
+  }
+  return x;
+}
+
+struct Isolator {
+  const Function& f;
+  double m2, min_width;
+  std::vector<double>& out;
+
+  void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
+    const double w = 0.5 * (b - a), c = a + w;
+    const ValueSlope fc = f(c);
+    const double slope = std::abs(fc.df);
+    if (std::abs(fc.f) > (slope * w + 0.5 * m2 * w * w) * (1 + kBoundSlack)) return;
+    if (slope > m2 * w * (1 + kBoundSlack)) {
+      // f′ keeps its sign: at most one root, bracketed by the ends (a root at b belongs to the
+      // next cell, or to the caller at the last end).
+      if (fa.f == 0.0) out.push_back(a);
+      else if (opposite(fa.f, fb.f)) out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc));
+      return;
+    }
+    if (b - a <= min_width) {
+      cell_roots(f, a, b, fa, fb, out);
+      return;
+    }
+    this->cell(a, fa, c, fc);
+    this->cell(c, fc, b, fb);
+  }
+};
+
+struct Dipper {
+  const Function& f;
+  double m2, threshold, min_width;
+
+  bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
+    const double w = 0.5 * (b - a), c = a + w;
+    const ValueSlope fc = f(c);
+    if (fc.f < threshold) return true;
+    const double slope = std::abs(fc.df);
+    if (fc.f - (slope * w + 0.5 * m2 * w * w) * (1 + kBoundSlack) >= threshold) return false;
+    // f′ keeps its sign: the least value is at an end, and the ends were tested.
+    if (slope > m2 * w * (1 + kBoundSlack)) return false;
+    if (b - a <= min_width) return false;
+    return this->cell(a, fa, c, fc) || this->cell(c, fc, b, fb);
+  }
+};
+
 }  // namespace
+
+void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
+                   std::vector<double>& out) {
+  if (!(b > a)) return;
+  const std::size_t first = out.size();
+  const ValueSlope fa = f(a), fb = f(b);
+  Isolator{f, m2, min_width, out}.cell(a, fa, b, fb);
+  if (fb.f == 0.0) out.push_back(b);
+  const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  std::sort(begin, out.end());
+  out.erase(std::unique(begin, out.end()), out.end());
+}
+
+bool dips_below(const Function& f, double a, double b, double m2, double threshold,
+                double min_width) {
+  if (!(b >= a)) return false;
+  const ValueSlope fa = f(a), fb = f(b);
+  if (fa.f < threshold || fb.f < threshold) return true;
+  if (b == a) return false;
+  return Dipper{f, m2, threshold, min_width}.cell(a, fa, b, fb);
+}
 
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out) {
   if (!(b > a)) return;

@@ -1,7 +1,7 @@
 // Bracketed root finding for analytic functions of one variable (terrain-built functions).
 #pragma once
 
-#include <functional>
+#include <type_traits>
 #include <limits>
 #include <vector>
 
@@ -15,13 +15,40 @@ struct ValueSlope {
   double f, df;
   double d2f = std::numeric_limits<double>::quiet_NaN();
 };
-using Function = std::function<ValueSlope(double)>;
+/// A non-owning reference to a callable x ↦ ValueSlope (no allocation, unlike std::function):
+/// valid while the callable it was made from lives, which is the call it is passed to.
+class Function {
+ public:
+  template <class F>
+    requires(!std::is_same_v<std::remove_cvref_t<F>, Function>)
+  Function(const F& f)  // NOLINT: implicit, so that lambdas pass straight in
+      : object_(&f), call_([](const void* o, double x) { return (*static_cast<const F*>(o))(x); }) {}
+  ValueSlope operator()(double x) const { return call_(object_, x); }
+
+ private:
+  const void* object_;
+  ValueSlope (*call_)(const void*, double);
+};
 
 /// Every root of f in [a, b], appended to `out` in increasing order. f is sampled every `step`;
 /// within a cell where f′ keeps its sign f has at most one root (bracketed by a sign change),
 /// where f′ changes sign the extremum is located and both sides are searched, so double roots
 /// (tangencies) are found too. Roots are refined to full double precision (TOMS 748).
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out);
+
+/// Every root of f in [a, b], certified by a bound |f″| ≤ m2 that holds over [a, b]. A cell is
+/// dropped when |f| at its centre exceeds what its slope and the bound allow, searched for one
+/// bracketed root when f′ cannot vanish in it, and split otherwise. A cell narrower than
+/// `min_width` that still cannot be decided (a double root: a tangency) gets the sampled search of
+/// find_roots. Appended to `out` in increasing order, without repeats.
+void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
+                   std::vector<double>& out);
+
+/// Whether f < threshold somewhere in [a, b], certified by |f″| ≤ m2 over [a, b] (f at a and b
+/// included). A cell narrower than `min_width` that still straddles the threshold counts as not
+/// below it: there f stays within (|f′| + m2·w)·w of the threshold.
+bool dips_below(const Function& f, double a, double b, double m2, double threshold,
+                double min_width);
 
 /// Location of the minimum of f on [a, b], f sampled every `step` then refined where f′
 /// changes sign. Returns the x of the least value.

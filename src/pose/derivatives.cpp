@@ -13,9 +13,15 @@ namespace {
 // The rigid point at body offset `rel` from tip A: w = R(β)·rel, dw/dβ = perp(w), d²w/dβ² = −w.
 Vec2 world_offset(const Vec2& rel, double pitch) { return rotate(rel, pitch); }
 
+// The pieces within 1e-9 of x, in a per-thread buffer: no allocation per pose.
+const std::vector<Piece>& pieces_at(const Terrain& t, double x) {
+  thread_local std::vector<Piece> ps;
+  t.pieces(x - 1e-9, x + 1e-9, ps);
+  return ps;
+}
+
 std::optional<Jet> jet_at_point(const Terrain& t, const Vec2& p) {
-  std::vector<Piece> ps;
-  t.pieces(p.x() - 1e-9, p.x() + 1e-9, ps);
+  const auto& ps = pieces_at(t, p.x());
   for (const Piece& pc : ps)
     if (!piece::vertical(pc) && p.x() >= piece::x_lo(pc) && p.x() <= piece::x_hi(pc)) return piece::jet_at(t, pc, p.x());
   return std::nullopt;
@@ -53,8 +59,7 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
     Vec2 centre = c.point_W;
     double radius = 0;
     if (!c.on_vertex) {
-      std::vector<Piece> ps;
-      t.pieces(c.point_W.x() - 1e-9, c.point_W.x() + 1e-9, ps);
+      const auto& ps = pieces_at(t, c.point_W.x());
       const Piece* arc = nullptr;
       for (const Piece& pc : ps)
         if (pc.kind == PieceKind::arc && pc.index == c.piece) arc = &pc;

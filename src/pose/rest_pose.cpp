@@ -38,6 +38,12 @@ std::array<Segment, 3> relative_segments(const Relative& p) {
   return {Segment{Vec2::Zero(), p.H1}, Segment{p.H1, p.H2}, Segment{p.H2, p.B}};
 }
 
+// The robot's segments in the world with the pivot at p_A and the body turned by `rot`.
+std::array<Segment, 3> placed_segments(const Relative& rel, const Vec2& p_A, const Rotation& rot) {
+  const Vec2 h1 = p_A + rot(rel.H1), h2 = p_A + rot(rel.H2);
+  return {Segment{p_A, h1}, Segment{h1, h2}, Segment{h2, p_A + rot(rel.B)}};
+}
+
 // Feature of a point at parameter s along relative segment k (0: leg A, 1: spine, 2: leg B).
 Feature feature_on_segment(int k, double s) {
   if (k == 0) return s >= 1 - kEndTol ? Feature::spine : Feature::A_leg;
@@ -71,6 +77,9 @@ class Solver {
   void point_events();
   void vertex_events();
   void tangency_events();
+  template <class Inner>
+  void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
+                         const Inner& inner);
   void pivot_face_events();
   bool free_at(double pitch) const;
   void assemble(Pose& pose, double pitch) const;
@@ -156,7 +165,7 @@ void Solver::vertex_events() {
   for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
-    const double rho = d.norm();
+    const double rho = d.norm(), phi_d = angle_of(d);
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
@@ -169,7 +178,7 @@ void Solver::vertex_events() {
       for (int j = 0; j < (disc == 0 ? 1 : 2); ++j) {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
-        add(angle_of(d) - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
+        add(phi_d - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
@@ -178,7 +187,6 @@ void Solver::vertex_events() {
 // A robot segment's side tangent to a curved piece (arc or analytic) at an inner point of both.
 void Solver::tangency_events() {
   const auto segs = relative_segments(rel_);
-  const double reach = std::max({rel_.H1.norm(), rel_.H2.norm(), rel_.B.norm()});
   for (int k = 0; k < 3; ++k) {
     const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;
     const double len = dq.norm();
@@ -206,37 +214,52 @@ void Solver::tangency_events() {
           }
         }
       } else if (pc.kind == PieceKind::smooth) {
-        // ψ(x) = n(x)·(X(x) − p_A): the offset from the pivot of the tangent line at X.
-        const auto psi = [&](double x, double sign) {
-          const Jet j = t_.smooth_jet(x);
-          const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x();
-          const double v = ((j.h - p_A_.y()) - j.dh * dx) / D;
-          const double dv = -j.d2h * dx / D - v * j.dh * j.d2h / (D * D);
-          return numeric::ValueSlope{v - sign * c_s, dv};
-        };
-        const double a = std::max(pc.p0.x(), p_A_.x() - reach), b = std::min(pc.p1.x(), p_A_.x() + reach);
-        // Leg A's line passes through the pivot, where ψ has a double root: search either side of
-        // it, so that a tangency near the pivot (A close to an inflection) is not in a sampling
-        // cell holding that root too, where ψ′ would change sign twice.
-        const double gap = k == 0 ? 1e-9 * (1 + std::abs(p_A_.x())) : 0.0;
-        for (double sign : {1.0, -1.0}) {
-          ws_.samples.clear();
-          const auto f = [&](double x) { return psi(x, sign); };
-          if (k == 0 && a < p_A_.x() && p_A_.x() < b) {
-            numeric::find_roots(f, a, p_A_.x() - gap, t_.sample_step(), ws_.samples);
-            numeric::find_roots(f, p_A_.x() + gap, b, t_.sample_step(), ws_.samples);
-          } else {
-            numeric::find_roots(f, a, b, t_.sample_step(), ws_.samples);
-          }
-          for (double x : ws_.samples) {
-            if (std::abs(x - p_A_.x()) < 1e-9) continue;  // the pivot itself
-            const Jet j = t_.smooth_jet(x);
-            const Vec2 touch(x, j.h), tg = sign * Vec2(1.0, j.dh).normalized();
-            const double pitch = angle_of(tg) - phi_e;
-            if (inner(touch, pitch)) add(pitch, feature_on_segment(k, 0.5), touch, -1, i);
-          }
-        }
+        smooth_tangencies(k, segs[k], c_s, phi_e, i, inner);
       }
+    }
+  }
+}
+
+// A segment's line tangent to the analytic graph at X(x): the tangent line at X passes at the
+// segment's offset c_s from the pivot, χ(x) = (h − y_A) − h′·(x − x_A) − σ·c_s·√(1 + h′²) = 0 for
+// a side σ. The touch point is at the distance from the pivot of some point of the segment, and
+// in the terrain's height band, which bounds |x − x_A|; |χ″| ≤ d3·X + d2 + |c_s|(2·d2² + d3)
+// certifies the search (X the largest |x − x_A|).
+template <class Inner>
+void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
+                               const Inner& inner) {
+  const Piece& pc = ws_.pieces[piece_i];
+  const JetBounds jb = t_.smooth_bounds();
+  const double r_min = distance(seg, Vec2::Zero()), r_max = std::max(seg.a.norm(), seg.b.norm());
+  const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
+  const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
+  const double X = r_max * (1 + 1e-9);
+  const double m2 = jb.d3 * X + jb.d2 + std::abs(c_s) * (2 * jb.d2 * jb.d2 + jb.d3);
+  // Leg A's line passes through the pivot, where χ has a double root: keep clear of it.
+  const double gap = k == 0 ? 1e-9 * (1 + std::abs(p_A_.x())) : 0.0;
+  const double d_lo = std::max(d_min, gap);
+  const double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
+  const double min_width = t_.sample_step() / 1024.0;
+  for (double sign : {1.0, -1.0}) {
+    if (sign < 0 && c_s == 0.0) break;  // both sides are one line
+    const auto chi = [&](double x) {
+      const Jet j = t_.smooth_jet(x);
+      const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x();
+      return numeric::ValueSlope{(j.h - p_A_.y()) - j.dh * dx - sign * c_s * D,
+                                 -j.d2h * dx - sign * c_s * j.dh * j.d2h / D};
+    };
+    ws_.samples.clear();
+    if (d_lo > 0) {
+      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), m2, min_width, ws_.samples);
+      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, m2, min_width, ws_.samples);
+    } else {
+      numeric::isolate_roots(chi, x_lo, x_hi, m2, min_width, ws_.samples);
+    }
+    for (double x : ws_.samples) {
+      const Jet j = t_.smooth_jet(x);
+      const Vec2 touch(x, j.h), tg = sign * Vec2(1.0, j.dh).normalized();
+      const double pitch = angle_of(tg) - phi_e;
+      if (inner(touch, pitch)) add(pitch, feature_on_segment(k, 0.5), touch, -1, piece_i);
     }
   }
 }
@@ -258,16 +281,17 @@ void Solver::pivot_face_events() {
 }
 
 bool Solver::free_at(double pitch) const {
-  for (const Segment& s : robot_segments(m_.robot, p_A_, pitch))
-    if (piece::vertical_gap(t_, ws_.pieces, s) < -kTouchTol) return false;
+  for (const Segment& s : placed_segments(rel_, p_A_, Rotation(pitch)))
+    if (piece::enters_solid(t_, ws_.pieces, s, kTouchTol)) return false;
   return true;
 }
 
 void Solver::assemble(Pose& pose, double pitch) const {
   pose.pitch = pitch;
-  pose.feet_W = {p_A_, p_A_ + rotate(rel_.B, pitch)};
-  pose.hips_W = {p_A_ + rotate(rel_.H1, pitch), p_A_ + rotate(rel_.H2, pitch)};
-  pose.com_W = p_A_ + rotate(rel_.G, pitch);
+  const Rotation rot(pitch);
+  pose.feet_W = {p_A_, p_A_ + rot(rel_.B)};
+  pose.hips_W = {p_A_ + rot(rel_.H1), p_A_ + rot(rel_.H2)};
+  pose.com_W = p_A_ + rot(rel_.G);
 }
 
 Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const {
@@ -312,7 +336,7 @@ void Solver::classify(Pose& pose, double pitch) const {
   } else if (best->vertex >= 0) {
     // A robot side resting on a convex vertex: the segment's normal, away from the solid.
     const Vertex& v = ws_.vertices[best->vertex];
-    const auto segs = robot_segments(m_.robot, p_A_, pitch);
+    const auto segs = placed_segments(rel_, p_A_, Rotation(pitch));
     const int k = best_feature == Feature::A_leg ? 0 : best_feature == Feature::B_leg ? 2 : 1;
     Vec2 n = perp((segs[k].b - segs[k].a).normalized());
     if (n.dot(perp(v.t_in) + perp(v.t_out)) < 0) n = -n;
@@ -427,8 +451,7 @@ Pose Solver::solve(double q) {
 
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch) {
   const Relative rel = relative_points(robot);
-  const Vec2 h1 = p_A_W + rotate(rel.H1, pitch), h2 = p_A_W + rotate(rel.H2, pitch);
-  return {Segment{p_A_W, h1}, Segment{h1, h2}, Segment{h2, p_A_W + rotate(rel.B, pitch)}};
+  return placed_segments(rel, p_A_W, Rotation(pitch));
 }
 
 Pose rest_pose(const Model& model, Workspace& ws, double q) { return Solver(model, ws).solve(q); }

@@ -1,6 +1,7 @@
 #include "terrain/piece_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -46,6 +47,54 @@ bool segments_cross(const Segment& s, const Segment& t) {
   const double d1 = cross(s.b - s.a, t.a - s.a), d2 = cross(s.b - s.a, t.b - s.a);
   const double d3 = cross(t.b - t.a, s.a - t.a), d4 = cross(t.b - t.a, s.b - t.a);
   return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
+}
+
+// Cells this fraction of the sampling step that a certified search still cannot decide get the
+// sampled search (double roots).
+constexpr double kMinCellFraction = 1.0 / 1024.0;
+// Relative widening of the band-derived x ranges, against rounding at their ends.
+constexpr double kRangeSlack = 1e-9;
+
+// Up to four x ranges, merged and increasing.
+struct Ranges {
+  std::array<std::pair<double, double>, 4> r;
+  int n = 0;
+  const std::pair<double, double>* begin() const { return r.data(); }
+  const std::pair<double, double>* end() const { return r.data() + n; }
+  void add(double lo, double hi) {
+    if (!(hi >= lo)) return;
+    r[n++] = {lo, hi};
+    std::sort(r.begin(), r.begin() + n);
+    int k = 0;
+    for (int i = 1; i < n; ++i) {
+      if (r[i].first <= r[k].second) r[k].second = std::max(r[k].second, r[i].second);
+      else r[++k] = r[i];
+    }
+    n = k + 1;
+  }
+};
+
+// The x ranges within [lo, hi] where the circle (c, R) can meet a graph whose heights lie in
+// [h_lo, h_hi]: where the circle's upper point c.y + s or lower point c.y − s above x, with
+// s = √(R² − (x − c.x)²), is in the band.
+void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo, double hi,
+                        Ranges& out) {
+  const std::pair<double, double> s_ranges[2] = {{jb.h_lo - c.y(), jb.h_hi - c.y()},
+                                                 {c.y() - jb.h_hi, c.y() - jb.h_lo}};
+  const double slack = kRangeSlack * (R + std::abs(c.x()));
+  for (auto [s1, s2] : s_ranges) {
+    s1 = std::max(s1, 0.0);
+    s2 = std::min(s2, R);
+    if (s1 > s2) continue;
+    const double d1 = std::sqrt(std::max(R * R - s2 * s2, 0.0)) - slack;
+    const double d2 = std::sqrt(std::max(R * R - s1 * s1, 0.0)) + slack;
+    if (d1 <= 0.0) {
+      out.add(std::max(lo, c.x() - d2), std::min(hi, c.x() + d2));
+    } else {
+      out.add(std::max(lo, c.x() - d2), std::min(hi, c.x() - d1));
+      out.add(std::max(lo, c.x() + d1), std::min(hi, c.x() + d2));
+    }
+  }
 }
 
 }  // namespace
@@ -96,59 +145,108 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       return;
     }
     case PieceKind::smooth: {
-      const double lo = std::max(pc.p0.x(), centre.x() - radius);
-      const double hi = std::min(pc.p1.x(), centre.x() + radius);
+      // g(x) = |X(x) − centre|² − R², g″ = 2(1 + h′² + (h − y_c)h″), bounded through the terrain's
+      // jet bounds. Roots only where the circle's upper or lower point above x is in the band.
+      const JetBounds jb = t.smooth_bounds();
+      const double reach_y = std::max(std::abs(jb.h_hi - centre.y()), std::abs(jb.h_lo - centre.y()));
+      const double m2 = 2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2);
+      const auto g = [&](double x) {
+        const Jet j = t.smooth_jet(x);
+        const double dx = x - centre.x(), dy = j.h - centre.y();
+        return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh)};
+      };
       thread_local std::vector<double> xs;
       xs.clear();
-      numeric::find_roots(
-          [&](double x) {
-            const Jet j = t.smooth_jet(x);
-            const double dx = x - centre.x(), dy = j.h - centre.y();
-            return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh),
-                                       2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
-          },
-          lo, hi, t.sample_step(), xs);
+      Ranges ranges;
+      circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), ranges);
+      for (const auto& [lo, hi] : ranges)
+        numeric::isolate_roots(g, lo, hi, m2, t.sample_step() * kMinCellFraction, xs);
       for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);
       return;
     }
   }
 }
 
-double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s) {
-  double gap = kInf;
-  if (s.a.x() == s.b.x()) {
-    // A vertical segment: its low end against the lowest surface at that x (a vertical face is
-    // boundary, not solid).
-    const double x = s.a.x(), y = std::min(s.a.y(), s.b.y());
-    double h = kInf;
-    for (const Piece& pc : pieces)
-      if (!vertical(pc) && x >= x_lo(pc) && x <= x_hi(pc)) h = std::min(h, jet_at(t, pc, x).h);
-    return h == kInf ? kInf : y - h;
+namespace {
+
+// A non-vertical segment as the graph y_s(x) = p.y + m(x − p.x) over [p.x, q.x].
+struct SegmentGraph {
+  Vec2 p, q;
+  double m;
+  explicit SegmentGraph(const Segment& s)
+      : p(s.a.x() < s.b.x() ? s.a : s.b), q(s.a.x() < s.b.x() ? s.b : s.a),
+        m((q.y() - p.y()) / (q.x() - p.x())) {}
+  double y(double x) const { return p.y() + m * (x - p.x()); }
+};
+
+// Lowest surface under a vertical segment's x, minus its low end (+inf where no piece is there):
+// a vertical face is boundary, not solid.
+double vertical_segment_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s) {
+  const double x = s.a.x(), y = std::min(s.a.y(), s.b.y());
+  double h = kInf;
+  for (const Piece& pc : pieces)
+    if (!vertical(pc) && x >= x_lo(pc) && x <= x_hi(pc)) h = std::min(h, jet_at(t, pc, x).h);
+  return h == kInf ? kInf : y - h;
+}
+
+// Least of y_s − h over [lo, hi] on a line or an arc, in closed form; on a smooth piece the ends.
+double closed_form_gap(const Terrain& t, const Piece& pc, const SegmentGraph& sg, double lo, double hi) {
+  const auto f = [&](double x) { return sg.y(x) - jet_at(t, pc, x).h; };
+  double gap = std::min(f(lo), f(hi));
+  if (pc.kind == PieceKind::arc) {
+    // y_s − h is convex over an arc: its least value is where the slopes match.
+    const double x = pc.centre.x() - sg.m * pc.radius / std::sqrt(1.0 + sg.m * sg.m);
+    if (x > lo && x < hi) gap = std::min(gap, f(x));
   }
-  const Vec2 p = s.a.x() < s.b.x() ? s.a : s.b, q = s.a.x() < s.b.x() ? s.b : s.a;
-  const double m = (q.y() - p.y()) / (q.x() - p.x());
-  const auto ys = [&](double x) { return p.y() + m * (x - p.x()); };
+  return gap;
+}
+
+}  // namespace
+
+double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s) {
+  if (s.a.x() == s.b.x()) return vertical_segment_gap(t, pieces, s);
+  const SegmentGraph sg(s);
+  double gap = kInf;
   for (const Piece& pc : pieces) {
     if (vertical(pc)) continue;
-    const double lo = std::max(p.x(), x_lo(pc)), hi = std::min(q.x(), x_hi(pc));
+    const double lo = std::max(sg.p.x(), x_lo(pc)), hi = std::min(sg.q.x(), x_hi(pc));
     if (lo > hi) continue;
-    const auto f = [&](double x) { return ys(x) - jet_at(t, pc, x).h; };
-    gap = std::min({gap, f(lo), f(hi)});
-    if (pc.kind == PieceKind::arc) {
-      // y_s − h is convex over an arc: its least value is where the slopes match.
-      const double x = pc.centre.x() - m * pc.radius / std::sqrt(1.0 + m * m);
-      if (x > lo && x < hi) gap = std::min(gap, f(x));
-    } else if (pc.kind == PieceKind::smooth) {
+    gap = std::min(gap, closed_form_gap(t, pc, sg, lo, hi));
+    if (pc.kind == PieceKind::smooth) {
       const double x = numeric::find_minimum(
           [&](double xx) {
             const Jet j = t.smooth_jet(xx);
-            return numeric::ValueSlope{ys(xx) - j.h, m - j.dh, -j.d2h};
+            return numeric::ValueSlope{sg.y(xx) - j.h, sg.m - j.dh, -j.d2h};
           },
           lo, hi, t.sample_step());
-      gap = std::min(gap, f(x));
+      gap = std::min(gap, sg.y(x) - t.smooth_jet(x).h);
     }
   }
   return gap;
+}
+
+bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment& s, double depth) {
+  if (s.a.x() == s.b.x()) return vertical_segment_gap(t, pieces, s) < -depth;
+  const SegmentGraph sg(s);
+  for (const Piece& pc : pieces) {
+    if (vertical(pc)) continue;
+    const double lo = std::max(sg.p.x(), x_lo(pc)), hi = std::min(sg.q.x(), x_hi(pc));
+    if (lo > hi) continue;
+    if (pc.kind != PieceKind::smooth) {
+      if (closed_form_gap(t, pc, sg, lo, hi) < -depth) return true;
+      continue;
+    }
+    // y_s − h has second derivative −h″: certified by |h″| ≤ d2. Above the band it cannot dip.
+    const JetBounds jb = t.smooth_bounds();
+    if (std::min(sg.y(lo), sg.y(hi)) - jb.h_hi >= -depth) continue;
+    const auto f = [&](double x) {
+      const Jet j = t.smooth_jet(x);
+      return numeric::ValueSlope{sg.y(x) - j.h, sg.m - j.dh};
+    };
+    if (numeric::dips_below(f, lo, hi, jb.d2, -depth, t.sample_step() * kMinCellFraction))
+      return true;
+  }
+  return false;
 }
 
 double distance(const Terrain& t, const Piece& pc, const Vec2& p) {

@@ -18,6 +18,10 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
 /// face inside the solid is seen by the piece on the face's high side.
 double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segment& s);
 
+/// Whether segment s reaches deeper than `depth` into the solid: vertical_gap(s) < −depth, decided
+/// with certified bounds on smooth pieces (no sampling).
+bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment& s, double depth);
+
 /// Euclidean distance from p to the piece.
 double distance(const Terrain& t, const Piece& pc, const Vec2& p);
 /// Euclidean distance from segment s to the piece (0 where they cross).

@@ -108,6 +108,10 @@ class Sinusoid : public Analytic<SinusoidSpec> {
             -spec_.amplitude * omega_ * omega_ * s};
   }
   double sample_step() const override { return spec_.period / 64.0; }
+  JetBounds smooth_bounds() const override {
+    const double a = std::abs(spec_.amplitude);
+    return {spec_.offset - a, spec_.offset + a, a * omega_, a * omega_ * omega_, a * omega_ * omega_ * omega_};
+  }
 
  private:
   double omega_;
@@ -116,7 +120,18 @@ class Sinusoid : public Analytic<SinusoidSpec> {
 class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
  public:
   explicit ZigzagFourier(ZigzagFourierSpec s)
-      : Analytic(s), series_(zigzag_fourier_series(s.angle, s.half_base, s.gap, s.harmonics)) {}
+      : Analytic(s), series_(zigzag_fourier_series(s.angle, s.half_base, s.gap, s.harmonics)) {
+    // Each harmonic's amplitude |c_n| = hypot(a_n, b_n), times (nω)^k for the k-th derivative.
+    bounds_.h_lo = bounds_.h_hi = series_.a[0];
+    for (std::size_t n = 1; n < series_.a.size(); ++n) {
+      const double c = std::hypot(series_.a[n], series_.b[n]), k = series_.omega * static_cast<double>(n);
+      bounds_.h_lo -= c;
+      bounds_.h_hi += c;
+      bounds_.d1 += c * k;
+      bounds_.d2 += c * k * k;
+      bounds_.d3 += c * k * k * k;
+    }
+  }
   TerrainKind kind() const override { return TerrainKind::zigzag_fourier; }
   Jet smooth_jet(double x) const override {
     // cos(nωx), sin(nωx) by the angle-addition recurrence: one sin/cos per evaluation.
@@ -139,9 +154,11 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
   double sample_step() const override {
     return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
   }
+  JetBounds smooth_bounds() const override { return bounds_; }
 
  private:
   FourierSeries series_;
+  JetBounds bounds_;
 };
 
 // Half-discs standing on y = 0, with flat ground between.

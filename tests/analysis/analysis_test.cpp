@@ -2,12 +2,30 @@
 // against the rest pose itself, and equilibrium of every reported solution on every example.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <new>
 
 #include "footing/analysis.hpp"
 #include "footing/scenario.hpp"
 #include "support/tolerances.hpp"
+
+namespace {
+
+// Every allocation in this test program is counted, so that a test can say none happens.
+std::atomic<long> g_allocations{0};
+
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -107,6 +125,25 @@ TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
     }
   }
   EXPECT_GT(checked, 500);
+}
+
+// A sweep allocates nothing per pose: after a warm-up that sizes the workspace and the per-thread
+// buffers, a whole period of analyses on every example makes no allocation at all.
+TEST(Workspace, NoAllocationPerPose) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+    const Scenario sc = load_scenario(entry.path());
+    const Model m = compile(sc.model);
+    Workspace ws;
+    const auto sweep = [&] {
+      double sink = 0;
+      for (int i = 0; i <= 200; ++i) sink += analyze(m, ws, sc.q - 0.2 + 0.002 * i).pose.pitch;
+      return sink;
+    };
+    sweep();
+    const long before = g_allocations.load();
+    const double sink = sweep();
+    EXPECT_EQ(g_allocations.load() - before, 0) << entry.path() << " (" << sink << ")";
+  }
 }
 
 }  // namespace
