@@ -21,7 +21,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 Action add_sweep(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
-    std::string q, out, shard = "1/1";
+    std::string q, out, shard = "1/1", columns;
     int threads = 0;
     bool quiet = false;
   };
@@ -32,18 +32,23 @@ Action add_sweep(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output file: .csv or .json")->required();
   cmd->add_option("--threads", o->threads, "Threads (0: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard, "K/N: compute only the K-th of N contiguous parts (outputs concatenate)");
+  cmd->add_option("--columns", o->columns,
+                  "CSV only: the columns to write, comma-separated, in that order (default: all; "
+                  "see docs/cli.md)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     const bool json = ends_with(o->out, ".json");
     if (!json && !ends_with(o->out, ".csv")) throw InputError("--out " + o->out, 0, "--out", "must end in .csv or .json");
     const Range range = parse_option("--q", o->q, parse_range);
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
+    if (json && !o->columns.empty()) throw InputError("--columns " + o->columns, 0, "--columns", "applies to CSV output only");
+    const CsvColumns columns = o->columns.empty() ? CsvColumns{} : parse_option("--columns", o->columns, parse_csv_columns);
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
     const long begin = shard.begin(range.count), end = shard.end(range.count);
     // Shard 1 carries the header (CSV) or the opening bracket (JSON), shard N the closing one.
-    if (shard.index == 1) file.write(json ? "[\n" : csv_header());
+    if (shard.index == 1) file.write(json ? "[\n" : csv_header(columns));
     Progress progress("sweep", o->quiet);
     RunOptions run;
     run.threads = o->threads;
@@ -56,7 +61,7 @@ Action add_sweep(CLI::App& app) {
             if (i > 0) text += ",\n";
             text += to_json(model, a).dump();
           } else {
-            append_csv_row(model, a, text);
+            append_csv_row(model, a, text, columns);
           }
         },
         [&](const std::string& text) { file.write(text); });

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "footing/analysis.hpp"
 #include "footing/dynamics.hpp"
@@ -27,10 +28,19 @@ nlohmann::ordered_json to_json(const Simulation& simulation);
 /// Its samples as CSV (t, q, v, N_A, N_B, energy, stuck), header first.
 std::string to_csv(const Simulation& simulation);
 
+/// A selection of the sweep's CSV columns, in the order asked for (empty: every column).
+struct CsvColumns {
+  std::vector<int> index;
+};
+/// Parses comma-separated column names; throws std::invalid_argument naming an unknown column
+/// and the columns there are.
+CsvColumns parse_csv_columns(const std::string& names);
+
 /// Sweep rows (CSV): the header line, and one line per analysis appended to `out`. Numbers are
 /// written to round-trip exactly; a missing value is an empty cell.
-std::string csv_header();
-void append_csv_row(const Model& model, const Analysis& analysis, std::string& out);
+std::string csv_header(const CsvColumns& columns = {});
+void append_csv_row(const Model& model, const Analysis& analysis, std::string& out,
+                    const CsvColumns& columns = {});
 
 /// One line naming the terrain and its parameters ("slope θ = 20°").
 std::string describe(const Terrain& terrain);

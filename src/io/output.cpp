@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string_view>
 
 namespace footing {
 namespace {
@@ -243,14 +247,38 @@ std::string to_csv(const Simulation& sim) {
   return out;
 }
 
-std::string csv_header() {
-  return "q,status,pitch,com_x,com_y,foot_A_x,foot_A_y,contact_B_feature,contact_B_x,contact_B_y,body_contact,"
-         "seed_case,vertical_N_A,vertical_f_A,vertical_N_B,vertical_f_B,vertical_mu_required,mu_star_A,mu_star_B,"
-         "lambda_at_mu_star,mu_star_N_A,mu_star_f_A,mu_star_N_B,mu_star_f_B,feasible,lambda_lo,lambda_hi,"
-         "support_lo,support_hi,margin,dV,d2V,tilt_down,tilt_up\n";
+namespace {
+
+constexpr std::string_view kCsvColumns =
+    "q,status,pitch,com_x,com_y,foot_A_x,foot_A_y,contact_B_feature,contact_B_x,contact_B_y,body_contact,"
+    "seed_case,vertical_N_A,vertical_f_A,vertical_N_B,vertical_f_B,vertical_mu_required,mu_star_A,mu_star_B,"
+    "lambda_at_mu_star,mu_star_N_A,mu_star_f_A,mu_star_N_B,mu_star_f_B,feasible,lambda_lo,lambda_hi,"
+    "support_lo,support_hi,margin,dV,d2V,tilt_down,tilt_up";
+
+// The comma-separated cells of a line, as views into it, in `cells` (at most its size).
+template <std::size_t N>
+std::size_t split_cells(std::string_view line, std::array<std::string_view, N>& cells) {
+  std::size_t n = 0, start = 0;
+  while (n < N) {
+    const std::size_t comma = line.find(',', start);
+    cells[n++] = line.substr(start, comma == std::string_view::npos ? comma : comma - start);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return n;
 }
 
-void append_csv_row(const Model& model, const Analysis& a, std::string& out) {
+// Appends the chosen cells of a full line (no newline) to `out`, comma-separated.
+void append_selected(std::string_view line, const CsvColumns& columns, std::string& out) {
+  std::array<std::string_view, 64> cells;
+  split_cells(line, cells);
+  for (std::size_t k = 0; k < columns.index.size(); ++k) {
+    if (k > 0) out += ',';
+    out += cells[static_cast<std::size_t>(columns.index[k])];
+  }
+}
+
+void append_full_csv_row(const Model& model, const Analysis& a, std::string& out) {
   (void)model;
   const auto num = [&](double v) { fmt::format_to(std::back_inserter(out), ",{:.17g}", v); };
   const auto onum = [&](const std::optional<double>& v) {
@@ -303,6 +331,42 @@ void append_csv_row(const Model& model, const Analysis& a, std::string& out) {
   onum(a.d2V);
   onum(s.critical_tilt_down);
   onum(s.critical_tilt_up);
+  out += '\n';
+}
+
+}  // namespace
+
+CsvColumns parse_csv_columns(const std::string& names) {
+  std::array<std::string_view, 64> all, asked;
+  const std::size_t n_all = split_cells(kCsvColumns, all), n_asked = split_cells(std::string_view(names), asked);
+  if (n_asked == asked.size()) throw std::invalid_argument("names too many columns");
+  CsvColumns c;
+  for (std::size_t k = 0; k < n_asked; ++k) {
+    const auto it = std::find(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n_all), asked[k]);
+    if (it == all.begin() + static_cast<std::ptrdiff_t>(n_all))
+      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", asked[k], kCsvColumns));
+    c.index.push_back(static_cast<int>(it - all.begin()));
+  }
+  return c;
+}
+
+std::string csv_header(const CsvColumns& columns) {
+  std::string out;
+  if (columns.index.empty()) out = kCsvColumns;
+  else append_selected(kCsvColumns, columns, out);
+  return out + '\n';
+}
+
+void append_csv_row(const Model& model, const Analysis& a, std::string& out, const CsvColumns& columns) {
+  if (columns.index.empty()) {
+    append_full_csv_row(model, a, out);
+    return;
+  }
+  thread_local std::string line;
+  line.clear();
+  append_full_csv_row(model, a, line);
+  line.pop_back();  // the newline
+  append_selected(line, columns, out);
   out += '\n';
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -128,6 +129,10 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
       {"sweep --q 0:1:5 --shard 3/2 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "K <= N"},
       {"sweep --q 0:1:5 --set robot.mass=0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
        "robot.mass"},
+      {"sweep --q 0:1:5 --columns q,pich --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+       "no column 'pich'"},
+      {"sweep --q 0:1:5 --columns q --out " + (fs::temp_directory_path() / "footing_bad_sweep.json").string(),
+       "CSV output only"},
       {"map --q 0:1:5 --vary robot.mass --out " + (fs::temp_directory_path() / "footing_bad_map.csv").string(), "KEY=FROM:TO:M"},
       {"draw --out " + (fs::temp_directory_path() / "footing_bad.png").string(), ".svg"},
       {"frobnicate", "subcommand"},
@@ -192,6 +197,47 @@ TEST(Cli, SweepIsIdenticalForAnyThreadCountAndShardsConcatenate) {
       EXPECT_EQ(nlohmann::json::parse(whole).size(), 1001u);
     }
   }
+}
+
+// The cells of one CSV line.
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> cells(1);
+  for (char c : line) {
+    if (c == ',') cells.emplace_back();
+    else cells.back() += c;
+  }
+  return cells;
+}
+
+// --columns picks cells out of the full rows: the same cells, in the order asked for.
+TEST(Cli, SweepColumnsAreTheFullRowsCells) {
+  const fs::path dir = fs::temp_directory_path();
+  const fs::path full = dir / "footing_cols_full.csv", some = dir / "footing_cols_some.csv";
+  // A range that leaves the polyline, so that no-pose rows are picked from too.
+  const std::string base = "sweep " + example("step.yaml") + " --q -2:2:201 --quiet ";
+  ASSERT_EQ(run(base + "--out " + full.string()).code, 0);
+  const std::vector<std::string> asked = {"mu_star_A", "q", "contact_B_feature", "tilt_up", "status"};
+  ASSERT_EQ(run(base + "--columns mu_star_A,q,contact_B_feature,tilt_up,status --out " + some.string()).code, 0);
+  std::ifstream a(full), b(some);
+  std::string la, lb;
+  std::getline(a, la);
+  const std::vector<std::string> header = cells_of(la);
+  std::vector<std::size_t> at;
+  for (const std::string& name : asked) at.push_back(std::find(header.begin(), header.end(), name) - header.begin());
+  std::getline(b, lb);
+  EXPECT_EQ(lb, "mu_star_A,q,contact_B_feature,tilt_up,status");
+  int rows = 0, no_pose = 0;
+  while (std::getline(a, la)) {
+    ASSERT_TRUE(std::getline(b, lb));
+    const auto full_cells = cells_of(la), picked = cells_of(lb);
+    ASSERT_EQ(picked.size(), asked.size()) << lb;
+    for (std::size_t k = 0; k < asked.size(); ++k) EXPECT_EQ(picked[k], full_cells[at[k]]) << asked[k] << ": " << la;
+    no_pose += full_cells[1] == "no_pose";
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(b, lb));
+  EXPECT_EQ(rows, 201);
+  EXPECT_GT(no_pose, 0);
 }
 
 TEST(Cli, PoseJsonHasTheDocumentedShape) {
