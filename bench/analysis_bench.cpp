@@ -6,6 +6,9 @@
 #include "footing/scenario.hpp"
 #include "footing/sweep.hpp"
 
+#include <thread>
+#include <vector>
+
 namespace {
 
 footing::Model model_of(const char* example) {
@@ -60,6 +63,29 @@ void sweep_threads(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * range.count);
 }
 
+// The machine's own ceiling for the runner: the same 20 000 analyses split in equal halves over
+// plain threads that share nothing and write nothing.
+void independent_threads(benchmark::State& state) {
+  const footing::Model model = model_of("zigzag_ridge.yaml");
+  const footing::Range range{0.0, 0.25, 20000};
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    std::vector<std::thread> pool;
+    std::vector<double> sums(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        footing::Workspace ws;
+        double sum = 0;
+        for (long i = range.count * t / threads; i < range.count * (t + 1) / threads; ++i)
+          sum += footing::analyze(model, ws, range.at(i)).pose.pitch;
+        sums[static_cast<std::size_t>(t)] = sum;
+      });
+    for (auto& th : pool) th.join();
+    benchmark::DoNotOptimize(sums.data());
+  }
+  state.SetItemsProcessed(state.iterations() * range.count);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(rest_pose, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
@@ -75,5 +101,6 @@ BENCHMARK_CAPTURE(full_analysis, step, "step.yaml", -0.2, 0.3);
 BENCHMARK_CAPTURE(full_analysis, sinusoid, "sinusoid.yaml", 0.0, 0.4);
 BENCHMARK_CAPTURE(full_analysis, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
 BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(independent_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

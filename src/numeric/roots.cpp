@@ -88,12 +88,13 @@ double newton_in_bracket(const Function& f, double a, double b, double fa, doubl
 
 struct Isolator {
   const Function& f;
-  double m2, min_width;
+  double m2, min_width, guard_slope;
   std::vector<double>& out;
 
   void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
     const double w = 0.5 * (b - a), c = a + w;
     const ValueSlope fc = f(c);
+    if (fc.guard > guard_slope * w * (1 + kBoundSlack)) return;  // no wanted root here
     const double slope = std::abs(fc.df);
     if (std::abs(fc.f) > (slope * w + 0.5 * m2 * w * w) * (1 + kBoundSlack)) return;
     if (slope > m2 * w * (1 + kBoundSlack)) {
@@ -132,11 +133,11 @@ struct Dipper {
 }  // namespace
 
 void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
-                   std::vector<double>& out) {
+                   std::vector<double>& out, double guard_slope) {
   if (!(b > a)) return;
   const std::size_t first = out.size();
   const ValueSlope fa = f(a), fb = f(b);
-  Isolator{f, m2, min_width, out}.cell(a, fa, b, fb);
+  Isolator{f, m2, min_width, guard_slope, out}.cell(a, fa, b, fb);
   if (fb.f == 0.0) out.push_back(b);
   const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
   std::sort(begin, out.end());

@@ -14,6 +14,9 @@ namespace footing::numeric {
 struct ValueSlope {
   double f, df;
   double d2f = std::numeric_limits<double>::quiet_NaN();
+  /// For isolate_roots: where given, the roots wanted are only those where the guard is ≤ 0; a
+  /// cell on which it is certainly positive (by its Lipschitz bound) is not searched.
+  double guard = std::numeric_limits<double>::quiet_NaN();
 };
 /// A non-owning reference to a callable x ↦ ValueSlope (no allocation, unlike std::function):
 /// valid while the callable it was made from lives, which is the call it is passed to.
@@ -40,9 +43,10 @@ void find_roots(const Function& f, double a, double b, double step, std::vector<
 /// dropped when |f| at its centre exceeds what its slope and the bound allow, searched for one
 /// bracketed root when f′ cannot vanish in it, and split otherwise. A cell narrower than
 /// `min_width` that still cannot be decided (a double root: a tangency) gets the sampled search of
-/// find_roots. Appended to `out` in increasing order, without repeats.
+/// find_roots. Appended to `out` in increasing order, without repeats. Where f reports a guard,
+/// `guard_slope` bounds its slope over [a, b]; roots where the guard is positive may be left out.
 void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
-                   std::vector<double>& out);
+                   std::vector<double>& out, double guard_slope = 0.0);
 
 /// Whether f < threshold somewhere in [a, b], certified by |f″| ≤ m2 over [a, b] (f at a and b
 /// included). A cell narrower than `min_width` that still straddles the threshold counts as not

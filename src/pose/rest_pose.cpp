@@ -242,18 +242,25 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   const double min_width = t_.sample_step() / 1024.0;
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
+    // The pitches this side can give, atan h′ (+π) − φ_e, against the window.
+    const double centre = wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_), half = std::atan(jb.d1);
+    if (centre + half <= lo_ || centre - half >= hi_) continue;
+    // Where h″ > 0 the tangent line runs inside the solid on both sides of X: the robot is not
+    // free there at that pitch or near it, so the event changes nothing. Guard: h″ ≤ 0.
     const auto chi = [&](double x) {
       const Jet j = t_.smooth_jet(x);
       const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x();
-      return numeric::ValueSlope{(j.h - p_A_.y()) - j.dh * dx - sign * c_s * D,
-                                 -j.d2h * dx - sign * c_s * j.dh * j.d2h / D};
+      numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sign * c_s * D,
+                            -j.d2h * dx - sign * c_s * j.dh * j.d2h / D};
+      v.guard = j.d2h;
+      return v;
     };
     ws_.samples.clear();
     if (d_lo > 0) {
-      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), m2, min_width, ws_.samples);
-      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, m2, min_width, ws_.samples);
+      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), m2, min_width, ws_.samples, jb.d3);
+      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, m2, min_width, ws_.samples, jb.d3);
     } else {
-      numeric::isolate_roots(chi, x_lo, x_hi, m2, min_width, ws_.samples);
+      numeric::isolate_roots(chi, x_lo, x_hi, m2, min_width, ws_.samples, jb.d3);
     }
     for (double x : ws_.samples) {
       const Jet j = t_.smooth_jet(x);

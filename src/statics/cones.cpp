@@ -48,8 +48,15 @@ ContactCone contact_cone(const FrictionContact& c) {
   const double phi = std::atan(c.mu);
   const double delta =
       std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
-  cone.lo = rotate(c.n_cw_W, -phi);
-  cone.hi = rotate(c.n_ccw_W, phi);
+  // Turning by ±atan μ: cos = 1/√(1 + μ²), sin = μ/√(1 + μ²), with no trigonometry.
+  const bool vertical_edges = std::isinf(c.mu);  // atan ∞ = π/2
+  const double cos_phi = vertical_edges ? 0.0 : 1 / std::sqrt(1 + c.mu * c.mu);
+  const double sin_phi = vertical_edges ? 1.0 : c.mu * cos_phi;
+  const auto turn = [&](const Vec2& n, double sign) -> Vec2 {
+    return {cos_phi * n.x() - sign * sin_phi * n.y(), sign * sin_phi * n.x() + cos_phi * n.y()};
+  };
+  cone.lo = turn(c.n_cw_W, -1);
+  cone.hi = turn(c.n_ccw_W, 1);
   cone.opening = delta + 2 * phi;
   // The same comparison as the λ constraints use, so that both agree on the shape.
   const double lock = self_locking_mu(c);
