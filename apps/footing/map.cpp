@@ -21,7 +21,7 @@ std::string extension(const std::string& path) {
 }
 
 // A missing value is NaN here: an empty CSV cell, a JSON null.
-std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : std::string(); }
+std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 nlohmann::ordered_json value(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
@@ -60,7 +60,7 @@ Action add_map(CLI::App& app) {
     std::vector<Model> models;
     for (long r = 0; r < vr.count; ++r) {
       ScenarioOptions so = o->scenario;
-      so.sets.push_back(fmt::format("{}={:.17g}", key, vr.at(r)));
+      so.sets.push_back(fmt::format("{}={}", key, vr.at(r)));
       models.push_back(compile(so.load().model));
     }
     const long total = qr.count * vr.count;
@@ -107,7 +107,7 @@ Action add_map(CLI::App& app) {
             if (i > 0) text += ",\n";
             text += j.dump();
           } else {
-            fmt::format_to(std::back_inserter(text), "{:.17g},{:.17g},{},{},{},{},{}\n", vr.at(r), qr.at(k),
+            fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{}\n", vr.at(r), qr.at(k),
                            to_string(a.pose.status), cell(mu), s && s->feasible ? "true" : "false", cell(margin), cell(vmu));
           }
         },

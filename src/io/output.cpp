@@ -242,7 +242,7 @@ ojson to_json(const Simulation& sim) {
 std::string to_csv(const Simulation& sim) {
   std::string out = "t,q,v,N_A,N_B,energy,stuck\n";
   for (const SimulationSample& s : sim.samples)
-    fmt::format_to(std::back_inserter(out), "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.t, s.q, s.v,
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", s.t, s.q, s.v,
                    s.normal_forces[0], s.normal_forces[1], s.energy, s.stuck ? "true" : "false");
   return out;
 }
@@ -280,13 +280,13 @@ void append_selected(std::string_view line, const CsvColumns& columns, std::stri
 
 void append_full_csv_row(const Model& model, const Analysis& a, std::string& out) {
   (void)model;
-  const auto num = [&](double v) { fmt::format_to(std::back_inserter(out), ",{:.17g}", v); };
+  const auto num = [&](double v) { fmt::format_to(std::back_inserter(out), ",{}", v); };
   const auto onum = [&](const std::optional<double>& v) {
     if (v && std::isfinite(*v)) num(*v);
     else out += ',';
   };
   const Pose& p = a.pose;
-  fmt::format_to(std::back_inserter(out), "{:.17g},{}", p.q, to_string(p.status));
+  fmt::format_to(std::back_inserter(out), "{},{}", p.q, to_string(p.status));
   if (p.status != PoseStatus::ok) {
     out.append(32, ',');
     out += '\n';
