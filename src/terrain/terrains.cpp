@@ -36,7 +36,7 @@ class TerrainOf : public Terrain {
   TerrainSpec variant_;
 };
 
-// h = y0 + x·tan θ: flat is the case θ = 0. One infinite piece, clipped to the window.
+// h = y0 + x·tan θ: flat is the case θ = 0. One infinite piece, cut a little wider than the window.
 class Straight : public TerrainOf<SlopeSpec> {
  public:
   Straight(SlopeSpec s, bool flat) : TerrainOf(s), flat_(flat), slope_(std::tan(s.angle)) {}
@@ -44,7 +44,10 @@ class Straight : public TerrainOf<SlopeSpec> {
   const TerrainSpec& spec() const override { return flat_ ? flat_spec_ : TerrainOf::spec(); }
   void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const override {
     out.clear();
-    out.push_back(line({x_lo, x_lo * slope_}, {x_hi, x_hi * slope_}, 0));
+    // At least 2 m long whatever the window, so that the slope read back from the ends keeps
+    // full precision (a 1e-9 m window would leave only its last digits).
+    const double a = x_lo - 1.0, b = x_hi + 1.0;
+    out.push_back(line({a, a * slope_}, {b, b * slope_}, 0));
   }
 
  private:

@@ -70,6 +70,25 @@ TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
   }
 }
 
+// On a slope with both tips on it the robot only translates: V′ = m·g·tan θ and V″ = 0, to the
+// last digits, near the origin and far along the slope.
+TEST(Potential, ExactOnASlopeAnywhereAlongIt) {
+  ModelSpec s;
+  s.robot.spine_length = 0.30;
+  s.robot.leg_lengths = {0.10, 0.14};
+  const double theta = 20 * std::numbers::pi / 180;
+  s.terrain = SlopeSpec{theta};
+  const Model m = compile(s);
+  Workspace ws;
+  const double expected = m.weight() * std::tan(theta);
+  for (double q : {-0.1, 0.0, 0.123, 3.0, -250.0, 1e4}) {
+    const Analysis a = analyze(m, ws, q);
+    ASSERT_TRUE(a.dV && a.d2V) << q;
+    EXPECT_NEAR(*a.dV, expected, 1e-13 * expected * (1 + std::abs(q))) << "q = " << q;
+    EXPECT_NEAR(*a.d2V, 0.0, 1e-12 * m.weight()) << "q = " << q;
+  }
+}
+
 // V′ and V″ against central differences of m·g·y_G of the rest pose itself on smooth terrains.
 TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
   for (const char* name : {"sinusoid.yaml", "zigzag_fourier.yaml", "cylinders_case2.yaml", "slope_unequal_legs.yaml"}) {
