@@ -65,6 +65,10 @@ int priority(Feature f) {
 
 Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
 
+// Negative unless direction d is certainly more than π/2 from `ahead` (a unit vector): events
+// there are outside the pitch window, and the margin leaves the borderline ones to the exact test.
+double outside_window_slack(const Vec2& ahead, const Vec2& d) { return -ahead.dot(d) - 1e-9 * d.norm(); }
+
 class Solver {
  public:
   Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
@@ -150,10 +154,14 @@ void Solver::point_events() {
   std::vector<Vec2>& hits = ws_.points;
   for (const auto& [p, f] : points) {
     const double rho = p.norm(), alpha = angle_of(p);
+    // The pitch angle(x − p_A) − α is in the window θ_A ± π/2 only where x − p_A points within
+    // π/2 of the direction α + θ_A: a dot product spares the arctangent of the others.
+    const Vec2 ahead = unit(alpha + theta_A_);
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       hits.clear();
       piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits);
-      for (const Vec2& x : hits) add(angle_of(x - p_A_) - alpha, f, x, -1, i);
+      for (const Vec2& x : hits)
+        if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_of(x - p_A_) - alpha, f, x, -1, i);
     }
   }
 }
@@ -162,6 +170,7 @@ void Solver::point_events() {
 // from the pivot.
 void Solver::vertex_events() {
   const auto segs = relative_segments(rel_);
+  const Rotation to_window(theta_A_);
   for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
@@ -178,7 +187,9 @@ void Solver::vertex_events() {
       for (int j = 0; j < (disc == 0 ? 1 : 2); ++j) {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
-        add(phi_d - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
+        // In the window only where the segment point, turned by θ_A, is within π/2 of d.
+        if (outside_window_slack(to_window(q0 + s * e), d) < 0)
+          add(phi_d - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
