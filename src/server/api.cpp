@@ -3,11 +3,15 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <type_traits>
+#include <variant>
 
 #include "footing/error.hpp"
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
 #include "footing/report.hpp"
+#include "footing/scenario.hpp"
 #include "footing/server.hpp"
 
 namespace footing {
@@ -46,17 +50,78 @@ Scenario scenario_of(const json& j, const ViewerBase& base) {
       if (sets.back().rfind("terrain.file", 0) == 0) throw BadRequest{"terrain.file", "terrain.file: the viewer reads no files; give terrain.points"};
     }
   }
+  if (j.contains("base")) {
+    if (j["base"] != "default" && j["base"] != "server")
+      throw BadRequest{"base", "base: must be \"server\" (the scenario the server was started with) or \"default\""};
+    if (j["base"] == "default") return load_scenario_text("", "built-in default", {}, sets);
+  }
   return load_scenario_text(base.yaml, base.source, base.directory, sets);
+}
+
+// The scenario's values of the keys the page edits (a pair as [foot A, foot B] when they differ).
+json page_values(const Scenario& sc) {
+  const auto deg = [](double rad) { return std::round(rad * 180 / std::numbers::pi * 1e9) / 1e9; };
+  const auto pair = [](const std::array<double, 2>& v) { return v[0] == v[1] ? json(v[0]) : json(v); };
+  json v = json::object();
+  v["terrain.type"] = std::string(to_string(static_cast<TerrainKind>(sc.model.terrain.index())));
+  std::visit(
+      [&](const auto& t) {
+        if constexpr (requires { t.angle; }) v["terrain.angle_deg"] = deg(t.angle);
+        if constexpr (requires { t.half_base; }) v["terrain.half_base"] = t.half_base;
+        if constexpr (requires { t.gap; }) v["terrain.gap"] = t.gap;
+        if constexpr (requires { t.harmonics; }) v["terrain.harmonics"] = t.harmonics;
+        if constexpr (requires { t.amplitude; }) v["terrain.amplitude"] = t.amplitude;
+        if constexpr (requires { t.period; }) v["terrain.period"] = t.period;
+        if constexpr (requires { t.phase; }) v["terrain.phase_deg"] = deg(t.phase);
+        if constexpr (requires { t.offset; }) v["terrain.offset"] = t.offset;
+        if constexpr (requires { t.radius; }) v["terrain.radius"] = t.radius;
+      },
+      sc.model.terrain);
+  const RobotSpec& r = sc.model.robot;
+  v["robot.spine_length"] = r.spine_length;
+  v["robot.leg_lengths[0]"] = r.leg_lengths[0];
+  v["robot.leg_lengths[1]"] = r.leg_lengths[1];
+  v["robot.mass"] = r.mass;
+  v["robot.com_offset[0]"] = r.com_offset[0];
+  v["robot.com_offset[1]"] = r.com_offset[1];
+  v["robot.friction.static"] = pair(r.mu_static);
+  v["robot.friction.kinetic"] = pair(r.mu_kinetic);
+  return v;
 }
 
 ApiResponse answer(const std::string& path, const json& j, const ViewerBase& base, const ApiLimits& lim) {
   const Scenario sc = scenario_of(j, base);
+  if (path == "/api/scenario") {
+    const json out = {{"source", sc.source}, {"file", !base.yaml.empty()}, {"q", sc.q}, {"values", page_values(sc)}};
+    return {200, "application/json", out.dump()};
+  }
   const Model model = compile(sc.model);
   Workspace ws;
   if (path == "/api/pose" || path == "/api/draw") {
     const Analysis a = analyze(model, ws, number(j, "q", sc.q, -1e6, 1e6));
     if (path == "/api/pose") return {200, "application/json", to_json(model, a).dump()};
     return {200, "image/svg+xml", free_body_diagram_svg(model, a)};
+  }
+  if (path == "/api/view") {  // the page's redraw in one answer: the pose, its diagram, and μ* over a range
+    const Analysis a = analyze(model, ws, number(j, "q", sc.q, -1e6, 1e6));
+    json out = {{"pose", to_json(model, a)}, {"svg", free_body_diagram_svg(model, a)}};
+    if (j.contains("sweep")) {
+      const json& s = j["sweep"];
+      if (!s.is_object()) throw BadRequest{"sweep", "sweep: must be {\"from\": X, \"to\": X, \"count\": N}"};
+      const double from = number(s, "from", 0, -1e6, 1e6), to = number(s, "to", 0, -1e6, 1e6);
+      const long count = static_cast<long>(number(s, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+      json rows = json::array();
+      for (long i = 0; i < count; ++i) {
+        const double q =
+            count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+        const auto doc = to_json(model, analyze(model, ws, q));
+        const bool statics = doc["statics"].is_object();
+        rows.push_back({q, statics ? json(doc["statics"]["mu_star"]) : json(nullptr),
+                        statics ? json(doc["statics"]["vertical"]["mu_required"]) : json(nullptr)});
+      }
+      out["sweep"] = std::move(rows);
+    }
+    return {200, "application/json", out.dump()};
   }
   if (path == "/api/sweep") {
     const auto [lo, hi] = period_window(model, sc.q);

@@ -12,10 +12,16 @@ bool serve(const std::string& host, int port, const ViewerBase& base, const std:
   server.set_payload_max_length(limits.max_body);
   server.set_read_timeout(5, 0);
   server.set_write_timeout(5, 0);
+  server.set_tcp_nodelay(true);  // headers and body go out as two writes: no Nagle wait between them
   const auto handler = [&](const httplib::Request& req, httplib::Response& res) {
     const ApiResponse r = handle_request(req.method, req.path, req.body, base, limits);
     res.status = r.status;
-    res.set_content(r.body, r.content_type.c_str());
+    // cpp-httplib compresses application/json and image/svg+xml, when the browser accepts it, with
+    // brotli at its slowest setting: ~0.4 s for a 200-point sweep, all of it lost on loopback. With
+    // the charset named (the answers are UTF-8) it sends them as they are.
+    const std::string type =
+        r.content_type.find(';') == std::string::npos ? r.content_type + "; charset=utf-8" : r.content_type;
+    res.set_content(r.body, type.c_str());
     res.set_header("Cache-Control", "no-store");
     res.set_header("X-Content-Type-Options", "nosniff");
   };

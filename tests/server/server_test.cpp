@@ -61,6 +61,52 @@ TEST(Api, SweepIsTheCommandLinesDocument) {
   EXPECT_EQ(json::parse(r.body), json::parse(in));
 }
 
+TEST(Api, ViewIsThePoseTheDiagramAndTheSweepInOne) {
+  const std::vector<std::string> sets = {"terrain.type=zigzag", "robot.leg_lengths[1]=0.14"};
+  const auto r = footing::handle_request(
+      "POST", "/api/view", json{{"set", sets}, {"q", 0.07}, {"sweep", {{"from", 0.0}, {"to", 0.25}, {"count", 6}}}}.dump(), kBase);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json view = json::parse(r.body);
+  EXPECT_EQ(view["pose"], json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(sets))));
+  EXPECT_EQ(view["svg"], footing::handle_request("POST", "/api/draw", json{{"set", sets}, {"q", 0.07}}.dump(), kBase).body);
+  const json docs = json::parse(
+      footing::handle_request("POST", "/api/sweep", json{{"set", sets}, {"from", 0.0}, {"to", 0.25}, {"count", 6}}.dump(), kBase).body);
+  ASSERT_EQ(view["sweep"].size(), docs.size());
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    EXPECT_EQ(view["sweep"][i][0], docs[i]["q"]) << i;
+    EXPECT_EQ(view["sweep"][i][1], docs[i]["statics"]["mu_star"]) << i;
+    EXPECT_EQ(view["sweep"][i][2], docs[i]["statics"]["vertical"]["mu_required"]) << i;
+  }
+  EXPECT_FALSE(json::parse(footing::handle_request("POST", "/api/view", R"({"q": 0.1})", kBase).body).contains("sweep"));
+  EXPECT_EQ(footing::handle_request("POST", "/api/view", R"({"sweep": 5})", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/view", R"({"sweep": {"count": 100000}})", kBase).status, 400);
+}
+
+TEST(Api, ScenarioGivesThePageTheServersFileAndDefaultStartsAfresh) {
+  const fs::path file = fs::path(FOOTING_SOURCE_DIR) / "examples" / "sinusoid.yaml";
+  std::ifstream in(file);
+  const footing::ViewerBase base{std::string(std::istreambuf_iterator<char>(in), {}), file.string(), file.parent_path()};
+  const auto r = footing::handle_request("POST", "/api/scenario", "{}", base);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = json::parse(r.body);
+  EXPECT_TRUE(j["file"].get<bool>());
+  EXPECT_EQ(j["q"], 0.05);
+  EXPECT_EQ(j["values"]["terrain.type"], "sinusoid");
+  EXPECT_EQ(j["values"]["terrain.amplitude"], 0.02);
+  EXPECT_EQ(j["values"]["terrain.phase_deg"], 0.0);
+  EXPECT_EQ(j["values"]["robot.leg_lengths[1]"], 0.12);
+  EXPECT_EQ(j["values"]["robot.friction.static"], 0.6);
+  EXPECT_FALSE(j["values"].contains("terrain.angle_deg"));
+  EXPECT_FALSE(json::parse(footing::handle_request("POST", "/api/scenario", "{}", kBase).body)["file"].get<bool>());
+  // The file's terrain keys do not apply to another terrain type; "base": "default" leaves them out.
+  const std::vector<std::string> zigzag = {"terrain.type=zigzag", "terrain.gap=0.04"};
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", json{{"set", zigzag}}.dump(), base).status, 400);
+  const auto fresh = footing::handle_request("POST", "/api/pose", json{{"set", zigzag}, {"q", 0.07}, {"base", "default"}}.dump(), base);
+  ASSERT_EQ(fresh.status, 200) << fresh.body;
+  EXPECT_EQ(json::parse(fresh.body), json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(zigzag))));
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"base": "mine"})", base).status, 400);
+}
+
 TEST(Api, BadValuesGetTheCommandLinesMessage) {
   for (const std::string set : {"robot.mass=-1", "robot.leg_lengths[1]=9", "terrain.type=moon", "robot.spine_lenght=1",
                                 "terrain.period=0"}) {
@@ -142,12 +188,14 @@ TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
   client.set_read_timeout(5, 0);
   std::mt19937 rng(7);
   const std::vector<std::string> paths = {"/", "/api/pose", "/api/draw", "/api/sweep", "/api/simulate", "/api/animate",
+                                          "/api/view", "/api/scenario",
                                           "/api/../..", "/%00", "/" + std::string(3000, 'a')};
   const std::vector<std::string> bodies = {
       "", "{", "null", "[]", "{\"q\": 1e308}", "{\"q\": -1e308}", "{\"set\": [1, 2]}", "{\"set\": [\"=\"]}",
       "{\"set\": [\"robot.mass=[1,[2]]\"]}", "{\"set\": [\"terrain.type=polyline\", \"terrain.file=/etc/passwd\"]}",
       "{\"count\": -5}", "{\"count\": 1e300}", "{\"t_end\": -1}", "{\"samples_every\": 0}", "{\"from\": \"x\"}",
-      "{\"set\": [\"terrain.harmonics=100000000\"]}", "{\"set\": [\"robot.leg_lengths=[1e-300, 1e300]\"]}"};
+      "{\"set\": [\"terrain.harmonics=100000000\"]}", "{\"set\": [\"robot.leg_lengths=[1e-300, 1e300]\"]}",
+      "{\"sweep\": {\"from\": 1e300, \"count\": 3}}", "{\"sweep\": []}", "{\"base\": 1}", "{\"base\": \"default\"}"};
   int answered = 0;
   for (int i = 0; i < 1500; ++i) {
     const std::string& path = paths[rng() % paths.size()];
