@@ -41,6 +41,7 @@ fs.mkdirSync(args.out, { recursive: true });
 function serve(...extra) {
   return new Promise((resolve, reject) => {
     const proc = spawn(args.footing, ["serve", "--port", "0", ...extra], { stdio: ["ignore", "pipe", "inherit"] });
+    process.on("exit", () => proc.kill("SIGTERM"));  // also when a test fails half-way
     let out = "";
     const timer = setTimeout(() => reject(new Error(`footing serve printed no address: ${out}`)), 30000);
     proc.stdout.on("data", (d) => {
