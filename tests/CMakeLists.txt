@@ -21,18 +21,20 @@ endforeach()
 
 # The viewer in headless Chromium, driven by playwright-core with real key presses and mouse drags
 # (tests/server/browser/; scripts/install-deps.sh installs its pinned node packages). It checks the
-# page against `footing pose` and `footing draw` and bounds the redraw latency; under the sanitizers
-# it only measures that (an instrumented build's timings are not the product's). Exit code 77, a
-# skip, when the node packages are not installed.
+# page against `footing pose` and `footing draw` and measures the redraw latency. Speed targets are
+# not asserted in tests: the 50 ms budget is checked by the documented command in docs/viewer.md,
+# or here by setting the budgets below. Exit code 77, a skip, when the node packages are missing.
+set(FOOTING_REDRAW_BUDGET_MS "" CACHE STRING
+    "Bound the viewer's redraw on piecewise terrains, in ms (empty: measure it only)")
 set(FOOTING_FOURIER_REDRAW_BUDGET_MS "" CACHE STRING
     "Also bound the viewer's redraw on the Fourier zig-zag, in ms (empty: measure it only)")
 find_program(FOOTING_NODE node)
 find_program(FOOTING_CHROMIUM chromium)
 set(browser_dir "${CMAKE_CURRENT_SOURCE_DIR}/server/browser")
 if(FOOTING_NODE)
-  set(budget 50)
-  if(FOOTING_SANITIZE)
-    set(budget 0)
+  set(budget 0)
+  if(NOT FOOTING_REDRAW_BUDGET_MS STREQUAL "")
+    set(budget ${FOOTING_REDRAW_BUDGET_MS})
   endif()
   set(browser_args --footing "$<TARGET_FILE:footing_cli>" --out "${PROJECT_BINARY_DIR}/viewer" --budget-ms ${budget})
   if(FOOTING_CHROMIUM)
@@ -46,6 +48,6 @@ else()
   add_test(NAME server.Browser.PlaywrightDrivesTheViewer
            COMMAND sh -c "echo 'SKIP: node is not installed (bash scripts/install-deps.sh installs it)'; exit 77")
 endif()
-# Alone: its latency bound should not share the two cores with other tests.
+# Alone: its latency measurement should not share the two cores with other tests.
 set_tests_properties(server.Browser.PlaywrightDrivesTheViewer PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE LABELS browser)
