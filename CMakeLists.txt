@@ -34,6 +34,16 @@ find_package(Threads REQUIRED)
 add_subdirectory(src)
 add_subdirectory(apps/footing)
 
+# footing sweep against the Python references (bench/reference/README.md): single thread, timed.
+# `cmake --build --preset release --target python_reference`; needs Debian's python3-numpy,
+# python3-scipy and python3-yaml (scripts/install-deps.sh).
+add_custom_target(python_reference
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/bench/reference/compare.py"
+          --footing "$<TARGET_FILE:footing_cli>"
+  DEPENDS footing_cli
+  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+  USES_TERMINAL)
+
 if(FOOTING_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
   chromium fonts-dejavu-core libcpp-httplib-dev
+  python3-numpy python3-scipy python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do

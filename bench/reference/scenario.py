@@ -1,0 +1,100 @@
+"""The parameters the Python references need, read from a footing scenario file (YAML).
+
+Only what the hand model uses is read: the robot (spine, legs perpendicular to it, mass, centre of
+mass, one friction coefficient for both feet), gravity, and a sinusoid or slope terrain. Defaults
+are footing's (docs/scenario.md). Anything else the file sets that would change the answer is
+refused rather than ignored.
+"""
+
+import math
+from dataclasses import dataclass
+
+import yaml
+
+
+@dataclass(frozen=True)
+class Scenario:
+    spine: float  # Ls, m
+    leg_a: float  # L1, rear leg (foot A), m
+    leg_b: float  # L2, front leg (foot B), m
+    mass: float  # kg
+    gravity: float  # m/s^2
+    com: tuple  # (along the spine, along the spine normal) from the spine's middle, m
+    mu: float  # static friction, both feet
+    terrain: str  # "sinusoid" or "slope"
+    amplitude: float = 0.0  # sinusoid: h = A sin(2 pi x / T + phase) + offset
+    period: float = 1.0
+    phase: float = 0.0
+    offset: float = 0.0
+    slope_angle: float = 0.0  # slope: h = x tan(angle)
+
+    @property
+    def link(self):
+        """L_AB, the fixed distance from tip A to tip B (m)."""
+        return math.hypot(self.spine, self.leg_b - self.leg_a)
+
+    @property
+    def gamma(self):
+        """The body-frame angle of A -> B (rad); its world angle is pitch + gamma."""
+        return math.atan2(-(self.leg_b - self.leg_a), self.spine)
+
+
+def _pair(value, what):
+    if isinstance(value, (int, float)):
+        return float(value), float(value)
+    if isinstance(value, list) and len(value) == 2:
+        return float(value[0]), float(value[1])
+    raise ValueError(f"{what}: expected a number or a pair, got {value!r}")
+
+
+def _angle(table, key, default):
+    if key + "_deg" in table:
+        return math.radians(float(table[key + "_deg"]))
+    if key in table:
+        return float(table[key])
+    return default
+
+
+_ROBOT_KEYS = {"spine_length", "leg_lengths", "leg_min", "leg_max", "mass", "com_offset",
+               "inertia", "friction"}
+
+
+def load(path):
+    with open(path, encoding="utf-8") as f:
+        doc = yaml.safe_load(f) or {}
+    robot = doc.get("robot", {}) or {}
+    terrain = doc.get("terrain", {}) or {}
+    unknown = set(robot) - _ROBOT_KEYS
+    if unknown:
+        raise ValueError(f"{path}: robot keys the references do not model: {sorted(unknown)}")
+    legs = _pair(robot.get("leg_lengths", [0.10, 0.12]), "robot.leg_lengths")
+    com = _pair(robot.get("com_offset", [0.0, 0.0]), "robot.com_offset")
+    friction = (robot.get("friction", {}) or {}).get("static", 0.6)
+    mu_a, mu_b = _pair(friction, "robot.friction.static")
+    if mu_a != mu_b:
+        raise ValueError(f"{path}: the references take one friction coefficient for both feet")
+    kind = terrain.get("type", "slope")
+    common = dict(spine=float(robot.get("spine_length", 0.30)), leg_a=legs[0], leg_b=legs[1],
+                  mass=float(robot.get("mass", 1.0)), gravity=float(doc.get("gravity", 9.81)),
+                  com=com, mu=mu_a, terrain=kind)
+    if kind == "sinusoid":
+        return Scenario(**common, amplitude=float(terrain.get("amplitude", 0.02)),
+                        period=float(terrain.get("period", 0.40)),
+                        phase=_angle(terrain, "phase", 0.0),
+                        offset=float(terrain.get("offset", 0.01)))
+    if kind == "slope":
+        return Scenario(**common, slope_angle=_angle(terrain, "angle", math.radians(20.0)))
+    raise ValueError(f"{path}: terrain type {kind!r}: the references model sinusoid and slope only")
+
+
+def parse_range(text):
+    """FROM:TO:COUNT as footing reads it: COUNT values, both ends included."""
+    lo, hi, count = text.split(":")
+    return float(lo), float(hi), int(count)
+
+
+def grid(lo, hi, count):
+    """The q values footing computes for FROM:TO:COUNT (the same arithmetic, so the same doubles)."""
+    if count == 1:
+        return [lo]
+    return [lo + (hi - lo) * i / (count - 1) for i in range(count)]
