@@ -43,11 +43,10 @@ double self_locking_mu(const FrictionContact& c) {
   return co >= 0 ? (1 + co) / si : si / (1 - co);
 }
 
-ContactCone contact_cone(const FrictionContact& c) {
+namespace statics_detail {
+
+ContactCone cone_edges(const FrictionContact& c) {
   ContactCone cone;
-  const double phi = std::atan(c.mu);
-  const double delta =
-      std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
   // Turning by ±atan μ: cos = 1/√(1 + μ²), sin = μ/√(1 + μ²), with no trigonometry.
   const bool vertical_edges = std::isinf(c.mu);  // atan ∞ = π/2
   const double cos_phi = vertical_edges ? 0.0 : 1 / std::sqrt(1 + c.mu * c.mu);
@@ -57,7 +56,6 @@ ContactCone contact_cone(const FrictionContact& c) {
   };
   cone.lo = turn(c.n_cw_W, -1);
   cone.hi = turn(c.n_ccw_W, 1);
-  cone.opening = delta + 2 * phi;
   // The same comparison as the λ constraints use, so that both agree on the shape.
   const double lock = self_locking_mu(c);
   if (c.mu > lock) {
@@ -66,6 +64,16 @@ ContactCone contact_cone(const FrictionContact& c) {
     cone.shape = ConeShape::half_plane;
     cone.hi = -cone.lo;
   }
+  return cone;
+}
+
+}  // namespace statics_detail
+
+ContactCone contact_cone(const FrictionContact& c) {
+  ContactCone cone = statics_detail::cone_edges(c);
+  const double delta =
+      std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
+  cone.opening = delta + 2 * std::atan(c.mu);
   return cone;
 }
 

@@ -44,6 +44,17 @@ struct LambdaBounds {
 };
 LambdaBounds evaluate(const LambdaConstraints& cs, double k);
 
+/// The cone of a contact at its own coefficient, without its opening angle (which needs
+/// trigonometry and serves display only): what every computation of the stage uses.
+ContactCone cone_edges(const FrictionContact& contact);
+
+/// The cones of both contacts of a problem, built once for the support interval and the tilt.
+std::array<ContactCone, 2> cones_of(const StaticsProblem& problem);
+
+SupportInterval support_interval(const StaticsProblem& problem,
+                                 const std::array<ContactCone, 2>& cones);
+CriticalTilt critical_tilt(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+
 /// Generators of a cone: its two edges (one for a ray), or three for a half-plane, four for the
 /// plane. Returns how many were written.
 int generators(const ContactCone& cone, std::array<Vec2, 4>& out);
@@ -58,11 +69,12 @@ PlanarHull planar_hull(const Vec2* v, int n);
 /// Membership of w in the hull, decided on the given numbers.
 bool contains(const PlanarHull& hull, const Vec2& w);
 
-/// A set of rays of a polyhedral cone in R^D, fixed capacity (no allocation).
+/// A set of rays of a polyhedral cone in R^D, fixed capacity (no allocation). The rays are left
+/// uninitialised: only the first n are ever read, and clearing the capacity dominated the cost.
 template <int D>
 struct RaySet {
   static constexpr int kCapacity = 128;
-  std::array<std::array<double, D>, kCapacity> r{};
+  std::array<std::array<double, D>, kCapacity> r;
   int n = 0;
   void push(const std::array<double, D>& v) {
     if (n < kCapacity) r[n++] = v;
@@ -73,7 +85,7 @@ struct RaySet {
 /// on the hyperplane, and each positive ray combined with each negative one).
 template <int D>
 void cut(const RaySet<D>& in, const std::array<double, D>& h, RaySet<D>& out) {
-  std::array<double, RaySet<D>::kCapacity> hv{};
+  std::array<double, RaySet<D>::kCapacity> hv;  // h·r for the first in.n rays
   out.n = 0;
   for (int i = 0; i < in.n; ++i) {
     double s = 0;

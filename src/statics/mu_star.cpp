@@ -71,7 +71,7 @@ double least_squeeze(double lo, double hi) {
 ContactCone cone_at(const StaticsProblem& pb, int i, double coefficient) {
   FrictionContact fc = pb.contacts[i];
   fc.mu = coefficient;
-  return contact_cone(fc);
+  return statics_detail::cone_edges(fc);
 }
 
 statics_detail::PlanarHull sum_hull(const StaticsProblem& pb, const std::array<double, 2>& base,

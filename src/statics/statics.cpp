@@ -84,7 +84,8 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
   s.lambda_hi = li.hi;
   s.feasible = line.kind == ParticularKind::coincident ? in_equilibrium(pb, line) : !li.empty;
 
-  const SupportInterval si = support_interval(pb);
+  const std::array<ContactCone, 2> cones = statics_detail::cones_of(pb);
+  const SupportInterval si = statics_detail::support_interval(pb, cones);
   if (!si.empty) s.support_interval = si;
   s.margin = support_margin(si, pb.com_W.dot(si.axis_W));
 
@@ -102,7 +103,7 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
   }
 
   if (s.feasible) {
-    const CriticalTilt tilt = critical_tilt(pb);
+    const CriticalTilt tilt = statics_detail::critical_tilt(pb, cones);
     // At the edge of equilibrium the two exact tests may disagree by rounding: no room either way.
     s.critical_tilt_down = tilt.in_equilibrium ? tilt.down : std::optional<double>(0.0);
     s.critical_tilt_up = tilt.in_equilibrium ? tilt.up : std::optional<double>(0.0);

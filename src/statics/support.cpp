@@ -32,35 +32,44 @@ int generators(const ContactCone& cone, std::array<Vec2, 4>& out) {
 }
 
 PlanarHull planar_hull(const Vec2* v, int n) {
+  // Decided by the signs of cross products, with no angles and no sorting: the hull is not the
+  // plane exactly when some generator v_i has every other one on its counter-clockwise side
+  // (cross ≥ 0), and then v_i is its clockwise edge.
   PlanarHull h;
-  std::array<std::pair<double, int>, RaySet<5>::kCapacity> ang{};
-  int m = 0;
-  int ref = -1;
-  for (int j = 0; j < n && m < static_cast<int>(ang.size()); ++j) {
-    if (v[j].x() == 0 && v[j].y() == 0) continue;
-    if (ref < 0) ref = j;
-    ang[m++] = {std::atan2(cross(v[ref], v[j]), v[ref].dot(v[j])), j};
+  const auto is_zero = [](const Vec2& x) { return x.x() == 0 && x.y() == 0; };
+  int lo = -1;
+  bool any = false;
+  for (int i = 0; i < n && lo < 0; ++i) {
+    if (is_zero(v[i])) continue;
+    any = true;
+    bool edge = true;
+    for (int j = 0; j < n && edge; ++j) edge = cross(v[i], v[j]) >= 0;
+    if (edge) lo = i;
   }
-  if (m == 0) return h;
-  std::sort(ang.begin(), ang.begin() + m);
-  // The largest empty arc between consecutive directions decides the shape.
-  constexpr double pi = std::numbers::pi;
-  double largest = -1;
-  int at = 0, at_pi = 0;
-  for (int j = 0; j < m; ++j) {
-    const double gap =
-        j + 1 < m ? ang[j + 1].first - ang[j].first : ang[0].first + 2 * pi - ang[j].first;
-    if (gap >= pi) ++at_pi;
-    if (gap > largest) largest = gap, at = j;
-  }
-  h.hi = v[ang[at].second].normalized();
-  h.lo = v[ang[(at + 1) % m].second].normalized();
-  if (largest > pi)
-    h.kind = PlanarHull::Kind::pointed;
-  else if (largest == pi)
-    h.kind = at_pi > 1 ? PlanarHull::Kind::line : PlanarHull::Kind::half_plane;
-  else
+  if (!any) return h;
+  if (lo < 0) {
     h.kind = PlanarHull::Kind::plane;
+    return h;
+  }
+  // Within the closed half-plane left of v_lo: a generator opposite to it makes the hull a line or
+  // a half-plane; otherwise the most counter-clockwise generator is the other edge.
+  int hi = lo, opposite = -1;
+  bool inside = false;  // some generator strictly left of v_lo
+  for (int j = 0; j < n; ++j) {
+    if (is_zero(v[j])) continue;
+    const double c = cross(v[lo], v[j]);
+    if (c == 0 && v[lo].dot(v[j]) < 0) opposite = j;
+    if (c > 0) inside = true;
+    if (cross(v[hi], v[j]) > 0) hi = j;
+  }
+  h.lo = v[lo].normalized();
+  if (opposite >= 0) {
+    h.hi = v[opposite].normalized();
+    h.kind = inside ? PlanarHull::Kind::half_plane : PlanarHull::Kind::line;
+  } else {
+    h.hi = v[hi].normalized();
+    h.kind = PlanarHull::Kind::pointed;
+  }
   return h;
 }
 
@@ -86,11 +95,11 @@ namespace {
 
 /// Rays of C_A × C_B as vectors (F_A, F_B, 0, ...) in R^D.
 template <int D>
-void product_rays(const StaticsProblem& pb, RaySet<D>& rays) {
+void product_rays(const std::array<ContactCone, 2>& cones, RaySet<D>& rays) {
   rays.n = 0;
   for (int i = 0; i < 2; ++i) {
     std::array<Vec2, 4> g;
-    const int m = statics_detail::generators(contact_cone(pb.contacts[i]), g);
+    const int m = statics_detail::generators(cones[i], g);
     for (int j = 0; j < m; ++j) {
       std::array<double, D> r{};
       r[2 * i] = g[j].x(), r[2 * i + 1] = g[j].y();
@@ -131,7 +140,16 @@ int plane_contact(const std::array<ContactCone, 2>& cones) {
 
 }  // namespace
 
+std::array<ContactCone, 2> statics_detail::cones_of(const StaticsProblem& pb) {
+  return {statics_detail::cone_edges(pb.contacts[0]), statics_detail::cone_edges(pb.contacts[1])};
+}
+
 SupportInterval support_interval(const StaticsProblem& pb) {
+  return statics_detail::support_interval(pb, statics_detail::cones_of(pb));
+}
+
+SupportInterval statics_detail::support_interval(const StaticsProblem& pb,
+                                                 const std::array<ContactCone, 2>& cones) {
   SupportInterval out;
   const Vec2 w = -pb.weight_W;
   const double wn = w.norm();
@@ -152,8 +170,6 @@ SupportInterval support_interval(const StaticsProblem& pb) {
 
   // A self-locking contact i takes any force: the other contact j must balance the moment about
   // p_i alone, (p_j − p_i) × F_j = |w|·(s_G − s_i), with F_j anywhere in its cone.
-  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]),
-                                         contact_cone(pb.contacts[1])};
   if (const int i = plane_contact(cones); i >= 0) {
     const int j = 1 - i;
     const double s_i = pb.contacts[i].point_W.dot(out.axis_W);
@@ -167,7 +183,7 @@ SupportInterval support_interval(const StaticsProblem& pb) {
   // (F_A, F_B, t) with F_A ∈ C_A, F_B ∈ C_B, t ≥ 0 and F_A + F_B = t·w: rays with t > 0 are the
   // vertices of the polygon of balancing pairs (scaled by t), rays with t = 0 its recession rays.
   RaySet<5> q0, q1, q2;
-  product_rays(pb, q0);
+  product_rays(cones, q0);
   q0.push({0, 0, 0, 0, 1});
   statics_detail::cut<5>(q0, {1, 0, 1, 0, -w.x()}, q1);
   statics_detail::cut<5>(q1, {0, 1, 0, 1, -w.y()}, q2);
@@ -204,13 +220,16 @@ std::optional<double> support_margin(const SupportInterval& in, double s) {
 }
 
 CriticalTilt critical_tilt(const StaticsProblem& pb) {
+  return statics_detail::critical_tilt(pb, statics_detail::cones_of(pb));
+}
+
+CriticalTilt statics_detail::critical_tilt(const StaticsProblem& pb,
+                                           const std::array<ContactCone, 2>& cones) {
   CriticalTilt out;
   const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
   // K = {F_A + F_B : F_A ∈ C_A, F_B ∈ C_B, zero moment about G}: the support directions −ĝ for
   // which equilibrium exists, a convex cone (the conditions are linear and homogeneous).
   PlanarHull K;
-  const std::array<ContactCone, 2> cones{contact_cone(pb.contacts[0]),
-                                         contact_cone(pb.contacts[1])};
   if (const int i = plane_contact(cones); i >= 0) {
     // Contact i takes any force: w − F_j there balances the moment iff r_i × w = (p_i − p_j) × F_j
     // for some F_j in the other cone. K is the plane, a half-plane bounded by the line G p_i, or
@@ -227,7 +246,7 @@ CriticalTilt critical_tilt(const StaticsProblem& pb) {
     }
   } else {
     RaySet<4> q0, q1;
-    product_rays(pb, q0);
+    product_rays(cones, q0);
     statics_detail::cut<4>(q0, {-r_A.y(), r_A.x(), -r_B.y(), r_B.x()}, q1);
     std::array<Vec2, RaySet<4>::kCapacity> sums;
     for (int j = 0; j < q1.n; ++j) sums[j] = Vec2(q1.r[j][0] + q1.r[j][2], q1.r[j][1] + q1.r[j][3]);
@@ -251,13 +270,12 @@ CriticalTilt critical_tilt(const StaticsProblem& pb) {
     case Kind::half_plane:
       break;
   }
-  const double opening =
-      K.kind == Kind::half_plane ? std::numbers::pi : std::atan2(cross(K.lo, K.hi), K.lo.dot(K.hi));
-  // Turning the terrain counter-clockwise turns −ĝ clockwise, towards K's clockwise edge lo.
-  const double to_lo = std::atan2(cross(K.lo, w0), K.lo.dot(w0));
-  if (!(to_lo >= 0 && to_lo <= opening)) return out;
+  if (!statics_detail::contains(K, w0)) return out;
   out.in_equilibrium = true;
-  const double to_hi = std::max(0.0, std::atan2(cross(w0, K.hi), w0.dot(K.hi)));
+  // Turning the terrain counter-clockwise turns −ĝ clockwise, towards K's clockwise edge lo. Both
+  // crosses are ≥ 0 inside K; max keeps a −0 from turning an angle of π into −π.
+  const double to_lo = std::atan2(std::max(0.0, cross(K.lo, w0)), K.lo.dot(w0));
+  const double to_hi = std::atan2(std::max(0.0, cross(w0, K.hi)), w0.dot(K.hi));
   if (to_lo < half_pi) out.up = to_lo;
   if (to_hi < half_pi) out.down = to_hi;
   return out;
