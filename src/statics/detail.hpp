@@ -36,6 +36,17 @@ struct LambdaConstraints {
 LambdaConstraints lambda_constraints(const StaticsProblem& problem, const ForceLine& line,
                                      const std::array<double, 2>& coefficient);
 
+/// The coefficients μ*'s factor scales (MuStar::base): (1, 1) when the contacts' coefficients are
+/// equal, else the coefficients themselves. The configured friction is then the factor
+/// configured_factor: each constraint reads the same numbers as with the coefficients at factor 1.
+std::array<double, 2> mu_star_base(const StaticsProblem& problem);
+double configured_factor(const StaticsProblem& problem);
+
+/// μ* and the λ interval from constraints built once with mu_star_base, for a line of equilibria
+/// (kind vertical or min_norm).
+MuStar mu_star(const ForceLine& line, const LambdaConstraints& cs);
+LambdaInterval lambda_interval(const LambdaConstraints& cs, double k);
+
 /// The λ set of the constraints at factor k, with the constraints that bind each end (−1: none).
 struct LambdaBounds {
   bool empty = false;
@@ -54,6 +65,9 @@ std::array<ContactCone, 2> cones_of(const StaticsProblem& problem);
 SupportInterval support_interval(const StaticsProblem& problem,
                                  const std::array<ContactCone, 2>& cones);
 CriticalTilt critical_tilt(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+
+/// The load of a leg for a spine along x_b (the unit vector at the pitch), computed once per pose.
+LegLoad leg_load(const Vec2& force_W, const Vec2& point_W, const Vec2& hip_W, const Vec2& x_b);
 
 /// Generators of a cone: its two edges (one for a ray), or three for a half-plane, four for the
 /// plane. Returns how many were written.

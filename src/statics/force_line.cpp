@@ -97,17 +97,20 @@ LambdaBounds evaluate(const LambdaConstraints& cs, double k) {
 
 }  // namespace statics_detail
 
-LambdaInterval lambda_interval(const StaticsProblem& pb, const ForceLine& line) {
+LambdaInterval statics_detail::lambda_interval(const LambdaConstraints& cs, double k) {
   LambdaInterval out;
-  if (line.kind == ParticularKind::none || line.kind == ParticularKind::coincident) return out;
-  const auto cs =
-      statics_detail::lambda_constraints(pb, line, {pb.contacts[0].mu, pb.contacts[1].mu});
-  const auto b = statics_detail::evaluate(cs, 1.0);
+  const auto b = evaluate(cs, k);
   if (b.empty) return out;
   out.empty = false;
   if (b.arg_lo >= 0) out.lo = b.lo;
   if (b.arg_hi >= 0) out.hi = b.hi;
   return out;
+}
+
+LambdaInterval lambda_interval(const StaticsProblem& pb, const ForceLine& line) {
+  if (line.kind == ParticularKind::none || line.kind == ParticularKind::coincident) return {};
+  return statics_detail::lambda_interval(
+      statics_detail::lambda_constraints(pb, line, {pb.contacts[0].mu, pb.contacts[1].mu}), 1.0);
 }
 
 }  // namespace footing

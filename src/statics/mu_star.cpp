@@ -33,7 +33,7 @@ double test_point(double left, double right, double k_max) {
 
 /// Candidate factors: the positive, finite event values.
 struct Candidates {
-  std::array<double, 96> k{};
+  std::array<double, 96> k;  // the first n are set
   int n = 0;
   double k_max = kInf;  ///< events beyond it are not resolved
   void add(double v) {
@@ -41,6 +41,8 @@ struct Candidates {
   }
   /// Roots of d2·k² + d1·k + d0, and the extremum where two nearby roots may merge by rounding.
   void add_quadratic(double d2, double d1, double d0) {
+    // No sign change among the coefficients: no positive root, nor a positive extremum.
+    if ((d2 >= 0 && d1 >= 0 && d0 >= 0) || (d2 <= 0 && d1 <= 0 && d0 <= 0)) return;
     if (d2 == 0) {
       if (d1 != 0) add(-d0 / d1);
       return;
@@ -170,18 +172,33 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
 
 }  // namespace
 
+std::array<double, 2> statics_detail::mu_star_base(const StaticsProblem& pb) {
+  const double mu_A = pb.contacts[0].mu, mu_B = pb.contacts[1].mu;
+  return mu_A == mu_B ? std::array<double, 2>{1.0, 1.0} : std::array<double, 2>{mu_A, mu_B};
+}
+
+double statics_detail::configured_factor(const StaticsProblem& pb) {
+  const double mu_A = pb.contacts[0].mu;
+  return mu_A == pb.contacts[1].mu ? mu_A : 1.0;
+}
+
 MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
   MuStar out;
-  const double mu_A = pb.contacts[0].mu, mu_B = pb.contacts[1].mu;
-  out.base = mu_A == mu_B ? std::array<double, 2>{1.0, 1.0} : std::array<double, 2>{mu_A, mu_B};
+  out.base = statics_detail::mu_star_base(pb);
   if (line.kind == ParticularKind::none) return out;
   if (line.kind == ParticularKind::coincident) return coincident_mu_star(pb, out);
+  return statics_detail::mu_star(line, statics_detail::lambda_constraints(pb, line, out.base));
+}
 
-  const LambdaConstraints cs = statics_detail::lambda_constraints(pb, line, out.base);
+namespace {
+
+/// The events of the constraints, sorted: where feasibility can change as the factor grows.
+Candidates events(const LambdaConstraints& cs) {
+  const auto& base = cs.coefficient;
   Candidates cand;
-  cand.k_max = kMaxResolvedMu / std::max(out.base[0], out.base[1]);
+  cand.k_max = kMaxResolvedMu / std::max(base[0], base[1]);
   for (int i = 0; i < 2; ++i)
-    if (out.base[i] > 0) cand.add(cs.lock[i] / out.base[i]);
+    if (base[i] > 0) cand.add(cs.lock[i] / base[i]);
   for (int j = 0; j < cs.n; ++j) {
     const auto& c = cs.c[j];
     if (c.a1 != 0) cand.add(-c.a0 / c.a1);
@@ -195,14 +212,22 @@ MuStar mu_star(const StaticsProblem& pb, const ForceLine& line) {
     }
   }
   cand.sort_unique();
+  return cand;
+}
 
+}  // namespace
+
+MuStar statics_detail::mu_star(const ForceLine& line, const LambdaConstraints& cs) {
+  MuStar out;
+  out.base = cs.coefficient;
   double k_star = -1;
   double lo = -kInf, hi = kInf;
   const LambdaBounds b0 = statics_detail::evaluate(cs, 0.0);
-  if (!b0.empty) {
+  if (!b0.empty) {  // equilibrium without friction: no events to find
     k_star = 0, lo = b0.lo, hi = b0.hi;
     out.attained = true;
   } else {
+    const Candidates cand = events(cs);
     for (int j = 0; j <= cand.n; ++j) {
       const double left = j == 0 ? 0.0 : cand.k[j - 1];
       const double test = test_point(left, j < cand.n ? cand.k[j] : kInf, cand.k_max);

@@ -32,9 +32,13 @@ double equilibrium_residual(const StaticsProblem& pb, const std::array<Vec2, 2>&
   return std::max(force, moment);
 }
 
-LegLoad leg_load(const Vec2& F, const Vec2& p, const Vec2& H, double pitch) {
-  const Vec2 x_b = unit(pitch), y_b = perp(x_b);
+LegLoad statics_detail::leg_load(const Vec2& F, const Vec2& p, const Vec2& H, const Vec2& x_b) {
+  const Vec2 y_b = perp(x_b);
   return {F.dot(y_b), F.dot(x_b), cross(p - H, F)};
+}
+
+LegLoad leg_load(const Vec2& F, const Vec2& p, const Vec2& H, double pitch) {
+  return statics_detail::leg_load(F, p, H, unit(pitch));
 }
 
 std::optional<Foot> leg_of(Feature f) {
@@ -71,14 +75,22 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
       s.vertical_mu_required = std::max(*s.vertical_contact_mu[0], *s.vertical_contact_mu[1]);
   }
 
-  const MuStar ms = mu_star(pb, line);
+  // μ* and the λ interval read the same cone constraints: built once.
+  const bool has_line =
+      line.kind == ParticularKind::vertical || line.kind == ParticularKind::min_norm;
+  const auto cs =
+      has_line ? statics_detail::lambda_constraints(pb, line, statics_detail::mu_star_base(pb))
+               : statics_detail::LambdaConstraints{};
+  const MuStar ms = has_line ? statics_detail::mu_star(line, cs) : mu_star(pb, line);
   s.mu_star_factor = ms.factor;
   s.mu_star = ms.mu;
   s.mu_star_attained = ms.attained;
   s.lambda_at_mu_star = ms.lambda;
   s.mu_star_forces = ms.forces;
 
-  const LambdaInterval li = lambda_interval(pb, line);
+  const LambdaInterval li =
+      has_line ? statics_detail::lambda_interval(cs, statics_detail::configured_factor(pb))
+               : LambdaInterval{};
   s.interval_empty = li.empty;
   s.lambda_lo = li.lo;
   s.lambda_hi = li.hi;
@@ -91,11 +103,12 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
 
   if (ms.forces) {
     std::array<LegLoad, 2> legs{};
+    const Vec2 x_b = unit(pose.pitch);
     for (int i = 0; i < 2; ++i) {
       const auto leg = leg_of(pose.contacts[i].feature);
       if (!leg) continue;  // the spine carries its force itself
-      const LegLoad l =
-          leg_load((*ms.forces)[i], pose.contacts[i].point_W, pose.hips_W[*leg], pose.pitch);
+      const LegLoad l = statics_detail::leg_load((*ms.forces)[i], pose.contacts[i].point_W,
+                                                 pose.hips_W[*leg], x_b);
       legs[*leg].axial += l.axial, legs[*leg].lateral += l.lateral,
           legs[*leg].hip_moment += l.hip_moment;
     }
