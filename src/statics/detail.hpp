@@ -99,19 +99,23 @@ struct RaySet {
 /// on the hyperplane, and each positive ray combined with each negative one).
 template <int D>
 void cut(const RaySet<D>& in, const std::array<double, D>& h, RaySet<D>& out) {
-  std::array<double, RaySet<D>::kCapacity> hv;  // h·r for the first in.n rays
+  std::array<double, RaySet<D>::kCapacity> hv;               // h·r for the first in.n rays
+  std::array<int, RaySet<D>::kCapacity> positive, negative;  // the rays on each side, in order
+  int np = 0, nn = 0;
   out.n = 0;
   for (int i = 0; i < in.n; ++i) {
     double s = 0;
     for (int d = 0; d < D; ++d) s += h[d] * in.r[i][d];
     hv[i] = s;
     if (s == 0) out.push(in.r[i]);
+    if (s > 0) positive[np++] = i;
+    if (s < 0) negative[nn++] = i;
   }
-  for (int i = 0; i < in.n; ++i) {
-    if (!(hv[i] > 0)) continue;
-    for (int j = 0; j < in.n; ++j) {
-      if (!(hv[j] < 0)) continue;
-      std::array<double, D> z{};
+  for (int a = 0; a < np; ++a) {
+    const int i = positive[a];
+    for (int b = 0; b < nn; ++b) {
+      const int j = negative[b];
+      std::array<double, D> z;
       for (int d = 0; d < D; ++d) z[d] = hv[i] * in.r[j][d] - hv[j] * in.r[i][d];
       out.push(z);
     }
