@@ -36,6 +36,17 @@ struct LambdaConstraints {
 LambdaConstraints lambda_constraints(const StaticsProblem& problem, const ForceLine& line,
                                      const std::array<double, 2>& coefficient);
 
+/// The coefficients μ*'s factor scales (MuStar::base): (1, 1) when the contacts' coefficients are
+/// equal, else the coefficients themselves. The configured friction is then the factor
+/// configured_factor: each constraint reads the same numbers as with the coefficients at factor 1.
+std::array<double, 2> mu_star_base(const StaticsProblem& problem);
+double configured_factor(const StaticsProblem& problem);
+
+/// μ* and the λ interval from constraints built once with mu_star_base, for a line of equilibria
+/// (kind vertical or min_norm).
+MuStar mu_star(const ForceLine& line, const LambdaConstraints& cs);
+LambdaInterval lambda_interval(const LambdaConstraints& cs, double k);
+
 /// The λ set of the constraints at factor k, with the constraints that bind each end (−1: none).
 struct LambdaBounds {
   bool empty = false;
@@ -43,6 +54,20 @@ struct LambdaBounds {
   int arg_lo = -1, arg_hi = -1;
 };
 LambdaBounds evaluate(const LambdaConstraints& cs, double k);
+
+/// The cone of a contact at its own coefficient, without its opening angle (which needs
+/// trigonometry and serves display only): what every computation of the stage uses.
+ContactCone cone_edges(const FrictionContact& contact);
+
+/// The cones of both contacts of a problem, built once for the support interval and the tilt.
+std::array<ContactCone, 2> cones_of(const StaticsProblem& problem);
+
+SupportInterval support_interval(const StaticsProblem& problem,
+                                 const std::array<ContactCone, 2>& cones);
+CriticalTilt critical_tilt(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+
+/// The load of a leg for a spine along x_b (the unit vector at the pitch), computed once per pose.
+LegLoad leg_load(const Vec2& force_W, const Vec2& point_W, const Vec2& hip_W, const Vec2& x_b);
 
 /// Generators of a cone: its two edges (one for a ray), or three for a half-plane, four for the
 /// plane. Returns how many were written.
@@ -58,11 +83,12 @@ PlanarHull planar_hull(const Vec2* v, int n);
 /// Membership of w in the hull, decided on the given numbers.
 bool contains(const PlanarHull& hull, const Vec2& w);
 
-/// A set of rays of a polyhedral cone in R^D, fixed capacity (no allocation).
+/// A set of rays of a polyhedral cone in R^D, fixed capacity (no allocation). The rays are left
+/// uninitialised: only the first n are ever read, and clearing the capacity dominated the cost.
 template <int D>
 struct RaySet {
   static constexpr int kCapacity = 128;
-  std::array<std::array<double, D>, kCapacity> r{};
+  std::array<std::array<double, D>, kCapacity> r;
   int n = 0;
   void push(const std::array<double, D>& v) {
     if (n < kCapacity) r[n++] = v;
@@ -73,19 +99,23 @@ struct RaySet {
 /// on the hyperplane, and each positive ray combined with each negative one).
 template <int D>
 void cut(const RaySet<D>& in, const std::array<double, D>& h, RaySet<D>& out) {
-  std::array<double, RaySet<D>::kCapacity> hv{};
+  std::array<double, RaySet<D>::kCapacity> hv;               // h·r for the first in.n rays
+  std::array<int, RaySet<D>::kCapacity> positive, negative;  // the rays on each side, in order
+  int np = 0, nn = 0;
   out.n = 0;
   for (int i = 0; i < in.n; ++i) {
     double s = 0;
     for (int d = 0; d < D; ++d) s += h[d] * in.r[i][d];
     hv[i] = s;
     if (s == 0) out.push(in.r[i]);
+    if (s > 0) positive[np++] = i;
+    if (s < 0) negative[nn++] = i;
   }
-  for (int i = 0; i < in.n; ++i) {
-    if (!(hv[i] > 0)) continue;
-    for (int j = 0; j < in.n; ++j) {
-      if (!(hv[j] < 0)) continue;
-      std::array<double, D> z{};
+  for (int a = 0; a < np; ++a) {
+    const int i = positive[a];
+    for (int b = 0; b < nn; ++b) {
+      const int j = negative[b];
+      std::array<double, D> z;
       for (int d = 0; d < D; ++d) z[d] = hv[i] * in.r[j][d] - hv[j] * in.r[i][d];
       out.push(z);
     }
