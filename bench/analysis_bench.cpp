@@ -63,8 +63,9 @@ void sweep_threads(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * range.count);
 }
 
-// The machine's own ceiling for the runner: the same 20 000 analyses split in equal halves over
-// plain threads that share nothing and write nothing.
+// The machine's own ceiling for the runner: the same 20 000 analyses dealt round-robin (so that
+// cheap and dear stretches of q are shared evenly) to plain threads that share nothing and write
+// nothing.
 void independent_threads(benchmark::State& state) {
   const footing::Model model = model_of("zigzag_ridge.yaml");
   const footing::Range range{0.0, 0.25, 20000};
@@ -76,7 +77,7 @@ void independent_threads(benchmark::State& state) {
       pool.emplace_back([&, t] {
         footing::Workspace ws;
         double sum = 0;
-        for (long i = range.count * t / threads; i < range.count * (t + 1) / threads; ++i)
+        for (long i = t; i < range.count; i += threads)
           sum += footing::analyze(model, ws, range.at(i)).pose.pitch;
         sums[static_cast<std::size_t>(t)] = sum;
       });

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
@@ -255,6 +256,14 @@ constexpr std::string_view kCsvColumns =
     "lambda_at_mu_star,mu_star_N_A,mu_star_f_A,mu_star_N_B,mu_star_f_B,feasible,lambda_lo,lambda_hi,"
     "support_lo,support_hi,margin,dV,d2V,tilt_down,tilt_up";
 
+// The shortest text that reads back to the same double (std::to_chars: no allocation, no format
+// string to parse; the sweep writes millions of these).
+void append_shortest(double v, std::string& out) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
 // The comma-separated cells of a line, as views into it, in `cells` (at most its size).
 template <std::size_t N>
 std::size_t split_cells(std::string_view line, std::array<std::string_view, N>& cells) {
@@ -280,13 +289,18 @@ void append_selected(std::string_view line, const CsvColumns& columns, std::stri
 
 void append_full_csv_row(const Model& model, const Analysis& a, std::string& out) {
   (void)model;
-  const auto num = [&](double v) { fmt::format_to(std::back_inserter(out), ",{}", v); };
+  const auto num = [&](double v) {
+    out += ',';
+    append_shortest(v, out);
+  };
   const auto onum = [&](const std::optional<double>& v) {
     if (v && std::isfinite(*v)) num(*v);
     else out += ',';
   };
   const Pose& p = a.pose;
-  fmt::format_to(std::back_inserter(out), "{},{}", p.q, to_string(p.status));
+  append_shortest(p.q, out);
+  out += ',';
+  out += to_string(p.status);
   if (p.status != PoseStatus::ok) {
     out.append(32, ',');
     out += '\n';
