@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "footing/analysis.hpp"
@@ -16,6 +17,10 @@ nlohmann::ordered_json to_json(const Pose& pose);
 
 /// The same as a table a person reads in a terminal.
 std::string to_table(const Model& model, const Pose& pose);
+
+/// What a friction plot needs of an analysis, as its JSON document has them: statics.mu_star and
+/// statics.vertical.mu_required (both null where there is no statics).
+std::pair<nlohmann::ordered_json, nlohmann::ordered_json> friction_needed_json(const Analysis& analysis);
 
 /// The document of `footing pose --format json`: the pose document plus "statics" (MODEL.md §8
 /// conventions: null for what does not exist, null ends for open intervals, pairs per foot).

@@ -128,6 +128,16 @@ ojson mu_json(const Statics& s, const std::array<double, 2>& mu) {
   return s.per_foot ? ojson::array({mu[0], mu[1]}) : ojson(mu[0]);
 }
 
+}  // namespace
+
+std::pair<ojson, ojson> friction_needed_json(const Analysis& a) {
+  if (!a.statics) return {ojson(nullptr), ojson(nullptr)};
+  const Statics& s = *a.statics;
+  return {s.mu_star ? mu_json(s, *s.mu_star) : ojson(nullptr), opt(s.vertical_mu_required)};
+}
+
+namespace {
+
 // Normal and tangential components of a contact force (on the mean normal at a vertex).
 std::pair<double, double> components(const Contact& c, const Vec2& f) {
   const Vec2 t(c.normal_W.y(), -c.normal_W.x());
@@ -146,9 +156,10 @@ ojson to_json(const Model& model, const Analysis& a) {
   ojson st;
   ojson vertical;
   vertical["forces"] = s.vertical_defined && s.particular ? forces_json(*s.particular) : ojson(nullptr);
-  vertical["mu_required"] = opt(s.vertical_mu_required);
+  const auto [mu_star, mu_required] = friction_needed_json(a);
+  vertical["mu_required"] = mu_required;
   st["vertical"] = vertical;
-  st["mu_star"] = s.mu_star ? mu_json(s, *s.mu_star) : ojson(nullptr);
+  st["mu_star"] = mu_star;
   st["lambda_at_mu_star"] = opt(s.lambda_at_mu_star);
   st["mu_star_attained"] = s.mu_star_attained;
   st["mu_star_forces"] = s.mu_star_forces ? forces_json(*s.mu_star_forces) : ojson(nullptr);

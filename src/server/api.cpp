@@ -114,10 +114,8 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
       for (long i = 0; i < count; ++i) {
         const double q =
             count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
-        const auto doc = to_json(model, analyze(model, ws, q));
-        const bool statics = doc["statics"].is_object();
-        rows.push_back({q, statics ? json(doc["statics"]["mu_star"]) : json(nullptr),
-                        statics ? json(doc["statics"]["vertical"]["mu_required"]) : json(nullptr)});
+        const auto [mu_star, mu_required] = friction_needed_json(analyze(model, ws, q));
+        rows.push_back({q, json(mu_star), json(mu_required)});
       }
       out["sweep"] = std::move(rows);
     }
