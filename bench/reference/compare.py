@@ -27,17 +27,14 @@ import sys
 import tempfile
 import time
 
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
-
-import numpy as np  # noqa: E402
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
+import scenario as scenario_file  # noqa: E402  (first: it limits BLAS to one thread)
 import numpy_vectorised  # noqa: E402
-import scenario as scenario_file  # noqa: E402
 import scipy_per_pose  # noqa: E402
+
+import numpy as np  # noqa: E402
 
 # The default cases: one sinusoid period (every pose there is B_tip with no body contact) and a
 # stretch of the slope with unequal legs.

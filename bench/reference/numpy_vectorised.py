@@ -24,32 +24,16 @@
 Run alone: /usr/bin/python3 bench/reference/numpy_vectorised.py examples/sinusoid.yaml --q 0:0.4:100001
 """
 
-import argparse
 import os
 import sys
-import time
 
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scenario as scenario_file  # noqa: E402  (first: it limits BLAS to one thread)
 
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import scenario as scenario_file  # noqa: E402
 
-FIELDS = ("pitch", "com_x", "com_y", "contact_B_x", "contact_B_y", "vertical_N_A", "vertical_f_A",
-          "vertical_N_B", "vertical_f_B", "vertical_mu_required", "mu_star", "lambda_at_mu_star",
-          "mu_star_N_A", "mu_star_f_A", "mu_star_N_B", "mu_star_f_B", "lambda_lo", "lambda_hi")
-
-
-def terrain_functions(s):
-    """h(x) and h'(x) on arrays."""
-    if s.terrain == "sinusoid":
-        k = 2 * np.pi / s.period
-        return (lambda x: s.amplitude * np.sin(k * x + s.phase) + s.offset,
-                lambda x: s.amplitude * k * np.cos(k * x + s.phase))
-    t = np.tan(s.slope_angle)
-    return (lambda x: x * t), (lambda x: np.full_like(x, t))
+FIELDS = scenario_file.FIELDS
 
 
 def rest_pose(s, h, dh, q, tol=1e-14, max_steps=50):
@@ -153,7 +137,7 @@ def statics(s, pa, pb, com, na, ta, nb, tb):
 
 def sweep(s, q):
     """Every pose of the array q at once: a dict of FIELDS to arrays (NaN for null)."""
-    h, dh = terrain_functions(s)
+    h, dh = scenario_file.terrain_functions(s, np)
     q = np.asarray(q, dtype=float)
     beta, pa, pb, com, steps = rest_pose(s, h, dh, q)
     na, ta = frame(dh(pa[0]))
@@ -165,23 +149,5 @@ def sweep(s, q):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("scenario")
-    ap.add_argument("--q", required=True, help="FROM:TO:COUNT, as footing sweep")
-    ap.add_argument("--out", help="CSV file (default: a summary on stdout)")
-    args = ap.parse_args()
-    s = scenario_file.load(args.scenario)
-    q = np.array(scenario_file.grid(*scenario_file.parse_range(args.q)))
-    t0 = time.perf_counter()
-    out = sweep(s, q)
-    dt = time.perf_counter() - t0
-    if args.out:
-        np.savetxt(args.out, np.column_stack([q] + [out[k] for k in FIELDS]), delimiter=",",
-                   fmt="%.17g", header=",".join(("q",) + FIELDS), comments="")
-    print(f"{len(q)} poses in {dt:.3f} s: {len(q) / dt:.0f} poses/s "
-          f"({out['newton_steps']} Newton steps)")
-
-
 if __name__ == "__main__":
-    main()
+    scenario_file.run_alone(__doc__.split("\n")[0], sweep, lambda out: f" ({out['newton_steps']} Newton steps)")

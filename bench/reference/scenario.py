@@ -7,9 +7,30 @@ refused rather than ignored.
 """
 
 import math
+import os
 from dataclasses import dataclass
 
-import yaml
+# One thread for NumPy's BLAS, so that single-thread comparisons are single-threaded; set here,
+# before any of the scripts imports numpy.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import yaml  # noqa: E402
+
+# What both references compute per pose, named as footing's CSV columns (mu_star: both feet).
+FIELDS = ("pitch", "com_x", "com_y", "contact_B_x", "contact_B_y", "vertical_N_A", "vertical_f_A",
+          "vertical_N_B", "vertical_f_B", "vertical_mu_required", "mu_star", "lambda_at_mu_star",
+          "mu_star_N_A", "mu_star_f_A", "mu_star_N_B", "mu_star_f_B", "lambda_lo", "lambda_hi")
+
+
+def terrain_functions(s, lib):
+    """h(x) and h'(x), written with lib's functions: math for scalars, numpy for arrays."""
+    if s.terrain == "sinusoid":
+        k = 2 * lib.pi / s.period
+        return (lambda x: s.amplitude * lib.sin(k * x + s.phase) + s.offset,
+                lambda x: s.amplitude * k * lib.cos(k * x + s.phase))
+    t = lib.tan(s.slope_angle)
+    return (lambda x: x * t), (lambda x: t + 0 * x)
 
 
 @dataclass(frozen=True)
@@ -98,3 +119,27 @@ def grid(lo, hi, count):
     if count == 1:
         return [lo]
     return [lo + (hi - lo) * i / (count - 1) for i in range(count)]
+
+
+def run_alone(description, sweep, summary=lambda out: ""):
+    """A reference run by itself: SCENARIO --q FROM:TO:COUNT [--out FILE.csv]; sweep(s, q) gives
+    a dict of FIELDS to arrays, written as CSV (footing's column names) or summarised."""
+    import argparse
+    import time
+
+    import numpy as np
+
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("scenario")
+    ap.add_argument("--q", required=True, help="FROM:TO:COUNT, as footing sweep")
+    ap.add_argument("--out", help="CSV file (default: a summary on stdout)")
+    args = ap.parse_args()
+    s = load(args.scenario)
+    q = np.array(grid(*parse_range(args.q)))
+    t0 = time.perf_counter()
+    out = sweep(s, q)
+    dt = time.perf_counter() - t0
+    if args.out:
+        np.savetxt(args.out, np.column_stack([q] + [out[k] for k in FIELDS]), delimiter=",",
+                   fmt="%.17g", header=",".join(("q",) + FIELDS), comments="")
+    print(f"{len(q)} poses in {dt:.3f} s: {len(q) / dt:.0f} poses/s{summary(out)}")

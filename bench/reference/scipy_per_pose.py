@@ -22,34 +22,18 @@ For each q, in a Python loop:
 Run alone: /usr/bin/python3 bench/reference/scipy_per_pose.py examples/sinusoid.yaml --q 0:0.4:201
 """
 
-import argparse
 import math
 import os
 import sys
-import time
 
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scenario as scenario_file  # noqa: E402  (first: it limits BLAS to one thread)
 
 import numpy as np  # noqa: E402
 from scipy.optimize import brentq, linprog  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import scenario as scenario_file  # noqa: E402
 
-FIELDS = ("pitch", "com_x", "com_y", "contact_B_x", "contact_B_y", "vertical_N_A", "vertical_f_A",
-          "vertical_N_B", "vertical_f_B", "vertical_mu_required", "mu_star", "lambda_at_mu_star",
-          "mu_star_N_A", "mu_star_f_A", "mu_star_N_B", "mu_star_f_B", "lambda_lo", "lambda_hi")
-
-
-def terrain_functions(s):
-    """h(x) and h'(x) as scalar functions."""
-    if s.terrain == "sinusoid":
-        k = 2 * math.pi / s.period
-        return (lambda x: s.amplitude * math.sin(k * x + s.phase) + s.offset,
-                lambda x: s.amplitude * k * math.cos(k * x + s.phase))
-    t = math.tan(s.slope_angle)
-    return (lambda x: x * t), (lambda x: t)
+FIELDS = scenario_file.FIELDS
 
 
 def normal_tangent(slope):
@@ -194,28 +178,11 @@ def analyse(s, h, dh, q):
 
 def sweep(s, qs):
     """Every pose of qs, one after the other: a dict of FIELDS to numpy arrays (NaN for null)."""
-    h, dh = terrain_functions(s)
+    h, dh = scenario_file.terrain_functions(s, math)
     rows = [analyse(s, h, dh, float(q)) for q in qs]
     return {name: np.array([np.nan if r[i] is None else r[i] for r in rows], dtype=float)
             for i, name in enumerate(FIELDS)}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("scenario")
-    ap.add_argument("--q", required=True, help="FROM:TO:COUNT, as footing sweep")
-    ap.add_argument("--out", help="CSV file (default: a summary on stdout)")
-    args = ap.parse_args()
-    s = scenario_file.load(args.scenario)
-    qs = np.array(scenario_file.grid(*scenario_file.parse_range(args.q)))
-    t0 = time.perf_counter()
-    out = sweep(s, qs)
-    dt = time.perf_counter() - t0
-    if args.out:
-        np.savetxt(args.out, np.column_stack([qs] + [out[k] for k in FIELDS]), delimiter=",",
-                   fmt="%.17g", header=",".join(("q",) + FIELDS), comments="")
-    print(f"{len(qs)} poses in {dt:.3f} s: {len(qs) / dt:.0f} poses/s")
-
-
 if __name__ == "__main__":
-    main()
+    scenario_file.run_alone(__doc__.split("\n")[0], sweep)
