@@ -39,17 +39,7 @@ Contact contact(Feature f, const Vec2& p, const Vec2& n1, const Vec2& n2) {
 /// The rigid robot with foot A's tip at p_A and pitch β, touching at the given contacts.
 Pose make_pose(const Model& model, const Vec2& p_A, double pitch, const Vec2& n_A1,
                const Vec2& n_A2, const Vec2& n_B1, const Vec2& n_B2) {
-  const Robot& r = model.robot;
-  Pose p;
-  p.status = PoseStatus::ok;
-  p.q = p_A.x();
-  p.pitch = pitch;
-  const Vec2 M = p_A - rotate(r.tip_B(kFootA), pitch);
-  for (Foot f : {kFootA, kFootB}) {
-    p.hips_W[f] = M + rotate(r.hip_B(f), pitch);
-    p.feet_W[f] = M + rotate(r.tip_B(f), pitch);
-  }
-  p.com_W = M + rotate(r.com_B(), pitch);
+  Pose p = placed_pose(model.robot, p_A, pitch);
   p.contacts = {contact(Feature::A_tip, p.feet_W[0], n_A1, n_A2),
                 contact(Feature::B_tip, p.feet_W[1], n_B1, n_B2)};
   return p;

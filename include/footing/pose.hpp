@@ -104,4 +104,9 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Pose& 
 /// The robot's three segments (leg A: tip→hip, spine, leg B: hip→tip) for foot A at p_A_W, pitch β.
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch);
 
+/// The rigid robot with foot A's tip at p_A_W and pitch β: status ok, q = p_A_W.x, feet, hips and
+/// CoM placed as the rest pose places them; the contacts are left to the caller (hand-built poses
+/// for statics, tests and benchmarks).
+Pose placed_pose(const Robot& robot, const Vec2& p_A_W, double pitch);
+
 }  // namespace footing

@@ -38,6 +38,15 @@ std::array<Segment, 3> relative_segments(const Relative& p) {
   return {Segment{Vec2::Zero(), p.H1}, Segment{p.H1, p.H2}, Segment{p.H2, p.B}};
 }
 
+// The robot's points in the world with the pivot at p_A and pitch β.
+void place(const Relative& rel, const Vec2& p_A, double pitch, Pose& pose) {
+  pose.pitch = pitch;
+  const Rotation rot(pitch);
+  pose.feet_W = {p_A, p_A + rot(rel.B)};
+  pose.hips_W = {p_A + rot(rel.H1), p_A + rot(rel.H2)};
+  pose.com_W = p_A + rot(rel.G);
+}
+
 // The robot's segments in the world with the pivot at p_A and the body turned by `rot`.
 std::array<Segment, 3> placed_segments(const Relative& rel, const Vec2& p_A, const Rotation& rot) {
   const Vec2 h1 = p_A + rot(rel.H1), h2 = p_A + rot(rel.H2);
@@ -304,13 +313,7 @@ bool Solver::free_at(double pitch) const {
   return true;
 }
 
-void Solver::assemble(Pose& pose, double pitch) const {
-  pose.pitch = pitch;
-  const Rotation rot(pitch);
-  pose.feet_W = {p_A_, p_A_ + rot(rel_.B)};
-  pose.hips_W = {p_A_ + rot(rel_.H1), p_A_ + rot(rel_.H2)};
-  pose.com_W = p_A_ + rot(rel_.G);
-}
+void Solver::assemble(Pose& pose, double pitch) const { place(rel_, p_A_, pitch, pose); }
 
 Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const {
   Contact c;
@@ -470,6 +473,14 @@ Pose Solver::solve(double q) {
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch) {
   const Relative rel = relative_points(robot);
   return placed_segments(rel, p_A_W, Rotation(pitch));
+}
+
+Pose placed_pose(const Robot& robot, const Vec2& p_A_W, double pitch) {
+  Pose pose;
+  pose.status = PoseStatus::ok;
+  pose.q = p_A_W.x();
+  place(relative_points(robot), p_A_W, pitch, pose);
+  return pose;
 }
 
 Pose rest_pose(const Model& model, Workspace& ws, double q) { return Solver(model, ws).solve(q); }

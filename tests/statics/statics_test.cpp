@@ -90,21 +90,6 @@ std::array<Vec2, 2> lever_rule(const TestProblem& tp) {
   return {Vec2(0, R_A), Vec2(0, mg - R_A)};
 }
 
-/// A rigid pose of the robot (legs perpendicular to the spine) with foot A's tip at p_A.
-Pose rigid_pose(const Robot& r, const Vec2& p_A, double pitch) {
-  Pose p;
-  p.status = PoseStatus::ok;
-  p.q = p_A.x();
-  p.pitch = pitch;
-  const Vec2 M = p_A - rotate(r.tip_B(kFootA), pitch);
-  for (Foot f : {kFootA, kFootB}) {
-    p.hips_W[f] = M + rotate(r.hip_B(f), pitch);
-    p.feet_W[f] = M + rotate(r.tip_B(f), pitch);
-  }
-  p.com_W = M + rotate(r.com_B(), pitch);
-  return p;
-}
-
 Contact tip_contact(Feature f, const Vec2& p, const Vec2& n) {
   Contact c;
   c.feature = f;
@@ -381,7 +366,7 @@ struct SlopeCase {
 /// Both tips on slope(θ), spine parallel to it (equal legs), facing uphill, foot A at the origin.
 std::pair<Model, Pose> slope_pose(const SlopeCase& s, std::array<double, 2> mu) {
   Model model = make_model(s.Ls, s.h, s.h, s.d, 2.0, mu);
-  Pose pose = rigid_pose(model.robot, {0, 0}, s.theta);
+  Pose pose = placed_pose(model.robot, {0, 0}, s.theta);
   const Vec2 n(-std::sin(s.theta), std::cos(s.theta));
   pose.contacts = {tip_contact(Feature::A_tip, pose.feet_W[0], n),
                    tip_contact(Feature::B_tip, pose.feet_W[1], n)};
@@ -519,7 +504,7 @@ Statics symmetric_pose(const Vec2& n_A, const Vec2& n_B, double d, double mu,
                        Model* model_out = nullptr) {
   const double Ls = 0.3, h = 0.1;
   Model model = make_model(Ls, h, h, d, 1.5, {mu, mu});
-  Pose pose = rigid_pose(model.robot, {-Ls / 2, 0.2}, 0.0);
+  Pose pose = placed_pose(model.robot, {-Ls / 2, 0.2}, 0.0);
   // Mirror-exact points, so that the frictionless equilibrium is one exact λ.
   pose.contacts = {tip_contact(Feature::A_tip, {-Ls / 2, 0.2}, n_A),
                    tip_contact(Feature::B_tip, {Ls / 2, 0.2}, n_B)};
@@ -631,7 +616,7 @@ TEST(StaticsDegenerate, FeetOnOneVerticalUseTheLeastNormSolution) {
   EXPECT_NEAR(*li.hi, mg * (0.5 + 0.2 * 0.3), kClosedFormTol * mg);
   // In the stage: λ from this solution, and no vertical solution to report.
   Model model = make_model(0.3, 0.1, 0.1, 0.0, 1.0, {0.3, 0.3});
-  Pose pose = rigid_pose(model.robot, {0, 0}, 0.0);
+  Pose pose = placed_pose(model.robot, {0, 0}, 0.0);
   pose.contacts = {to_contact(tp.c[0]), to_contact(tp.c[1])};
   pose.com_W = tp.G;
   const Statics st = statics(model, pose);
@@ -855,7 +840,7 @@ TEST(StaticsDegenerate, SelfLockingVertexCarriesAnything) {
 
 TEST(StaticsLegs, FeaturesSayWhichLegCarriesTheForce) {
   Model model = make_model(0.3, 0.1, 0.1, 0.0, 1.0, {0.5, 0.5});
-  Pose pose = rigid_pose(model.robot, {0, 0}, 0.0);
+  Pose pose = placed_pose(model.robot, {0, 0}, 0.0);
   const double mg = model.weight();
   // Foot A on the floor, the spine's middle resting on a step edge at the CoM's x.
   pose.contacts = {tip_contact(Feature::A_tip, pose.feet_W[0], Vec2::UnitY()),
@@ -889,7 +874,7 @@ TEST(StaticsModel, RejectsMisuse) {
   Model model = make_model(0.3, 0.1, 0.1, 0.0, 1.0, {0.5, 0.5});
   Pose pose;
   EXPECT_THROW((void)statics(model, pose), std::invalid_argument);
-  pose = rigid_pose(model.robot, {0, 0}, 0.0);
+  pose = placed_pose(model.robot, {0, 0}, 0.0);
   pose.contacts = {tip_contact(Feature::A_tip, pose.feet_W[0], Vec2::UnitY()),
                    tip_contact(Feature::B_tip, pose.feet_W[1], Vec2::UnitY())};
   EXPECT_THROW((void)statics(model, pose, StaticsOptions{std::array<double, 2>{-0.1, 0.5}}),
