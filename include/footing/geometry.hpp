@@ -30,11 +30,21 @@ inline Vec2 rotate(const Vec2& a, double angle) {
 struct Rotation {
   double c = 1.0, s = 0.0;
   explicit Rotation(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
+  /// The rotation taking unit vector `from` to unit vector `to`, without trigonometry.
+  static Rotation between(const Vec2& from, const Vec2& to) { return {from.dot(to), cross(from, to)}; }
   Vec2 operator()(const Vec2& a) const { return {c * a.x() - s * a.y(), s * a.x() + c * a.y()}; }
+  Vec2 inverse(const Vec2& a) const { return {c * a.x() + s * a.y(), -s * a.x() + c * a.y()}; }
+  double angle() const { return std::atan2(s, c); }
+
+ private:
+  Rotation(double cosine, double sine) : c(cosine), s(sine) {}
 };
 
 /// Angle of a vector, rad, in (−π, π].
 inline double angle_of(const Vec2& a) { return std::atan2(a.y(), a.x()); }
+
+/// The angle that turns direction a onto direction b, rad, in (−π, π]: one arctangent.
+inline double angle_between(const Vec2& a, const Vec2& b) { return std::atan2(cross(a, b), a.dot(b)); }
 
 /// `angle` moved by a multiple of 2π into [centre − π, centre + π).
 inline double wrap_near(double angle, double centre) {

@@ -161,16 +161,17 @@ void Solver::point_events() {
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
+  const Rotation to_window(theta_A_);
   for (const auto& [p, f] : points) {
-    const double rho = p.norm(), alpha = angle_of(p);
-    // The pitch angle(x − p_A) − α is in the window θ_A ± π/2 only where x − p_A points within
-    // π/2 of the direction α + θ_A: a dot product spares the arctangent of the others.
-    const Vec2 ahead = unit(alpha + theta_A_);
+    const double rho = p.norm();
+    // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
+    // points within π/2 of p turned by θ_A: a dot product spares the arctangent of the others.
+    const Vec2 ahead = to_window(p) / rho;
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       hits.clear();
       piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits);
       for (const Vec2& x : hits)
-        if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_of(x - p_A_) - alpha, f, x, -1, i);
+        if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_between(p, x - p_A_), f, x, -1, i);
     }
   }
 }
@@ -183,7 +184,7 @@ void Solver::vertex_events() {
   for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
-    const double rho = d.norm(), phi_d = angle_of(d);
+    const double rho = d.norm();
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
@@ -198,7 +199,7 @@ void Solver::vertex_events() {
         if (s < -kEndTol || s > 1 + kEndTol) continue;
         // In the window only where the segment point, turned by θ_A, is within π/2 of d.
         if (outside_window_slack(to_window(q0 + s * e), d) < 0)
-          add(phi_d - angle_of(q0 + s * e), feature_on_segment(k, s), v, vi, -1);
+          add(angle_between(q0 + s * e, d), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
@@ -211,30 +212,37 @@ void Solver::tangency_events() {
     const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;
     const double len = dq.norm();
     const Vec2 e = dq / len, ne = perp(e);
-    const double c_s = ne.dot(q0), phi_n = angle_of(ne), phi_e = angle_of(e);
-    const auto inner = [&](const Vec2& touch, double pitch) {
-      const double s = (rotate(touch - p_A_, -pitch) - q0).dot(e) / len;
+    const double c_s = ne.dot(q0);
+    // Whether the touch point is inside the segment with the body turned by `rot`.
+    const auto inner = [&](const Vec2& touch, const Rotation& rot) {
+      const double s = (rot.inverse(touch - p_A_) - q0).dot(e) / len;
       return s > kEndTol && s < 1 - kEndTol;
     };
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       const Piece& pc = ws_.pieces[i];
       if (pc.kind == PieceKind::arc) {
+        // The segment's line at offset c_s from the pivot is tangent to the circle where the
+        // turned normal n makes n·D = c_s + σ·r: n is D/|D| turned by ±acos((c_s + σ·r)/|D|),
+        // whose cosine and sine need no trigonometry.
         const Vec2 D = pc.centre - p_A_;
-        const double delta = D.norm(), phi_d = angle_of(D);
+        const double delta = D.norm();
         if (delta == 0) continue;
+        const Vec2 u = D / delta;
         for (double sigma : {1.0, -1.0}) {
           const double val = (c_s + sigma * pc.radius) / delta;
           if (std::abs(val) > 1) continue;
+          const double sn = std::sqrt(1 - val * val);
           for (double tau : {1.0, -1.0}) {
-            const double pitch = phi_d - phi_n + tau * std::acos(val);
-            const Vec2 touch = pc.centre - sigma * pc.radius * rotate(ne, pitch);
-            if (inner(touch, pitch) && touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() &&
-                touch.x() <= pc.p1.x())
-              add(pitch, feature_on_segment(k, 0.5), touch, -1, i);
+            const Vec2 n(val * u.x() - tau * sn * u.y(), tau * sn * u.x() + val * u.y());
+            const Vec2 touch = pc.centre - sigma * pc.radius * n;
+            if (!(touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() && touch.x() <= pc.p1.x()))
+              continue;
+            const Rotation rot = Rotation::between(ne, n);
+            if (inner(touch, rot)) add(rot.angle(), feature_on_segment(k, 0.5), touch, -1, i);
           }
         }
       } else if (pc.kind == PieceKind::smooth) {
-        smooth_tangencies(k, segs[k], c_s, phi_e, i, inner);
+        smooth_tangencies(k, segs[k], c_s, angle_of(e), i, inner);
       }
     }
   }
@@ -286,7 +294,7 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
       const Jet j = t_.smooth_jet(x);
       const Vec2 touch(x, j.h), tg = sign * Vec2(1.0, j.dh).normalized();
       const double pitch = angle_of(tg) - phi_e;
-      if (inner(touch, pitch)) add(pitch, feature_on_segment(k, 0.5), touch, -1, piece_i);
+      if (inner(touch, Rotation(pitch))) add(pitch, feature_on_segment(k, 0.5), touch, -1, piece_i);
     }
   }
 }
