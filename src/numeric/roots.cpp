@@ -32,9 +32,11 @@ bool split_at_slope_extremum(const Function& f, double x0, double x1, const Valu
   return xm > x0 && xm < x1;
 }
 
-// Searches one cell [x0, x1] over which f′ is monotone for roots of f.
+// Searches one cell [x0, x1] over which f′ is monotone for roots of f. An extremum within
+// 1e-14 of the ends' values, or within `floor` (the rounding level of f, where the ends are
+// themselves near zero), touches zero: a tangency.
 void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlope s0,
-                               ValueSlope s1, std::vector<double>& out) {
+                               ValueSlope s1, std::vector<double>& out, double floor) {
   const auto fval = [&](double x) { return f(x).f; };
   if (opposite(s0.df, s1.df)) {
     const double xe =
@@ -42,7 +44,7 @@ void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlo
     const double fe = f(xe).f;
     // A tangency: the extremum touches zero to rounding.
     const double scale = std::max({std::abs(s0.f), std::abs(s1.f), 1e-300});
-    if (std::abs(fe) <= 1e-14 * scale && !opposite(s0.f, fe) && !opposite(fe, s1.f)) {
+    if (std::abs(fe) <= std::max(1e-14 * scale, floor) && !opposite(s0.f, fe) && !opposite(fe, s1.f)) {
       out.push_back(xe);
       return;
     }
@@ -55,29 +57,32 @@ void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlo
 
 // Searches one cell [x0, x1] for roots of f, split first where f′ has an extremum inside.
 void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlope s1,
-                std::vector<double>& out) {
+                std::vector<double>& out, double floor = 0.0) {
   double xm;
   ValueSlope sm{0, 0};
   if (split_at_slope_extremum(f, x0, x1, s0, s1, xm, sm)) {
-    monotone_slope_cell_roots(f, x0, xm, s0, sm, out);
-    monotone_slope_cell_roots(f, xm, x1, sm, s1, out);
+    monotone_slope_cell_roots(f, x0, xm, s0, sm, out, floor);
+    monotone_slope_cell_roots(f, xm, x1, sm, s1, out, floor);
     return;
   }
-  monotone_slope_cell_roots(f, x0, x1, s0, s1, out);
+  monotone_slope_cell_roots(f, x0, x1, s0, s1, out, floor);
 }
 
 // Relative slack on the certified bounds, so that rounding in f never drops a cell holding a root.
 constexpr double kBoundSlack = 1e-9;
 
 // Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
-// method from x (f there is fx), kept inside the shrinking bracket by bisection.
+// method from x (f there is fx), Halley's where f″ is given (one step fewer or two from a cell's
+// centre), kept inside the shrinking bracket by bisection.
 double newton_in_bracket(const Function& f, double a, double b, double fa, double x, ValueSlope fx) {
   const bool negative_at_a = fa < 0;
   for (int i = 0; i < 200; ++i) {
     if (fx.f == 0.0) return x;
     if ((fx.f < 0) == negative_at_a) a = x;
     else b = x;
-    double next = x - fx.f / fx.df;
+    const double step = fx.d2f == fx.d2f ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f)
+                                          : fx.f / fx.df;
+    double next = x - step;
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     if (std::abs(next - x) <= 4e-16 * std::max(1.0, std::abs(x)) || !(b > a)) return next;
     x = next;
@@ -86,18 +91,46 @@ double newton_in_bracket(const Function& f, double a, double b, double fa, doubl
   return x;
 }
 
+// Bounds over a cell of half-width w about c, from the global bounds and, where f″(c) is
+// known, from Taylor's theorem with |f‴| ≤ m3: the tighter of the two, widened against rounding.
+struct CellBounds {
+  double value;  ///< |f(x) − f(c) − f′(c)(x − c)| ≤ value
+  double slope;  ///< |f′(x) − f′(c)| ≤ slope
+  CellBounds(const Certificate& cert, const ValueSlope& fc, double w) {
+    value = 0.5 * cert.m2 * w * w;
+    slope = cert.m2 * w;
+    if (fc.d2f == fc.d2f) {  // given (not NaN)
+      const double d2 = std::abs(fc.d2f);
+      value = std::min(value, (0.5 * d2 + cert.m3 * w / 6) * w * w);
+      slope = std::min(slope, (d2 + 0.5 * cert.m3 * w) * w);
+    }
+    value *= 1 + kBoundSlack;
+    slope *= 1 + kBoundSlack;
+  }
+};
+
+// Whether the guard is certainly positive over the cell of half-width w about c.
+bool guard_positive(const Certificate& cert, const ValueSlope& fc, double w) {
+  double reach = cert.guard_slope * w;
+  if (fc.dguard == fc.dguard) reach = std::min(reach, (std::abs(fc.dguard) + 0.5 * cert.guard_m2 * w) * w);
+  return fc.guard > reach * (1 + kBoundSlack);
+}
+
 struct Isolator {
   const Function& f;
-  double m2, min_width, guard_slope;
+  const Certificate& cert;
+  double min_width;
+  double floor;  // f's rounding level: 1e-14 of its values at the ends of the whole search
   std::vector<double>& out;
 
   void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
     const double w = 0.5 * (b - a), c = a + w;
     const ValueSlope fc = f(c);
-    if (fc.guard > guard_slope * w * (1 + kBoundSlack)) return;  // no wanted root here
+    if (guard_positive(cert, fc, w)) return;  // no wanted root here
+    const CellBounds cb(cert, fc, w);
     const double slope = std::abs(fc.df);
-    if (std::abs(fc.f) > (slope * w + 0.5 * m2 * w * w) * (1 + kBoundSlack)) return;
-    if (slope > m2 * w * (1 + kBoundSlack)) {
+    if (std::abs(fc.f) > slope * w * (1 + kBoundSlack) + cb.value) return;
+    if (slope > cb.slope) {
       // f′ keeps its sign: at most one root, bracketed by the ends (a root at b belongs to the
       // next cell, or to the caller at the last end).
       if (fa.f == 0.0) out.push_back(a);
@@ -105,7 +138,7 @@ struct Isolator {
       return;
     }
     if (b - a <= min_width) {
-      cell_roots(f, a, b, fa, fb, out);
+      cell_roots(f, a, b, fa, fb, out, floor);
       return;
     }
     this->cell(a, fa, c, fc);
@@ -115,16 +148,18 @@ struct Isolator {
 
 struct Dipper {
   const Function& f;
-  double m2, threshold, min_width;
+  const Certificate& cert;
+  double threshold, min_width;
 
   bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
     const double w = 0.5 * (b - a), c = a + w;
     const ValueSlope fc = f(c);
     if (fc.f < threshold) return true;
+    const CellBounds cb(cert, fc, w);
     const double slope = std::abs(fc.df);
-    if (fc.f - (slope * w + 0.5 * m2 * w * w) * (1 + kBoundSlack) >= threshold) return false;
+    if (fc.f - slope * w * (1 + kBoundSlack) - cb.value >= threshold) return false;
     // f′ keeps its sign: the least value is at an end, and the ends were tested.
-    if (slope > m2 * w * (1 + kBoundSlack)) return false;
+    if (slope > cb.slope) return false;
     if (b - a <= min_width) return false;
     return this->cell(a, fa, c, fc) || this->cell(c, fc, b, fb);
   }
@@ -132,25 +167,26 @@ struct Dipper {
 
 }  // namespace
 
-void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
-                   std::vector<double>& out, double guard_slope) {
+void isolate_roots(const Function& f, double a, double b, const Certificate& cert,
+                   double min_width, std::vector<double>& out) {
   if (!(b > a)) return;
   const std::size_t first = out.size();
   const ValueSlope fa = f(a), fb = f(b);
-  Isolator{f, m2, min_width, guard_slope, out}.cell(a, fa, b, fb);
+  const double floor = 1e-14 * std::max(std::abs(fa.f), std::abs(fb.f));
+  Isolator{f, cert, min_width, floor, out}.cell(a, fa, b, fb);
   if (fb.f == 0.0) out.push_back(b);
   const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
   std::sort(begin, out.end());
   out.erase(std::unique(begin, out.end()), out.end());
 }
 
-bool dips_below(const Function& f, double a, double b, double m2, double threshold,
+bool dips_below(const Function& f, double a, double b, const Certificate& cert, double threshold,
                 double min_width) {
   if (!(b >= a)) return false;
   const ValueSlope fa = f(a), fb = f(b);
   if (fa.f < threshold || fb.f < threshold) return true;
   if (b == a) return false;
-  return Dipper{f, m2, threshold, min_width}.cell(a, fa, b, fb);
+  return Dipper{f, cert, threshold, min_width}.cell(a, fa, b, fb);
 }
 
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out) {

@@ -17,6 +17,20 @@ struct ValueSlope {
   /// For isolate_roots: where given, the roots wanted are only those where the guard is ≤ 0; a
   /// cell on which it is certainly positive (by its Lipschitz bound) is not searched.
   double guard = std::numeric_limits<double>::quiet_NaN();
+  /// The guard's slope at x, where given: with a bound on the guard's second derivative it
+  /// bounds the guard on a cell more tightly than the Lipschitz bound alone.
+  double dguard = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// What certifies a search over [a, b]: bounds that hold over the whole of it. Where f reports
+/// d2f, a bound m3 on |f‴| bounds f on a cell of half-width w about its centre c by Taylor's
+/// theorem, |f(x) − f(c) − f′(c)(x − c)| ≤ |f″(c)|·w²/2 + m3·w³/6, far tighter than m2·w²/2 on
+/// small cells where f″ is small; the tighter of the two is used.
+struct Certificate {
+  double m2;                                               ///< |f″| ≤ m2
+  double m3 = std::numeric_limits<double>::infinity();     ///< |f‴| ≤ m3
+  double guard_slope = 0.0;                                ///< |guard′| ≤ guard_slope
+  double guard_m2 = std::numeric_limits<double>::infinity();  ///< |guard″| ≤ guard_m2
 };
 /// A non-owning reference to a callable x ↦ ValueSlope (no allocation, unlike std::function):
 /// valid while the callable it was made from lives, which is the call it is passed to.
@@ -39,19 +53,19 @@ class Function {
 /// (tangencies) are found too. Roots are refined to full double precision (TOMS 748).
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out);
 
-/// Every root of f in [a, b], certified by a bound |f″| ≤ m2 that holds over [a, b]. A cell is
-/// dropped when |f| at its centre exceeds what its slope and the bound allow, searched for one
-/// bracketed root when f′ cannot vanish in it, and split otherwise. A cell narrower than
-/// `min_width` that still cannot be decided (a double root: a tangency) gets the sampled search of
-/// find_roots. Appended to `out` in increasing order, without repeats. Where f reports a guard,
-/// `guard_slope` bounds its slope over [a, b]; roots where the guard is positive may be left out.
-void isolate_roots(const Function& f, double a, double b, double m2, double min_width,
-                   std::vector<double>& out, double guard_slope = 0.0);
+/// Every root of f in [a, b], certified by `cert` over [a, b]. A cell is dropped when |f| at its
+/// centre exceeds what its slope and the bounds allow, searched for one bracketed root when f′
+/// cannot vanish in it, and split otherwise. A cell narrower than `min_width` that still cannot
+/// be decided (a double root: a tangency) gets the sampled search of find_roots. Appended to
+/// `out` in increasing order, without repeats. Where f reports a guard, roots where the guard is
+/// positive may be left out.
+void isolate_roots(const Function& f, double a, double b, const Certificate& cert,
+                   double min_width, std::vector<double>& out);
 
-/// Whether f < threshold somewhere in [a, b], certified by |f″| ≤ m2 over [a, b] (f at a and b
+/// Whether f < threshold somewhere in [a, b], certified by `cert` over [a, b] (f at a and b
 /// included). A cell narrower than `min_width` that still straddles the threshold counts as not
 /// below it: there f stays within (|f′| + m2·w)·w of the threshold.
-bool dips_below(const Function& f, double a, double b, double m2, double threshold,
+bool dips_below(const Function& f, double a, double b, const Certificate& cert, double threshold,
                 double min_width);
 
 /// Location of the minimum of f on [a, b], f sampled every `step` then refined where f′

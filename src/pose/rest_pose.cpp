@@ -169,7 +169,7 @@ void Solver::point_events() {
     const Vec2 ahead = to_window(p) / rho;
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       hits.clear();
-      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits);
+      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits, ahead);
       for (const Vec2& x : hits)
         if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_between(p, x - p_A_), f, x, -1, i);
     }
@@ -251,8 +251,11 @@ void Solver::tangency_events() {
 // A segment's line tangent to the analytic graph at X(x): the tangent line at X passes at the
 // segment's offset c_s from the pivot, χ(x) = (h − y_A) − h′·(x − x_A) − σ·c_s·√(1 + h′²) = 0 for
 // a side σ. The touch point is at the distance from the pivot of some point of the segment, and
-// in the terrain's height band, which bounds |x − x_A|; |χ″| ≤ d3·X + d2 + |c_s|(2·d2² + d3)
-// certifies the search (X the largest |x − x_A|).
+// in the terrain's height band, which bounds |x − x_A| ≤ X. With D = √(1 + h′²),
+//   χ′ = −h″·(x − x_A) − σ·c_s·h′h″/D,
+//   χ″ = −h‴·(x − x_A) − h″ − σ·c_s·(h″²/D³ + h′h‴/D),
+// so |χ″| ≤ d3·X + d2 + |c_s|(d2² + d3) and |χ‴| ≤ d4·X + 2·d3 + |c_s|(4·d2·d3 + 3·d2³ + d4)
+// (|h′| ≤ D, D ≥ 1) certify the search.
 template <class Inner>
 void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
                                const Inner& inner) {
@@ -261,10 +264,23 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   const double r_min = distance(seg, Vec2::Zero()), r_max = std::max(seg.a.norm(), seg.b.norm());
   const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
   const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
-  const double X = r_max * (1 + 1e-9);
-  const double m2 = jb.d3 * X + jb.d2 + std::abs(c_s) * (2 * jb.d2 * jb.d2 + jb.d3);
-  // Leg A's line passes through the pivot, where χ has a double root: keep clear of it.
-  const double gap = k == 0 ? 1e-9 * (1 + std::abs(p_A_.x())) : 0.0;
+  const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
+  // The guard is h″, whose slope is h‴ and second derivative h⁗.
+  const numeric::Certificate cert{
+      jb.d3 * X + jb.d2 + ac * (jb.d2 * jb.d2 + jb.d3),
+      jb.d4 * X + 2 * jb.d3 + ac * (4 * jb.d2 * jb.d3 + 3 * jb.d2 * jb.d2 * jb.d2 + jb.d4), jb.d3,
+      jb.d4};
+  // Leg A's line passes through the pivot, where χ has a double root: keep clear of it. Where h″
+  // keeps its sign, the graph lies strictly on one side of each tangent line, so no tangent line
+  // there passes through the pivot, a point of the graph: no tangency of leg A within the radius
+  // r about x_A over which |h″ − h″(x_A)| ≤ |h‴(x_A)|·r + d4·r²/2 stays below |h″(x_A)|.
+  double gap = 0.0;
+  if (k == 0) {
+    const Jet j = t_.smooth_jet(p_A_.x());
+    const double a2 = std::abs(j.d2h), a3 = std::abs(j.d3h);
+    const double convex = 2 * a2 / (a3 + std::sqrt(a3 * a3 + 2 * jb.d4 * a2)) * (1 - 1e-9);
+    gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
+  }
   const double d_lo = std::max(d_min, gap);
   const double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
   const double min_width = t_.sample_step() / 1024.0;
@@ -277,18 +293,19 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
     // free there at that pitch or near it, so the event changes nothing. Guard: h″ ≤ 0.
     const auto chi = [&](double x) {
       const Jet j = t_.smooth_jet(x);
-      const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x();
-      numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sign * c_s * D,
-                            -j.d2h * dx - sign * c_s * j.dh * j.d2h / D};
+      const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x(), sc = sign * c_s;
+      numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sc * D, -j.d2h * dx - sc * j.dh * j.d2h / D,
+                            -j.d3h * dx - j.d2h - sc * (j.d2h * j.d2h / (D * D * D) + j.dh * j.d3h / D)};
       v.guard = j.d2h;
+      v.dguard = j.d3h;
       return v;
     };
     ws_.samples.clear();
     if (d_lo > 0) {
-      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), m2, min_width, ws_.samples, jb.d3);
-      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, m2, min_width, ws_.samples, jb.d3);
+      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width, ws_.samples);
+      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, cert, min_width, ws_.samples);
     } else {
-      numeric::isolate_roots(chi, x_lo, x_hi, m2, min_width, ws_.samples, jb.d3);
+      numeric::isolate_roots(chi, x_lo, x_hi, cert, min_width, ws_.samples);
     }
     for (double x : ws_.samples) {
       const Jet j = t_.smooth_jet(x);

@@ -74,25 +74,44 @@ struct Ranges {
   }
 };
 
+// The x range of the part of the circle (c, R)'s upper (branch +1) or lower (−1) half where
+// (p − c)·a ≥ 0, widened by `slack`: one arc, from an end of the half to where the line through c
+// across a meets it (a = 0: the whole half).
+std::pair<double, double> half_plane_range(const Vec2& c, double R, double branch, const Vec2& a,
+                                           double slack) {
+  const double lo = c.x() - R, hi = c.x() + R;
+  if (a.x() == 0.0 && a.y() == 0.0) return {lo, hi};
+  // The boundary points c ± R·(a_y, −a_x)/|a|; the one on this half has branch·y ≥ branch·c_y.
+  const Vec2 b = Vec2(a.y(), -a.x()).normalized() * R;
+  const double x_b = c.x() + (branch * b.y() >= 0 ? b.x() : -b.x());
+  if (a.x() < 0) return {lo, x_b + slack};
+  if (a.x() > 0) return {x_b - slack, hi};
+  return branch * a.y() > 0 ? std::pair{lo, hi} : std::pair{lo, lo - 1.0};  // the whole half, or none
+}
+
 // The x ranges within [lo, hi] where the circle (c, R) can meet a graph whose heights lie in
 // [h_lo, h_hi]: where the circle's upper point c.y + s or lower point c.y − s above x, with
-// s = √(R² − (x − c.x)²), is in the band.
+// s = √(R² − (x − c.x)²), is in the band, and that point is on the side of c that `toward` says.
 void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo, double hi,
-                        Ranges& out) {
+                        const Vec2& toward, Ranges& out) {
   const std::pair<double, double> s_ranges[2] = {{jb.h_lo - c.y(), jb.h_hi - c.y()},
                                                  {c.y() - jb.h_hi, c.y() - jb.h_lo}};
   const double slack = kRangeSlack * (R + std::abs(c.x()));
-  for (auto [s1, s2] : s_ranges) {
+  for (int half = 0; half < 2; ++half) {
+    auto [s1, s2] = s_ranges[half];
     s1 = std::max(s1, 0.0);
     s2 = std::min(s2, R);
     if (s1 > s2) continue;
+    // Points within 1e-9 rad of the half-plane's edge are still wanted: widen by 2e-9·R more.
+    const auto [w_lo, w_hi] = half_plane_range(c, R, half == 0 ? 1.0 : -1.0, toward, slack + 2e-9 * R);
+    const double a = std::max(lo, w_lo), b = std::min(hi, w_hi);
     const double d1 = std::sqrt(std::max(R * R - s2 * s2, 0.0)) - slack;
     const double d2 = std::sqrt(std::max(R * R - s1 * s1, 0.0)) + slack;
     if (d1 <= 0.0) {
-      out.add(std::max(lo, c.x() - d2), std::min(hi, c.x() + d2));
+      out.add(std::max(a, c.x() - d2), std::min(b, c.x() + d2));
     } else {
-      out.add(std::max(lo, c.x() - d2), std::min(hi, c.x() - d1));
-      out.add(std::max(lo, c.x() + d1), std::min(hi, c.x() + d2));
+      out.add(std::max(a, c.x() - d2), std::min(b, c.x() - d1));
+      out.add(std::max(a, c.x() + d1), std::min(b, c.x() + d2));
     }
   }
 }
@@ -103,12 +122,13 @@ Jet jet_at(const Terrain& t, const Piece& pc, double x) {
   switch (pc.kind) {
     case PieceKind::line: {
       const double m = (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x());
-      return {pc.p0.y() + m * (x - pc.p0.x()), m, 0.0};
+      return {pc.p0.y() + m * (x - pc.p0.x()), m, 0.0, 0.0};
     }
     case PieceKind::arc: {
       const double u = x - pc.centre.x();
       const double s = std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0));
-      return {pc.centre.y() + s, -u / s, -pc.radius * pc.radius / (s * s * s)};
+      const double r2 = pc.radius * pc.radius, s3 = s * s * s;
+      return {pc.centre.y() + s, -u / s, -r2 / s3, -3 * r2 * u / (s3 * s * s)};
     }
     case PieceKind::smooth: return t.smooth_jet(x);
   }
@@ -130,7 +150,7 @@ Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
 double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t, pc, x).h; }
 
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out) {
+                          std::vector<Vec2>& out, const Vec2& toward) {
   switch (pc.kind) {
     case PieceKind::line: line_circle(pc.p0, pc.p1 - pc.p0, centre, radius, out); return;
     case PieceKind::arc: {
@@ -145,22 +165,25 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       return;
     }
     case PieceKind::smooth: {
-      // g(x) = |X(x) − centre|² − R², g″ = 2(1 + h′² + (h − y_c)h″), bounded through the terrain's
-      // jet bounds. Roots only where the circle's upper or lower point above x is in the band.
+      // g(x) = |X(x) − centre|² − R², g″ = 2(1 + h′² + (h − y_c)h″), g‴ = 2(3h′h″ + (h − y_c)h‴),
+      // bounded through the terrain's jet bounds. Roots only where the circle's upper or lower
+      // point above x is in the band.
       const JetBounds jb = t.smooth_bounds();
       const double reach_y = std::max(std::abs(jb.h_hi - centre.y()), std::abs(jb.h_lo - centre.y()));
-      const double m2 = 2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2);
+      const numeric::Certificate cert{2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2),
+                                      2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
       const auto g = [&](double x) {
         const Jet j = t.smooth_jet(x);
         const double dx = x - centre.x(), dy = j.h - centre.y();
-        return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh)};
+        return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh),
+                                   2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
       };
       thread_local std::vector<double> xs;
       xs.clear();
       Ranges ranges;
-      circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), ranges);
+      circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), toward, ranges);
       for (const auto& [lo, hi] : ranges)
-        numeric::isolate_roots(g, lo, hi, m2, t.sample_step() * kMinCellFraction, xs);
+        numeric::isolate_roots(g, lo, hi, cert, t.sample_step() * kMinCellFraction, xs);
       for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);
       return;
     }
@@ -236,14 +259,15 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
       if (closed_form_gap(t, pc, sg, lo, hi) < -depth) return true;
       continue;
     }
-    // y_s − h has second derivative −h″: certified by |h″| ≤ d2. Above the band it cannot dip.
+    // y_s − h has derivatives −h″, −h‴: certified by |h″| ≤ d2, |h‴| ≤ d3. Above the band it
+    // cannot dip.
     const JetBounds jb = t.smooth_bounds();
     if (std::min(sg.y(lo), sg.y(hi)) - jb.h_hi >= -depth) continue;
     const auto f = [&](double x) {
       const Jet j = t.smooth_jet(x);
-      return numeric::ValueSlope{sg.y(x) - j.h, sg.m - j.dh};
+      return numeric::ValueSlope{sg.y(x) - j.h, sg.m - j.dh, -j.d2h};
     };
-    if (numeric::dips_below(f, lo, hi, jb.d2, -depth, t.sample_step() * kMinCellFraction))
+    if (numeric::dips_below(f, lo, hi, {jb.d2, jb.d3}, -depth, t.sample_step() * kMinCellFraction))
       return true;
   }
   return false;

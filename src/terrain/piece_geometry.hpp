@@ -9,9 +9,11 @@
 
 namespace footing::piece {
 
-/// Points where the circle (centre, radius) meets the piece, appended to `out`.
+/// Points where the circle (centre, radius) meets the piece, appended to `out`. Where `toward`
+/// is not zero only the points p with (p − centre)·toward ≥ 0 are wanted: an analytic piece is
+/// searched only there (others may still be returned).
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out);
+                          std::vector<Vec2>& out, const Vec2& toward = Vec2::Zero());
 
 /// Least of y_s − h(x) over the part of segment s above the pieces (+inf where none is below it).
 /// Negative means s enters the solid. Vertical pieces are skipped: a segment crossing a vertical

@@ -107,13 +107,14 @@ class Sinusoid : public Analytic<SinusoidSpec> {
   Jet smooth_jet(double x) const override {
     const double u = omega_ * x + spec_.phase;
     const double s = std::sin(u), c = std::cos(u);
-    return {spec_.amplitude * s + spec_.offset, spec_.amplitude * omega_ * c,
-            -spec_.amplitude * omega_ * omega_ * s};
+    const double a = spec_.amplitude, w = omega_;
+    return {a * s + spec_.offset, a * w * c, -a * w * w * s, -a * w * w * w * c};
   }
   double sample_step() const override { return spec_.period / 64.0; }
   JetBounds smooth_bounds() const override {
     const double a = std::abs(spec_.amplitude);
-    return {spec_.offset - a, spec_.offset + a, a * omega_, a * omega_ * omega_, a * omega_ * omega_ * omega_};
+    const double w = omega_;
+    return {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w};
   }
 
  private:
@@ -133,6 +134,7 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
       bounds_.d1 += c * k;
       bounds_.d2 += c * k * k;
       bounds_.d3 += c * k * k * k;
+      bounds_.d4 += c * k * k * k * k;
     }
   }
   TerrainKind kind() const override { return TerrainKind::zigzag_fourier; }
@@ -141,16 +143,18 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
     const double w = series_.omega;
     const double c1 = std::cos(w * x), s1 = std::sin(w * x);
     double cn = 1.0, sn = 0.0;
-    Jet j{series_.a[0], 0.0, 0.0};
+    Jet j{series_.a[0], 0.0, 0.0, 0.0};
     for (std::size_t n = 1; n < series_.a.size(); ++n) {
       const double c = cn * c1 - sn * s1, s = sn * c1 + cn * s1;
       cn = c;
       sn = s;
       const double k = w * static_cast<double>(n);
       const double an = series_.a[n], bn = series_.b[n];
-      j.h += an * cn + bn * sn;
-      j.dh += k * (bn * cn - an * sn);
-      j.d2h += -k * k * (an * cn + bn * sn);
+      const double even = an * cn + bn * sn, odd = bn * cn - an * sn;
+      j.h += even;
+      j.dh += k * odd;
+      j.d2h -= k * k * even;
+      j.d3h -= k * k * k * odd;
     }
     return j;
   }

@@ -787,3 +787,78 @@ TEST(TerrainSlope, RejectsBadSpecs) {
 
 }  // namespace
 }  // namespace footing
+
+namespace footing {
+namespace {
+
+// h‴ from surface() against the hand formula (the sinusoid) or the series of Fourier integrals
+// computed here by quadrature (the zig-zag's), and the published bounds of h … h⁗ against a dense
+// sampling of those independent references. The root isolation is only as sound as these bounds.
+TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
+  struct Derivatives {
+    double d[5];  // h, h′, h″, h‴, h⁗
+  };
+  struct Case {
+    std::shared_ptr<const Terrain> terrain;
+    std::function<Derivatives(double)> ref;
+  };
+  const SinusoidSpec sin_spec{0.03, 0.25, 0.4, 0.01};
+  const double w = 2 * kPi / sin_spec.period;
+  std::vector<Case> cases;
+  cases.push_back({compile(sin_spec), [&](double x) {
+                     const double u = w * x + sin_spec.phase, A = sin_spec.amplitude;
+                     return Derivatives{{A * std::sin(u) + sin_spec.offset, A * w * std::cos(u),
+                                         -A * w * w * std::sin(u), -A * w * w * w * std::cos(u),
+                                         A * w * w * w * w * std::sin(u)}};
+                   }});
+  const double fourier[][4] = {{30, 0.1, 0.05, 15}, {40, 0.08, 0.07, 12}};
+  for (const auto& f : fourier) {
+    const int N = static_cast<int>(f[3]);
+    const auto q = std::make_shared<QuadratureSeries>(fourier_by_quadrature(deg(f[0]), f[1], f[2], N));
+    cases.push_back({compile(ZigzagFourierSpec{deg(f[0]), f[1], f[2], N}), [q](double x) {
+                       Derivatives r{{q->a[0], 0, 0, 0, 0}};
+                       for (std::size_t n = 1; n < q->a.size(); ++n) {
+                         const double k = q->omega * static_cast<double>(n);
+                         const double c = std::cos(k * x), s = std::sin(k * x);
+                         const double even = q->a[n] * c + q->b[n] * s, odd = q->b[n] * c - q->a[n] * s;
+                         r.d[0] += even, r.d[1] += k * odd, r.d[2] -= k * k * even;
+                         r.d[3] -= k * k * k * odd, r.d[4] += k * k * k * k * even;
+                       }
+                       return r;
+                     }});
+  }
+  for (const Case& c : cases) {
+    const Terrain& t = *c.terrain;
+    const JetBounds jb = t.smooth_bounds();
+    double most[5] = {0, 0, 0, 0, 0}, h_lo = kInf, h_hi = -kInf;
+    for (double x = -0.7; x < 0.7; x += 1.3e-4) {
+      const Jet j = *surface(t, x);
+      const Derivatives r = c.ref(x);
+      EXPECT_NEAR(j.d3h, r.d[3], 1e-9 * (1 + jb.d3)) << to_string(t.kind()) << " x = " << x;
+      h_lo = std::min(h_lo, r.d[0]), h_hi = std::max(h_hi, r.d[0]);
+      for (int k = 1; k < 5; ++k) most[k] = std::max(most[k], std::abs(r.d[k]));
+    }
+    const auto slack = [](double bound) { return bound * (1 + 1e-9); };
+    EXPECT_GE(h_lo, jb.h_lo - 1e-12) << to_string(t.kind());
+    EXPECT_LE(h_hi, jb.h_hi + 1e-12) << to_string(t.kind());
+    EXPECT_LE(most[1], slack(jb.d1)) << to_string(t.kind());
+    EXPECT_LE(most[2], slack(jb.d2)) << to_string(t.kind());
+    EXPECT_LE(most[3], slack(jb.d3)) << to_string(t.kind());
+    EXPECT_LE(most[4], slack(jb.d4)) << to_string(t.kind());
+    // Bounds, not overestimates by orders of magnitude: h⁗'s is reached within a factor 10.
+    EXPECT_GT(most[4], jb.d4 / 10) << to_string(t.kind());
+  }
+}
+
+// h‴ of a disc's arc, h = √(r² − u²): −3r²u/(r² − u²)^{5/2}.
+TEST(TerrainCylinders, ArcThirdDerivativeIsTheHandFormula) {
+  const auto t = compile(CylindersSpec{0.05, 0.1, {}});
+  for (double u = -0.045; u <= 0.045; u += 0.0037) {
+    const double r = 0.05, s = std::sqrt(r * r - u * u);
+    const double want = -3 * r * r * u / (s * s * s * s * s);
+    EXPECT_NEAR(surface(*t, u)->d3h, want, 1e-12 * (1 + std::abs(want))) << "u = " << u;
+  }
+}
+
+}  // namespace
+}  // namespace footing

@@ -1,0 +1,130 @@
+// Certified root isolation (src/numeric/roots.*): every root of functions whose roots are known in
+// closed form, simple and double, with the global bound alone and with Taylor's local bound; the
+// guard; and the certified dip test. The local bound must cost fewer evaluations, never a root.
+#include "numeric/roots.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace footing::numeric {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRootTol = 1e-14;       // a simple root, relative to max(1, |x|)
+constexpr double kDoubleRootTol = 1e-7;  // a double root is defined only to about √ε
+
+// sin(kx) − c on [a, b]: the roots (asin c + 2πn)/k and (π − asin c + 2πn)/k, in order.
+std::vector<double> sine_roots(double k, double c, double a, double b) {
+  std::vector<double> out;
+  const double s = std::asin(c);
+  for (double n = std::floor(k * a / (2 * kPi)) - 1; 2 * kPi * n / k <= b + 1; ++n)
+    for (double r : {(s + 2 * kPi * n) / k, (kPi - s + 2 * kPi * n) / k})
+      if (r >= a && r <= b) out.push_back(r);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct Counted {
+  double k, c;
+  bool curvature;  // report f″
+  mutable long calls = 0;
+  ValueSlope operator()(double x) const {
+    ++calls;
+    ValueSlope v{std::sin(k * x) - c, k * std::cos(k * x)};
+    if (curvature) v.d2f = -k * k * std::sin(k * x);
+    return v;
+  }
+};
+
+TEST(IsolateRoots, FindsEveryRootOfAShiftedSine) {
+  for (double k : {1.0, 7.3, 60.0})
+    for (double c : {0.0, 0.3, -0.77, 0.999})
+      for (bool local : {false, true}) {
+        const double a = -1.3, b = 2.9;
+        const Counted f{k, c, local};
+        const Certificate cert{k * k, local ? k * k * k : kInf};
+        std::vector<double> got;
+        isolate_roots(f, a, b, cert, 1e-9, got);
+        const auto want = sine_roots(k, c, a, b);
+        ASSERT_EQ(got.size(), want.size()) << "k = " << k << ", c = " << c << ", local " << local;
+        for (std::size_t i = 0; i < want.size(); ++i)
+          EXPECT_NEAR(got[i], want[i], kRootTol * std::max(1.0, std::abs(want[i])))
+              << "k = " << k << ", c = " << c << ", root " << i;
+      }
+}
+
+TEST(IsolateRoots, TaylorsLocalBoundCostsFewerEvaluations) {
+  // A fast sine, barely crossing: the global bound k² forces small cells everywhere.
+  const double k = 200.0, c = 0.995, a = 0.0, b = 1.0;
+  const Counted global{k, c, false}, local{k, c, true};
+  std::vector<double> r_global, r_local;
+  isolate_roots(global, a, b, {k * k}, 1e-9, r_global);
+  isolate_roots(local, a, b, {k * k, k * k * k}, 1e-9, r_local);
+  ASSERT_EQ(r_global.size(), sine_roots(k, c, a, b).size());
+  ASSERT_EQ(r_local.size(), r_global.size());
+  EXPECT_LT(local.calls, global.calls);
+}
+
+TEST(IsolateRoots, FindsADoubleRoot) {
+  // sin²(x − r) touches zero at r + nπ without crossing it: tangencies. f″ = 2cos 2(x − r),
+  // f‴ = −4 sin 2(x − r).
+  for (double r : {0.4, 1.234567, -2.0})
+    for (bool local : {false, true}) {
+      const auto f = [r, local](double x) {
+        const double s = std::sin(x - r), c = std::cos(x - r);
+        ValueSlope v{s * s, 2 * s * c};
+        if (local) v.d2f = 2 * (c * c - s * s);
+        return v;
+      };
+      std::vector<double> got;
+      isolate_roots(f, -3.0, 3.0, {2.0, local ? 4.0 : kInf}, 1e-9, got);
+      std::vector<double> want;
+      for (double n = -2; n <= 2; ++n)
+        if (std::abs(r + n * kPi) <= 3.0) want.push_back(r + n * kPi);
+      ASSERT_EQ(got.size(), want.size()) << "r = " << r;
+      for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(got[i], want[i], kDoubleRootTol) << "r = " << r;
+    }
+}
+
+TEST(IsolateRoots, KeepsEveryRootWhereTheGuardIsNotPositive) {
+  // sin x on [0.5, 13]: roots π, 2π, 3π, 4π; the guard cos x is ≤ 0 at the odd multiples of π.
+  for (bool local : {false, true}) {
+    const auto f = [local](double x) {
+      ValueSlope v{std::sin(x), std::cos(x)};
+      v.guard = std::cos(x);
+      if (local) v.dguard = -std::sin(x);
+      return v;
+    };
+    std::vector<double> got;
+    isolate_roots(f, 0.5, 13.0, {1.0, kInf, 1.0, 1.0}, 1e-9, got);
+    for (double want : {kPi, 3 * kPi}) {
+      const bool found = std::any_of(got.begin(), got.end(), [&](double x) { return std::abs(x - want) < kRootTol * want; });
+      EXPECT_TRUE(found) << "root " << want << " with the guard's " << (local ? "local" : "global") << " bound";
+    }
+    // Only roots: |sin x| within a few ulps of x.
+    for (double x : got) EXPECT_LE(std::abs(std::sin(x)), 4e-16 * x) << x;
+  }
+}
+
+TEST(DipsBelow, DecidesAMinimumJustAboveOrBelowTheThreshold) {
+  // 1 + cos x − ε on [0, 2π] has its least value −ε at π.
+  for (double eps : {1e-6, -1e-6, 1e-3, -1e-3})
+    for (bool local : {false, true}) {
+      const auto f = [eps, local](double x) {
+        ValueSlope v{1 + std::cos(x) - eps, -std::sin(x)};
+        if (local) v.d2f = -std::cos(x);
+        return v;
+      };
+      EXPECT_EQ(dips_below(f, 0.0, 2 * kPi, {1.0, local ? 1.0 : kInf}, 0.0, 1e-12), eps > 0)
+          << "eps = " << eps << ", local " << local;
+    }
+}
+
+}  // namespace
+}  // namespace footing::numeric
