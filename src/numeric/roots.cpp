@@ -109,11 +109,15 @@ struct CellBounds {
   }
 };
 
-// Whether the guard is certainly positive over the cell of half-width w about c.
+// Whether a guard is certainly positive over the cell of half-width w about c.
 bool guard_positive(const Certificate& cert, const ValueSlope& fc, double w) {
-  double reach = cert.guard_slope * w;
-  if (fc.dguard == fc.dguard) reach = std::min(reach, (std::abs(fc.dguard) + 0.5 * cert.guard_m2 * w) * w);
-  return fc.guard > reach * (1 + kBoundSlack);
+  for (int i = 0; i < 2; ++i) {
+    double reach = cert.guard_slope[i] * w;
+    if (fc.dguard[i] == fc.dguard[i])
+      reach = std::min(reach, (std::abs(fc.dguard[i]) + 0.5 * cert.guard_m2[i] * w) * w);
+    if (fc.guard[i] > reach * (1 + kBoundSlack)) return true;
+  }
+  return false;
 }
 
 struct Isolator {

@@ -1,11 +1,14 @@
 // Bracketed root finding for analytic functions of one variable (terrain-built functions).
 #pragma once
 
+#include <array>
 #include <type_traits>
 #include <limits>
 #include <vector>
 
 namespace footing::numeric {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// f and its exact derivative at x; optionally its second derivative. Where given, a cell in
 /// which f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one
@@ -13,13 +16,13 @@ namespace footing::numeric {
 /// minimum being missed.
 struct ValueSlope {
   double f, df;
-  double d2f = std::numeric_limits<double>::quiet_NaN();
-  /// For isolate_roots: where given, the roots wanted are only those where the guard is ≤ 0; a
-  /// cell on which it is certainly positive (by its Lipschitz bound) is not searched.
-  double guard = std::numeric_limits<double>::quiet_NaN();
-  /// The guard's slope at x, where given: with a bound on the guard's second derivative it
+  double d2f = kNaN;
+  /// For isolate_roots: where given, the roots wanted are only those where every guard is ≤ 0; a
+  /// cell on which one is certainly positive (by its bounds in the Certificate) is not searched.
+  std::array<double, 2> guard{kNaN, kNaN};
+  /// Each guard's slope at x, where given: with a bound on the guard's second derivative it
   /// bounds the guard on a cell more tightly than the Lipschitz bound alone.
-  double dguard = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 2> dguard{kNaN, kNaN};
 };
 
 /// What certifies a search over [a, b]: bounds that hold over the whole of it. Where f reports
@@ -29,9 +32,11 @@ struct ValueSlope {
 struct Certificate {
   double m2;                                               ///< |f″| ≤ m2
   double m3 = std::numeric_limits<double>::infinity();     ///< |f‴| ≤ m3
-  double guard_slope = 0.0;                                ///< |guard′| ≤ guard_slope
-  double guard_m2 = std::numeric_limits<double>::infinity();  ///< |guard″| ≤ guard_m2
+  std::array<double, 2> guard_slope{0.0, 0.0};  ///< |guard[i]′| ≤ guard_slope[i]
+  std::array<double, 2> guard_m2{std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::infinity()};  ///< |guard[i]″| ≤ guard_m2[i]
 };
+
 /// A non-owning reference to a callable x ↦ ValueSlope (no allocation, unlike std::function):
 /// valid while the callable it was made from lives, which is the call it is passed to.
 class Function {

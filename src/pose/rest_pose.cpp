@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "footing/pose.hpp"
 #include "numeric/roots.hpp"
@@ -16,12 +17,14 @@ namespace footing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTouchTol = 1e-10;    // a robot point this far inside the solid still touches, m
 constexpr double kVertexSnap = 1e-12;  // q this close to a vertex's x stands on the vertex, m
 constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex is on it, m
 constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
+constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
 
 // Body-frame points relative to tip A (the pivot).
 struct Relative {
@@ -86,14 +89,21 @@ class Solver {
 
  private:
   bool place_foot_a(double q, Pose& pose);
+  // The outcome of walking down the events: the rest pitch, and the pitch below it that was
+  // found not free (the bottom interval's midpoint).
+  struct Walk {
+    NoPoseReason reason = NoPoseReason::none;
+    double pitch = 0, below = 0;
+  };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
   void point_events();
   void vertex_events();
-  void tangency_events();
+  void tangency_events(PieceKind kind);
   template <class Inner>
   void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
                          const Inner& inner);
   void pivot_face_events();
+  Walk walk();
   bool free_at(double pitch) const;
   void assemble(Pose& pose, double pitch) const;
   void classify(Pose& pose, double pitch) const;
@@ -105,6 +115,7 @@ class Solver {
   Relative rel_;
   Vec2 p_A_ = Vec2::Zero();
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
+  double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   int vertex_A_ = -1;
 };
 
@@ -152,7 +163,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
 
 void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
   const double b = wrap_near(pitch_raw, theta_A_);
-  if (!(b > lo_ && b < hi_)) return;
+  if (!(b > lo_ && b < hi_ && b > range_lo_ && b <= range_hi_)) return;
   ws_.events.push_back({b, f, point, vertex, piece});
 }
 
@@ -205,8 +216,9 @@ void Solver::vertex_events() {
   }
 }
 
-// A robot segment's side tangent to a curved piece (arc or analytic) at an inner point of both.
-void Solver::tangency_events() {
+// A robot segment's side tangent to a curved piece of the kind given (arc or analytic) at an
+// inner point of both.
+void Solver::tangency_events(PieceKind kind) {
   const auto segs = relative_segments(rel_);
   for (int k = 0; k < 3; ++k) {
     const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;
@@ -220,6 +232,7 @@ void Solver::tangency_events() {
     };
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       const Piece& pc = ws_.pieces[i];
+      if (pc.kind != kind) continue;
       if (pc.kind == PieceKind::arc) {
         // The segment's line at offset c_s from the pivot is tangent to the circle where the
         // turned normal n makes n·D = c_s + σ·r: n is D/|D| turned by ±acos((c_s + σ·r)/|D|),
@@ -255,7 +268,8 @@ void Solver::tangency_events() {
 //   χ′ = −h″·(x − x_A) − σ·c_s·h′h″/D,
 //   χ″ = −h‴·(x − x_A) − h″ − σ·c_s·(h″²/D³ + h′h‴/D),
 // so |χ″| ≤ d3·X + d2 + |c_s|(d2² + d3) and |χ‴| ≤ d4·X + 2·d3 + |c_s|(4·d2·d3 + 3·d2³ + d4)
-// (|h′| ≤ D, D ≥ 1) certify the search.
+// (|h′| ≤ D, D ≥ 1) certify the search. Only pitches in (range_lo_, range_hi_] are wanted: the
+// pitch is atan h′ plus a constant, so that bounds h′, a second guard.
 template <class Inner>
 void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
                                const Inner& inner) {
@@ -265,11 +279,13 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
   const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
   const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
-  // The guard is h″, whose slope is h‴ and second derivative h⁗.
+  // The guards are h″, whose slope is h‴ and second derivative h⁗, and h′'s distance outside
+  // the slopes wanted, whose slope is ±h″ and second derivative ±h‴.
   const numeric::Certificate cert{
       jb.d3 * X + jb.d2 + ac * (jb.d2 * jb.d2 + jb.d3),
-      jb.d4 * X + 2 * jb.d3 + ac * (4 * jb.d2 * jb.d3 + 3 * jb.d2 * jb.d2 * jb.d2 + jb.d4), jb.d3,
-      jb.d4};
+      jb.d4 * X + 2 * jb.d3 + ac * (4 * jb.d2 * jb.d3 + 3 * jb.d2 * jb.d2 * jb.d2 + jb.d4),
+      {jb.d3, jb.d2},
+      {jb.d4, jb.d3}};
   // Leg A's line passes through the pivot, where χ has a double root: keep clear of it. Where h″
   // keeps its sign, the graph lies strictly on one side of each tangent line, so no tangent line
   // there passes through the pivot, a point of the graph: no tangency of leg A within the radius
@@ -286,9 +302,12 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   const double min_width = t_.sample_step() / 1024.0;
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
-    // The pitches this side can give, atan h′ (+π) − φ_e, against the window.
+    // The pitches this side can give, centre + atan h′, against the range wanted.
     const double centre = wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_), half = std::atan(jb.d1);
-    if (centre + half <= lo_ || centre - half >= hi_) continue;
+    const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
+    if (centre + half <= p_lo || centre - half >= p_hi) continue;
+    const double a_lo = p_lo - centre - kRangeTol, a_hi = p_hi - centre + kRangeTol;
+    const double u_lo = a_lo <= -kPi / 2 ? -kInf : std::tan(a_lo), u_hi = a_hi >= kPi / 2 ? kInf : std::tan(a_hi);
     // Where h″ > 0 the tangent line runs inside the solid on both sides of X: the robot is not
     // free there at that pitch or near it, so the event changes nothing. Guard: h″ ≤ 0.
     const auto chi = [&](double x) {
@@ -296,8 +315,8 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
       const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x(), sc = sign * c_s;
       numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sc * D, -j.d2h * dx - sc * j.dh * j.d2h / D,
                             -j.d3h * dx - j.d2h - sc * (j.d2h * j.d2h / (D * D * D) + j.dh * j.d3h / D)};
-      v.guard = j.d2h;
-      v.dguard = j.d3h;
+      v.guard = {j.d2h, std::max(u_lo - j.dh, j.dh - u_hi)};
+      v.dguard = {j.d3h, j.d2h};
       return v;
     };
     ws_.samples.clear();
@@ -433,11 +452,42 @@ Pose Solver::solve(double q) {
   pose.window_hi = hi_;
 
   ws_.events.clear();
+  range_lo_ = lo_;
+  range_hi_ = hi_;
   point_events();
   vertex_events();
-  tangency_events();
+  tangency_events(PieceKind::arc);
   pivot_face_events();
+  Walk w = walk();
+  // Tangencies with an analytic piece cost the most to search, and only those above the rest
+  // pitch can change it: search them down to the pitch found not free below the rest pitch, walk
+  // again with what they add, and repeat while the walk moves below what was searched. The walk
+  // then rests on every event above that pitch, so its answer is the full search's.
+  const bool smooth = std::any_of(ws_.pieces.begin(), ws_.pieces.end(),
+                                  [](const Piece& pc) { return pc.kind == PieceKind::smooth; });
+  double searched = hi_ + kRangeTol;  // analytic tangencies above this are in the events
+  while (smooth) {
+    const double want = w.reason == NoPoseReason::none ? w.below - kRangeTol : lo_;
+    if (want >= searched) break;
+    const std::size_t before = ws_.events.size();
+    range_lo_ = want;
+    range_hi_ = searched;
+    tangency_events(PieceKind::smooth);
+    searched = want;
+    if (ws_.events.size() == before) break;
+    w = walk();
+  }
+  if (w.reason != NoPoseReason::none) {
+    pose.reason = w.reason;
+    return pose;
+  }
+  pose.status = PoseStatus::ok;
+  assemble(pose, w.pitch);
+  classify(pose, w.pitch);
+  return pose;
+}
 
+Solver::Walk Solver::walk() {
   // Distinct event pitches, highest first; intervals between them are free or not as a whole.
   auto& pitches = ws_.samples;
   pitches.clear();
@@ -449,15 +499,16 @@ Pose Solver::solve(double q) {
   pitches.resize(n);
 
   // Walk down: interval k lies above pitches[k] (k = n: the bottom interval).
-  const auto interval_free = [&](std::size_t k) {
+  const auto middle = [&](std::size_t k) {
     const double top = k == 0 ? hi_ : pitches[k - 1], bottom = k == n ? lo_ : pitches[k];
-    return free_at(0.5 * (top + bottom));
+    return 0.5 * (top + bottom);
   };
+  Walk w;
   bool found = false;
   std::size_t k = 0;
   bool at_event = false;  // the walk stands on pitches[k] (else on interval k)
   while (true) {
-    if (!at_event ? interval_free(k) : free_at(pitches[k])) {
+    if (free_at(!at_event ? middle(k) : pitches[k])) {
       found = true;
       break;
     }
@@ -466,31 +517,30 @@ Pose Solver::solve(double q) {
     at_event = !at_event;
   }
   if (!found) {
-    pose.reason = NoPoseReason::body_inside;
-    return pose;
+    w.reason = NoPoseReason::body_inside;
+    return w;
   }
   // Lower the nose while free.
   while (true) {
     if (!at_event) {
       if (k == n) {
-        pose.reason = NoPoseReason::out_of_reach;
-        return pose;
+        w.reason = NoPoseReason::out_of_reach;
+        return w;
       }
       at_event = true;  // the interval's bottom event: free by continuity of the free set
       continue;
     }
-    if (k + 1 <= n && interval_free(k + 1)) {
+    // At an event k ≤ n − 1: the interval below it, k + 1, exists.
+    w.below = middle(k + 1);
+    if (free_at(w.below)) {
       ++k;
       at_event = false;
       continue;
     }
     break;
   }
-  const double pitch = pitches[k];
-  pose.status = PoseStatus::ok;
-  assemble(pose, pitch);
-  classify(pose, pitch);
-  return pose;
+  w.pitch = pitches[k];
+  return w;
 }
 
 }  // namespace

@@ -97,12 +97,12 @@ TEST(IsolateRoots, KeepsEveryRootWhereTheGuardIsNotPositive) {
   for (bool local : {false, true}) {
     const auto f = [local](double x) {
       ValueSlope v{std::sin(x), std::cos(x)};
-      v.guard = std::cos(x);
-      if (local) v.dguard = -std::sin(x);
+      v.guard[0] = std::cos(x);
+      if (local) v.dguard[0] = -std::sin(x);
       return v;
     };
     std::vector<double> got;
-    isolate_roots(f, 0.5, 13.0, {1.0, kInf, 1.0, 1.0}, 1e-9, got);
+    isolate_roots(f, 0.5, 13.0, {1.0, kInf, {1.0, 0.0}, {1.0, kInf}}, 1e-9, got);
     for (double want : {kPi, 3 * kPi}) {
       const bool found = std::any_of(got.begin(), got.end(), [&](double x) { return std::abs(x - want) < kRootTol * want; });
       EXPECT_TRUE(found) << "root " << want << " with the guard's " << (local ? "local" : "global") << " bound";
