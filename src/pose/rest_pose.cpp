@@ -81,6 +81,45 @@ Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
 // there are outside the pitch window, and the margin leaves the borderline ones to the exact test.
 double outside_window_slack(const Vec2& ahead, const Vec2& d) { return -ahead.dot(d) - 1e-9 * d.norm(); }
 
+// The x extent of the points at distances [r0, r1] from c, at polar angles from φ0 to φ1
+// (counter-clockwise, φ1 − φ0 < 2π), with heights in [y0, y1]: a compact region whose extremes in
+// x are among its corners and its arcs' leftmost and rightmost points. Empty when lo > hi.
+std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, double phi0,
+                                             double phi1, double y0, double y1) {
+  const Vec2 u0 = unit(phi0), u1 = unit(phi1);
+  const bool wide = phi1 - phi0 >= kPi;
+  const auto in_angles = [&](const Vec2& v) {
+    const double tol = 1e-12 * v.norm();
+    return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol) : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
+  };
+  const auto in_band = [&](double y) { return y >= y0 && y <= y1; };
+  double lo = kInf, hi = -kInf;
+  const auto take = [&](double x) { lo = std::min(lo, x), hi = std::max(hi, x); };
+  for (double r : {r0, r1}) {
+    if (r <= 0) continue;
+    for (double side : {1.0, -1.0})
+      if (in_band(c.y()) && in_angles(Vec2(side * r, 0.0))) take(c.x() + side * r);
+    for (double y : {y0, y1}) {
+      const double dy = y - c.y();
+      if (std::abs(dy) > r) continue;
+      const double dx = std::sqrt(r * r - dy * dy);
+      for (double side : {1.0, -1.0})
+        if (in_angles(Vec2(side * dx, dy))) take(c.x() + side * dx);
+    }
+  }
+  for (const Vec2& u : {u0, u1}) {
+    for (double r : {r0, r1})
+      if (in_band(c.y() + r * u.y())) take(c.x() + r * u.x());
+    if (u.y() == 0) continue;
+    for (double y : {y0, y1}) {
+      const double r = (y - c.y()) / u.y();
+      if (r >= r0 && r <= r1) take(c.x() + r * u.x());
+    }
+  }
+  const double slack = 1e-9 * (1 + r1 + std::abs(c.x()));
+  return {lo - slack, hi + slack};
+}
+
 class Solver {
  public:
   Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
@@ -298,13 +337,23 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
     gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
   }
   const double d_lo = std::max(d_min, gap);
-  const double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
+  const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
+  double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
+  // At a pitch in (p_lo, p_hi] the segment's points lie at polar angles about the pivot of their
+  // body-frame angles (a range under π: a segment off the pivot) plus the pitch.
+  if (p_hi - p_lo < kPi) {
+    const double a_a = seg.a.norm() > 0 ? angle_of(seg.a) : angle_of(seg.b), d = wrap_near(angle_of(seg.b) - a_a, 0.0);
+    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, p_lo + a_a + std::min(0.0, d) - kRangeTol,
+                                                 p_hi + a_a + std::max(0.0, d) + kRangeTol, jb.h_lo, jb.h_hi);
+    x_lo = std::max(x_lo, e_lo);
+    x_hi = std::min(x_hi, e_hi);
+    if (!(x_lo < x_hi)) return;
+  }
   const double min_width = t_.sample_step() / 1024.0;
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
     // The pitches this side can give, centre + atan h′, against the range wanted.
     const double centre = wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_), half = std::atan(jb.d1);
-    const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
     if (centre + half <= p_lo || centre - half >= p_hi) continue;
     const double a_lo = p_lo - centre - kRangeTol, a_hi = p_hi - centre + kRangeTol;
     const double u_lo = a_lo <= -kPi / 2 ? -kInf : std::tan(a_lo), u_hi = a_hi >= kPi / 2 ? kInf : std::tan(a_hi);
