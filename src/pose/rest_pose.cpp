@@ -154,6 +154,7 @@ class Solver {
   Relative rel_;
   Vec2 p_A_ = Vec2::Zero();
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
+  Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   int vertex_A_ = -1;
 };
@@ -178,6 +179,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     c.normal_W = (c.normals_W[0] + c.normals_W[1]).normalized();
     const double a_in = angle_of(v.t_in);
     theta_A_ = a_in + wrap_near(angle_of(v.t_out) - a_in, 0.0) / 2;
+    to_window_ = Rotation(theta_A_);
     c.tangent_angle = theta_A_;
     c.on_vertex = true;
     c.piece = v.piece_in;
@@ -192,6 +194,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     c.normal_W = perp(tg);
     c.normals_W = {c.normal_W, c.normal_W};
     theta_A_ = angle_of(tg);
+    to_window_ = Rotation::between(Vec2::UnitX(), tg);
     c.tangent_angle = theta_A_;
     c.on_vertex = false;
     c.piece = pc.index;
@@ -211,7 +214,7 @@ void Solver::point_events() {
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
-  const Rotation to_window(theta_A_);
+  const Rotation& to_window = to_window_;
   for (const auto& [p, f] : points) {
     const double rho = p.norm();
     // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
@@ -230,7 +233,7 @@ void Solver::point_events() {
 // from the pivot.
 void Solver::vertex_events() {
   const auto segs = relative_segments(rel_);
-  const Rotation to_window(theta_A_);
+  const Rotation& to_window = to_window_;
   for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
@@ -258,6 +261,8 @@ void Solver::vertex_events() {
 // A robot segment's side tangent to a curved piece of the kind given (arc or analytic) at an
 // inner point of both.
 void Solver::tangency_events(PieceKind kind) {
+  if (std::none_of(ws_.pieces.begin(), ws_.pieces.end(), [&](const Piece& pc) { return pc.kind == kind; }))
+    return;
   const auto segs = relative_segments(rel_);
   for (int k = 0; k < 3; ++k) {
     const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;

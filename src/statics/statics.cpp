@@ -103,7 +103,8 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
 
   if (ms.forces) {
     std::array<LegLoad, 2> legs{};
-    const Vec2 x_b = unit(pose.pitch);
+    // The body's x axis, along the spine from hip A to hip B: unit(pitch) without trigonometry.
+    const Vec2 x_b = (pose.hips_W[kFootB] - pose.hips_W[kFootA]).normalized();
     for (int i = 0; i < 2; ++i) {
       const auto leg = leg_of(pose.contacts[i].feature);
       if (!leg) continue;  // the spine carries its force itself

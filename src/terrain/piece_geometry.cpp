@@ -152,7 +152,17 @@ double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t,
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
                           std::vector<Vec2>& out, const Vec2& toward) {
   switch (pc.kind) {
-    case PieceKind::line: line_circle(pc.p0, pc.p1 - pc.p0, centre, radius, out); return;
+    case PieceKind::line: {
+      // A line wholly on the unwanted side, with a margin over the 1e-9 rad the caller keeps
+      // beyond it, has no wanted point.
+      const auto behind = [&](const Vec2& p) {
+        const Vec2 d = p - centre;
+        return toward.dot(d) < -2e-9 * d.norm() * toward.norm();
+      };
+      if (behind(pc.p0) && behind(pc.p1)) return;
+      line_circle(pc.p0, pc.p1 - pc.p0, centre, radius, out);
+      return;
+    }
     case PieceKind::arc: {
       const Vec2 dc = pc.centre - centre;
       const double d = dc.norm(), r = pc.radius;
