@@ -25,6 +25,7 @@ constexpr double kMergeTol = 1e-11;    // events this close in pitch happen toge
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
+constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
 // Body-frame points relative to tip A (the pivot).
 struct Relative {
@@ -135,7 +136,7 @@ class Solver {
     double pitch = 0, below = 0;
   };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
-  void point_events();
+  void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
   template <class Inner>
@@ -156,6 +157,7 @@ class Solver {
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
   Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
+  bool close_witness_ = false;          // test the interval under the rest pitch close to it
   int vertex_A_ = -1;
 };
 
@@ -210,19 +212,29 @@ void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int
 }
 
 // A robot point (hip or tip B) reaching a piece: its circle about the pivot meets the piece.
-void Solver::point_events() {
+// Searching a circle on an analytic piece is dear, and only the events above the rest pitch
+// matter: the hips' there are `deferred` to the search down from the top (solve), in the pitch
+// range (range_lo_, range_hi_]; the first pass does the rest.
+void Solver::point_events(bool deferred) {
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
-  const Rotation& to_window = to_window_;
+  const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
+  const Rotation to_range = deferred ? Rotation(0.5 * (p_lo + p_hi)) : to_window_;
+  const double half = deferred ? 0.5 * (p_hi - p_lo) : kPi / 2;
   for (const auto& [p, f] : points) {
+    const bool hip = f != Feature::B_tip;
+    if (deferred && !hip) continue;
     const double rho = p.norm();
     // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
     // points within π/2 of p turned by θ_A: a dot product spares the arctangent of the others.
-    const Vec2 ahead = to_window(p) / rho;
+    const Vec2 ahead = to_window_(p) / rho;
+    const auto wanted = piece::Directions::around(to_range(p) / rho, half, 2e-9);
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
+      const bool smooth = ws_.pieces[i].kind == PieceKind::smooth;
+      if (deferred != (hip && smooth)) continue;
       hits.clear();
-      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits, ahead);
+      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits, wanted);
       for (const Vec2& x : hits)
         if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_between(p, x - p_A_), f, x, -1, i);
     }
@@ -508,17 +520,19 @@ Pose Solver::solve(double q) {
   ws_.events.clear();
   range_lo_ = lo_;
   range_hi_ = hi_;
-  point_events();
+  point_events(false);
   vertex_events();
   tangency_events(PieceKind::arc);
   pivot_face_events();
-  Walk w = walk();
-  // Tangencies with an analytic piece cost the most to search, and only those above the rest
-  // pitch can change it: search them down to the pitch found not free below the rest pitch, walk
-  // again with what they add, and repeat while the walk moves below what was searched. The walk
-  // then rests on every event above that pitch, so its answer is the full search's.
   const bool smooth = std::any_of(ws_.pieces.begin(), ws_.pieces.end(),
                                   [](const Piece& pc) { return pc.kind == PieceKind::smooth; });
+  close_witness_ = smooth;
+  Walk w = walk();
+  // Tangencies with an analytic piece, and the hips' circles on it, cost the most to search, and
+  // only the events above the rest pitch can change it: search them down to the pitch found not
+  // free below the rest pitch, walk again with what they add, and repeat while the walk moves
+  // below what was searched. The walk then rests on every event above that pitch, so its answer
+  // is the full search's.
   double searched = hi_ + kRangeTol;  // analytic tangencies above this are in the events
   while (smooth) {
     const double want = w.reason == NoPoseReason::none ? w.below - kRangeTol : lo_;
@@ -526,6 +540,7 @@ Pose Solver::solve(double q) {
     const std::size_t before = ws_.events.size();
     range_lo_ = want;
     range_hi_ = searched;
+    point_events(true);
     tangency_events(PieceKind::smooth);
     searched = want;
     if (ws_.events.size() == before) break;
@@ -584,8 +599,11 @@ Solver::Walk Solver::walk() {
       at_event = true;  // the interval's bottom event: free by continuity of the free set
       continue;
     }
-    // At an event k ≤ n − 1: the interval below it, k + 1, exists.
-    w.below = middle(k + 1);
+    // At an event k ≤ n − 1: the interval below it, k + 1, exists. Any of its pitches decides it;
+    // with events still to be searched below the rest pitch, one close under the event keeps
+    // that search short.
+    const double bottom = k + 1 == n ? lo_ : pitches[k + 1];
+    w.below = close_witness_ ? pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom)) : middle(k + 1);
     if (free_at(w.below)) {
       ++k;
       at_event = false;

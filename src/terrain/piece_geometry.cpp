@@ -74,26 +74,27 @@ struct Ranges {
   }
 };
 
-// The x range of the part of the circle (c, R)'s upper (branch +1) or lower (−1) half where
-// (p − c)·a ≥ 0, widened by `slack`: one arc, from an end of the half to where the line through c
-// across a meets it (a = 0: the whole half).
-std::pair<double, double> half_plane_range(const Vec2& c, double R, double branch, const Vec2& a,
-                                           double slack) {
-  const double lo = c.x() - R, hi = c.x() + R;
-  if (a.x() == 0.0 && a.y() == 0.0) return {lo, hi};
-  // The boundary points c ± R·(a_y, −a_x)/|a|; the one on this half has branch·y ≥ branch·c_y.
-  const Vec2 b = Vec2(a.y(), -a.x()).normalized() * R;
-  const double x_b = c.x() + (branch * b.y() >= 0 ? b.x() : -b.x());
-  if (a.x() < 0) return {lo, x_b + slack};
-  if (a.x() > 0) return {x_b - slack, hi};
-  return branch * a.y() > 0 ? std::pair{lo, hi} : std::pair{lo, lo - 1.0};  // the whole half, or none
+// The x range of the part of the circle (c, R)'s upper (branch +1) or lower (−1) half in the
+// directions `d` from c, widened by `slack`. It is one arc (d spans at most π), along which x is
+// monotone: its extremes are among the ends of d and of the half. Empty when lo > hi.
+std::pair<double, double> directions_range(const Vec2& c, double R, double branch,
+                                           const Directions& d, double slack) {
+  if (d.every) return {c.x() - R, c.x() + R};
+  double lo = kInf, hi = -kInf;
+  const auto take = [&](const Vec2& u) { lo = std::min(lo, u.x()), hi = std::max(hi, u.x()); };
+  if (branch * d.from.y() >= 0) take(d.from);
+  if (branch * d.to.y() >= 0) take(d.to);
+  for (const Vec2& end : {Vec2(1.0, 0.0), Vec2(-1.0, 0.0)})
+    if (d.contains(end)) take(end);
+  slack += d.slack * R;
+  return {c.x() + R * lo - slack, c.x() + R * hi + slack};
 }
 
 // The x ranges within [lo, hi] where the circle (c, R) can meet a graph whose heights lie in
 // [h_lo, h_hi]: where the circle's upper point c.y + s or lower point c.y − s above x, with
-// s = √(R² − (x − c.x)²), is in the band, and that point is on the side of c that `toward` says.
+// s = √(R² − (x − c.x)²), is in the band and in the directions wanted from c.
 void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo, double hi,
-                        const Vec2& toward, Ranges& out) {
+                        const Directions& wanted, Ranges& out) {
   const std::pair<double, double> s_ranges[2] = {{jb.h_lo - c.y(), jb.h_hi - c.y()},
                                                  {c.y() - jb.h_hi, c.y() - jb.h_lo}};
   const double slack = kRangeSlack * (R + std::abs(c.x()));
@@ -102,8 +103,7 @@ void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo,
     s1 = std::max(s1, 0.0);
     s2 = std::min(s2, R);
     if (s1 > s2) continue;
-    // Points within 1e-9 rad of the half-plane's edge are still wanted: widen by 2e-9·R more.
-    const auto [w_lo, w_hi] = half_plane_range(c, R, half == 0 ? 1.0 : -1.0, toward, slack + 2e-9 * R);
+    const auto [w_lo, w_hi] = directions_range(c, R, half == 0 ? 1.0 : -1.0, wanted, slack);
     const double a = std::max(lo, w_lo), b = std::min(hi, w_hi);
     const double d1 = std::sqrt(std::max(R * R - s2 * s2, 0.0)) - slack;
     const double d2 = std::sqrt(std::max(R * R - s1 * s1, 0.0)) + slack;
@@ -149,17 +149,22 @@ Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
 
 double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t, pc, x).h; }
 
+Directions Directions::around(const Vec2& mid, double half_width, double slack) {
+  const Rotation turn(half_width);
+  return {turn.inverse(mid), turn(mid), slack, false};
+}
+
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out, const Vec2& toward) {
+                          std::vector<Vec2>& out, const Directions& wanted) {
   switch (pc.kind) {
     case PieceKind::line: {
-      // A line wholly on the unwanted side, with a margin over the 1e-9 rad the caller keeps
-      // beyond it, has no wanted point.
-      const auto behind = [&](const Vec2& p) {
-        const Vec2 d = p - centre;
-        return toward.dot(d) < -2e-9 * d.norm() * toward.norm();
-      };
-      if (behind(pc.p0) && behind(pc.p1)) return;
+      // A line wholly beyond either edge of the directions wanted has no wanted point.
+      if (!wanted.every) {
+        const Vec2 d0 = pc.p0 - centre, d1 = pc.p1 - centre;
+        const double t0 = wanted.slack * d0.norm(), t1 = wanted.slack * d1.norm();
+        if (cross(wanted.from, d0) < -t0 && cross(wanted.from, d1) < -t1) return;
+        if (cross(d0, wanted.to) < -t0 && cross(d1, wanted.to) < -t1) return;
+      }
       line_circle(pc.p0, pc.p1 - pc.p0, centre, radius, out);
       return;
     }
@@ -191,7 +196,7 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       thread_local std::vector<double> xs;
       xs.clear();
       Ranges ranges;
-      circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), toward, ranges);
+      circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), wanted, ranges);
       for (const auto& [lo, hi] : ranges)
         numeric::isolate_roots(g, lo, hi, cert, t.sample_step() * kMinCellFraction, xs);
       for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);

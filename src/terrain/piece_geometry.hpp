@@ -9,11 +9,25 @@
 
 namespace footing::piece {
 
-/// Points where the circle (centre, radius) meets the piece, appended to `out`. Where `toward`
-/// is not zero only the points p with (p − centre)·toward ≥ 0 are wanted: an analytic piece is
-/// searched only there (others may still be returned).
+/// The directions counter-clockwise from unit vector `from` to unit vector `to`, at most π apart,
+/// and those within `slack` rad beyond either edge (`every`: all directions).
+struct Directions {
+  Vec2 from = Vec2::Zero(), to = Vec2::Zero();
+  double slack = 0.0;
+  bool every = true;
+  /// The directions within `half_width` (≤ π/2) of unit vector `mid`, and `slack` beyond.
+  static Directions around(const Vec2& mid, double half_width, double slack);
+  bool contains(const Vec2& v) const {
+    const double tol = slack * v.norm();
+    return every || (cross(from, v) >= -tol && cross(v, to) >= -tol);
+  }
+};
+
+/// Points where the circle (centre, radius) meets the piece, appended to `out`. Only the points
+/// in the directions `wanted` from the centre are needed: a piece is searched only there (others
+/// may still be returned).
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out, const Vec2& toward = Vec2::Zero());
+                          std::vector<Vec2>& out, const Directions& wanted = {});
 
 /// Least of y_s − h(x) over the part of segment s above the pieces (+inf where none is below it).
 /// Negative means s enters the solid. Vertical pieces are skipped: a segment crossing a vertical

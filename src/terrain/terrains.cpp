@@ -136,27 +136,43 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
       bounds_.d3 += c * k * k * k;
       bounds_.d4 += c * k * k * k * k;
     }
+    terms_.assign((series_.a.size() - 1 + 3) / 4 * 4, Term{});
+    for (std::size_t n = 1; n < series_.a.size(); ++n) {
+      const double k = series_.omega * static_cast<double>(n);
+      double power = 1;
+      for (int d = 0; d < 4; ++d, power *= k) {
+        terms_[n - 1].a[d] = series_.a[n] * power;
+        terms_[n - 1].b[d] = series_.b[n] * power;
+      }
+    }
   }
   TerrainKind kind() const override { return TerrainKind::zigzag_fourier; }
   Jet smooth_jet(double x) const override {
-    // cos(nωx), sin(nωx) by the angle-addition recurrence: one sin/cos per evaluation.
-    const double w = series_.omega;
-    const double c1 = std::cos(w * x), s1 = std::sin(w * x);
-    double cn = 1.0, sn = 0.0;
-    Jet j{series_.a[0], 0.0, 0.0, 0.0};
-    for (std::size_t n = 1; n < series_.a.size(); ++n) {
-      const double c = cn * c1 - sn * s1, s = sn * c1 + cn * s1;
-      cn = c;
-      sn = s;
-      const double k = w * static_cast<double>(n);
-      const double an = series_.a[n], bn = series_.b[n];
-      const double even = an * cn + bn * sn, odd = bn * cn - an * sn;
-      j.h += even;
-      j.dh += k * odd;
-      j.d2h -= k * k * even;
-      j.d3h -= k * k * k * odd;
+    // cos(nωx), sin(nωx) by angle addition from one sine and cosine, in four chains n ≡ 1, 2, 3,
+    // 4 (mod 4) each stepped by 4ωx: independent products the processor overlaps, where one chain
+    // would wait on every step. Each chain sums its own terms; the sums are added at the end.
+    const double c1 = std::cos(series_.omega * x), s1 = std::sin(series_.omega * x);
+    double c[4], s[4];
+    c[0] = c1, s[0] = s1;
+    c[1] = c1 * c1 - s1 * s1, s[1] = 2 * s1 * c1;
+    c[2] = c[1] * c1 - s[1] * s1, s[2] = s[1] * c1 + c[1] * s1;
+    c[3] = c[1] * c[1] - s[1] * s[1], s[3] = 2 * s[1] * c[1];
+    const double c4 = c[3], s4 = s[3];
+    double h[4] = {0, 0, 0, 0}, d1[4] = {0, 0, 0, 0}, d2[4] = {0, 0, 0, 0}, d3[4] = {0, 0, 0, 0};
+    for (std::size_t n = 0; n < terms_.size(); n += 4) {
+      for (int i = 0; i < 4; ++i) {
+        const Term& t = terms_[n + static_cast<std::size_t>(i)];
+        h[i] += t.a[0] * c[i] + t.b[0] * s[i];
+        d1[i] += t.b[1] * c[i] - t.a[1] * s[i];
+        d2[i] -= t.a[2] * c[i] + t.b[2] * s[i];
+        d3[i] -= t.b[3] * c[i] - t.a[3] * s[i];
+        const double cn = c[i] * c4 - s[i] * s4;
+        s[i] = s[i] * c4 + c[i] * s4;
+        c[i] = cn;
+      }
     }
-    return j;
+    return {series_.a[0] + ((h[0] + h[1]) + (h[2] + h[3])), (d1[0] + d1[1]) + (d1[2] + d1[3]),
+            (d2[0] + d2[1]) + (d2[2] + d2[3]), (d3[0] + d3[1]) + (d3[2] + d3[3])};
   }
   double sample_step() const override {
     return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
@@ -164,8 +180,13 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
   JetBounds smooth_bounds() const override { return bounds_; }
 
  private:
+  // Harmonic n's coefficients times (nω)^k, k = 0 … 3, for h and its derivatives.
+  struct Term {
+    double a[4], b[4];
+  };
   FourierSeries series_;
   JetBounds bounds_;
+  std::vector<Term> terms_;  // n = 1 … N, padded with zeros to a multiple of 4
 };
 
 // Half-discs standing on y = 0, with flat ground between.
