@@ -331,10 +331,31 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
                                const Inner& inner) {
   const Piece& pc = ws_.pieces[piece_i];
   const JetBounds jb = t_.smooth_bounds();
+  const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
+  // The pitches side σ can give, centre + atan h′ (|h′| ≤ d1), against the range wanted: the
+  // cheapest test first.
+  const double half = std::atan(jb.d1);
+  const auto centre_of = [&](double sign) { return wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_); };
+  const auto reaches = [&](double sign) {
+    const double centre = centre_of(sign);
+    return centre + half > p_lo && centre - half < p_hi;
+  };
+  if (!reaches(1.0) && (c_s == 0.0 || !reaches(-1.0))) return;
   const double r_min = distance(seg, Vec2::Zero()), r_max = std::max(seg.a.norm(), seg.b.norm());
+  const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
+  double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
+  // At a pitch in (p_lo, p_hi] the segment's points lie at polar angles about the pivot of their
+  // body-frame angles (a range under π: a segment off the pivot) plus the pitch.
+  if (p_hi - p_lo < kPi) {
+    const double a_a = seg.a.norm() > 0 ? angle_of(seg.a) : angle_of(seg.b), d = wrap_near(angle_of(seg.b) - a_a, 0.0);
+    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, p_lo + a_a + std::min(0.0, d) - kRangeTol,
+                                                 p_hi + a_a + std::max(0.0, d) + kRangeTol, jb.h_lo, jb.h_hi);
+    x_lo = std::max(x_lo, e_lo);
+    x_hi = std::min(x_hi, e_hi);
+    if (!(x_lo < x_hi)) return;
+  }
   const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
   const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
-  const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
   // The guards are h″, whose slope is h‴ and second derivative h⁗, and h′'s distance outside
   // the slopes wanted, whose slope is ±h″ and second derivative ±h‴.
   const numeric::Certificate cert{
@@ -354,24 +375,11 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
     gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
   }
   const double d_lo = std::max(d_min, gap);
-  const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
-  double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
-  // At a pitch in (p_lo, p_hi] the segment's points lie at polar angles about the pivot of their
-  // body-frame angles (a range under π: a segment off the pivot) plus the pitch.
-  if (p_hi - p_lo < kPi) {
-    const double a_a = seg.a.norm() > 0 ? angle_of(seg.a) : angle_of(seg.b), d = wrap_near(angle_of(seg.b) - a_a, 0.0);
-    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, p_lo + a_a + std::min(0.0, d) - kRangeTol,
-                                                 p_hi + a_a + std::max(0.0, d) + kRangeTol, jb.h_lo, jb.h_hi);
-    x_lo = std::max(x_lo, e_lo);
-    x_hi = std::min(x_hi, e_hi);
-    if (!(x_lo < x_hi)) return;
-  }
   const double min_width = t_.sample_step() / 1024.0;
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
-    // The pitches this side can give, centre + atan h′, against the range wanted.
-    const double centre = wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_), half = std::atan(jb.d1);
-    if (centre + half <= p_lo || centre - half >= p_hi) continue;
+    if (!reaches(sign)) continue;
+    const double centre = centre_of(sign);
     const double a_lo = p_lo - centre - kRangeTol, a_hi = p_hi - centre + kRangeTol;
     const double u_lo = a_lo <= -kPi / 2 ? -kInf : std::tan(a_lo), u_hi = a_hi >= kPi / 2 ? kInf : std::tan(a_hi);
     // Where h″ > 0 the tangent line runs inside the solid on both sides of X: the robot is not
