@@ -220,8 +220,12 @@ void Solver::point_events(bool deferred) {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
   const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
-  const Rotation to_range = deferred ? Rotation(0.5 * (p_lo + p_hi)) : to_window_;
-  const double half = deferred ? 0.5 * (p_hi - p_lo) : kPi / 2;
+  // The directions a point's pitches in the range give it: its own, turned by the range's middle
+  // pitch, ± half the range (the first pass: the window, a half-plane with no trigonometry).
+  const Rotation to_range(deferred ? 0.5 * (p_lo + p_hi) : 0.0), half_turn(deferred ? 0.5 * (p_hi - p_lo) : 0.0);
+  if (deferred && std::none_of(ws_.pieces.begin(), ws_.pieces.end(),
+                               [](const Piece& pc) { return pc.kind == PieceKind::smooth; }))
+    return;
   for (const auto& [p, f] : points) {
     const bool hip = f != Feature::B_tip;
     if (deferred && !hip) continue;
@@ -229,7 +233,8 @@ void Solver::point_events(bool deferred) {
     // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
     // points within π/2 of p turned by θ_A: a dot product spares the arctangent of the others.
     const Vec2 ahead = to_window_(p) / rho;
-    const auto wanted = piece::Directions::around(to_range(p) / rho, half, 2e-9);
+    const auto wanted = deferred ? piece::Directions::around(to_range(p) / rho, half_turn, 2e-9)
+                                 : piece::Directions::facing(ahead, 2e-9);
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       const bool smooth = ws_.pieces[i].kind == PieceKind::smooth;
       if (deferred != (hip && smooth)) continue;

@@ -149,11 +149,6 @@ Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
 
 double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t, pc, x).h; }
 
-Directions Directions::around(const Vec2& mid, double half_width, double slack) {
-  const Rotation turn(half_width);
-  return {turn.inverse(mid), turn(mid), slack, false};
-}
-
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
                           std::vector<Vec2>& out, const Directions& wanted) {
   switch (pc.kind) {

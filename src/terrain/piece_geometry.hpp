@@ -15,8 +15,15 @@ struct Directions {
   Vec2 from = Vec2::Zero(), to = Vec2::Zero();
   double slack = 0.0;
   bool every = true;
-  /// The directions within `half_width` (≤ π/2) of unit vector `mid`, and `slack` beyond.
-  static Directions around(const Vec2& mid, double half_width, double slack);
+  /// The directions within the angle of `half_turn` (≤ π/2) of unit vector `mid`, and `slack`
+  /// beyond.
+  static Directions around(const Vec2& mid, const Rotation& half_turn, double slack) {
+    return {half_turn.inverse(mid), half_turn(mid), slack, false};
+  }
+  /// The directions within π/2 of unit vector `mid`, and `slack` beyond: a half-plane.
+  static Directions facing(const Vec2& mid, double slack) {
+    return {Vec2(mid.y(), -mid.x()), Vec2(-mid.y(), mid.x()), slack, false};
+  }
   bool contains(const Vec2& v) const {
     const double tol = slack * v.norm();
     return every || (cross(from, v) >= -tol && cross(v, to) >= -tol);
