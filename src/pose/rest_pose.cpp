@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -145,6 +146,7 @@ class Solver {
   void pivot_face_events();
   Walk walk();
   bool free_at(double pitch) const;
+  bool free_at_remembered(double pitch);
   void assemble(Pose& pose, double pitch) const;
   void classify(Pose& pose, double pitch) const;
   Contact terrain_contact(Feature f, const Vec2& point, int piece) const;
@@ -158,6 +160,10 @@ class Solver {
   Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   bool close_witness_ = false;          // test the interval under the rest pitch close to it
+  // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
+  // the tests of the intervals those did not split, at the same pitches.
+  std::array<std::pair<double, bool>, 32> tested_{};
+  int n_tested_ = 0;
   int vertex_A_ = -1;
 };
 
@@ -430,6 +436,14 @@ void Solver::pivot_face_events() {
   add(angle_of(v.t_out) - kPi / 2, leg(v.piece_out), p_A_, vertex_A_, -1);
 }
 
+bool Solver::free_at_remembered(double pitch) {
+  for (int i = 0; i < n_tested_; ++i)
+    if (tested_[i].first == pitch) return tested_[i].second;
+  const bool free = free_at(pitch);
+  if (n_tested_ < static_cast<int>(tested_.size())) tested_[n_tested_++] = {pitch, free};
+  return free;
+}
+
 bool Solver::free_at(double pitch) const {
   for (const Segment& s : placed_segments(rel_, p_A_, Rotation(pitch)))
     if (piece::enters_solid(t_, ws_.pieces, s, kTouchTol)) return false;
@@ -590,7 +604,7 @@ Solver::Walk Solver::walk() {
   std::size_t k = 0;
   bool at_event = false;  // the walk stands on pitches[k] (else on interval k)
   while (true) {
-    if (free_at(!at_event ? middle(k) : pitches[k])) {
+    if (free_at_remembered(!at_event ? middle(k) : pitches[k])) {
       found = true;
       break;
     }
@@ -617,7 +631,7 @@ Solver::Walk Solver::walk() {
     // that search short.
     const double bottom = k + 1 == n ? lo_ : pitches[k + 1];
     w.below = close_witness_ ? pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom)) : middle(k + 1);
-    if (free_at(w.below)) {
+    if (free_at_remembered(w.below)) {
       ++k;
       at_event = false;
       continue;
