@@ -13,7 +13,8 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// f and its exact derivative at x; optionally its second derivative. Where given, a cell in
 /// which f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one
 /// sampling step (a segment nearly tangent to the terrain near an inflection) without a root or
-/// minimum being missed.
+/// minimum being missed; isolate_roots and dips_below also use it for Taylor's local bound, and
+/// roots are refined by Halley's steps instead of Newton's.
 struct ValueSlope {
   double f, df;
   double d2f = kNaN;

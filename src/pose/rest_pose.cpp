@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "footing/pose.hpp"
 #include "numeric/roots.hpp"
@@ -144,7 +145,7 @@ class Solver {
   void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
                          const Inner& inner);
   void pivot_face_events();
-  Walk walk();
+  Walk walk(bool close_witness);
   bool free_at(double pitch) const;
   bool free_at_remembered(double pitch);
   void assemble(Pose& pose, double pitch) const;
@@ -159,7 +160,6 @@ class Solver {
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
   Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
-  bool close_witness_ = false;          // test the interval under the rest pitch close to it
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
   // the tests of the intervals those did not split, at the same pitches.
   std::array<std::pair<double, bool>, 32> tested_{};
@@ -226,12 +226,14 @@ void Solver::point_events(bool deferred) {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
   const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
-  // The directions a point's pitches in the range give it: its own, turned by the range's middle
-  // pitch, ± half the range (the first pass: the window, a half-plane with no trigonometry).
-  const Rotation to_range(deferred ? 0.5 * (p_lo + p_hi) : 0.0), half_turn(deferred ? 0.5 * (p_hi - p_lo) : 0.0);
-  if (deferred && std::none_of(ws_.pieces.begin(), ws_.pieces.end(),
-                               [](const Piece& pc) { return pc.kind == PieceKind::smooth; }))
-    return;
+  // The directions a point's pitches give it: its own turned by θ_A, ± π/2, in the first pass (a
+  // half-plane, no trigonometry); turned by the range's middle pitch, ± half the range, deferred.
+  std::optional<Rotation> to_middle, half_turn;
+  if (deferred) to_middle.emplace(0.5 * (p_lo + p_hi)), half_turn.emplace(0.5 * (p_hi - p_lo));
+  const auto directions = [&](const Vec2& p_unit, const Vec2& ahead) {
+    if (!deferred) return piece::Directions::facing(ahead, 2e-9);
+    return piece::Directions::around((*to_middle)(p_unit), *half_turn, 2e-9);
+  };
   for (const auto& [p, f] : points) {
     const bool hip = f != Feature::B_tip;
     if (deferred && !hip) continue;
@@ -239,8 +241,7 @@ void Solver::point_events(bool deferred) {
     // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
     // points within π/2 of p turned by θ_A: a dot product spares the arctangent of the others.
     const Vec2 ahead = to_window_(p) / rho;
-    const auto wanted = deferred ? piece::Directions::around(to_range(p) / rho, half_turn, 2e-9)
-                                 : piece::Directions::facing(ahead, 2e-9);
+    const auto wanted = directions(p / rho, ahead);
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       const bool smooth = ws_.pieces[i].kind == PieceKind::smooth;
       if (deferred != (hip && smooth)) continue;
@@ -553,8 +554,7 @@ Pose Solver::solve(double q) {
   pivot_face_events();
   const bool smooth = std::any_of(ws_.pieces.begin(), ws_.pieces.end(),
                                   [](const Piece& pc) { return pc.kind == PieceKind::smooth; });
-  close_witness_ = smooth;
-  Walk w = walk();
+  Walk w = walk(smooth);
   // Tangencies with an analytic piece, and the hips' circles on it, cost the most to search, and
   // only the events above the rest pitch can change it: search them down to the pitch found not
   // free below the rest pitch, walk again with what they add, and repeat while the walk moves
@@ -571,7 +571,7 @@ Pose Solver::solve(double q) {
     tangency_events(PieceKind::smooth);
     searched = want;
     if (ws_.events.size() == before) break;
-    w = walk();
+    w = walk(true);
   }
   if (w.reason != NoPoseReason::none) {
     pose.reason = w.reason;
@@ -583,7 +583,9 @@ Pose Solver::solve(double q) {
   return pose;
 }
 
-Solver::Walk Solver::walk() {
+// With `close_witness`, the interval under the rest pitch is tested close to it, not at its
+// middle: events still to be searched below the rest pitch then have a short range to cover.
+Solver::Walk Solver::walk(bool close_witness) {
   // Distinct event pitches, highest first; intervals between them are free or not as a whole.
   auto& pitches = ws_.samples;
   pitches.clear();
@@ -630,7 +632,7 @@ Solver::Walk Solver::walk() {
     // with events still to be searched below the rest pitch, one close under the event keeps
     // that search short.
     const double bottom = k + 1 == n ? lo_ : pitches[k + 1];
-    w.below = close_witness_ ? pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom)) : middle(k + 1);
+    w.below = close_witness ? pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom)) : middle(k + 1);
     if (free_at_remembered(w.below)) {
       ++k;
       at_event = false;
