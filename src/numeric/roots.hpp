@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <type_traits>
 #include <limits>
 #include <vector>
@@ -9,6 +10,16 @@
 namespace footing::numeric {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The real roots of a·x² + b·x + c (a ≠ 0), in the form that keeps their precision: how many
+/// there are (1 for a double root), written to `out`.
+inline int quadratic_roots(double a, double b, double c, std::array<double, 2>& out) {
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) return 0;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  out = {q / a, q != 0 ? c / q : q / a};
+  return disc == 0 ? 1 : 2;
+}
 
 /// f and its exact derivative at x; optionally its second derivative. Where given, a cell in
 /// which f″ changes sign is split at the extremum of f′, so f′ may change sign twice in one

@@ -145,6 +145,7 @@ class Solver {
   void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
                          const Inner& inner);
   void pivot_face_events();
+  bool rest_on_one_line(Pose& pose, double reach);
   Walk walk(bool close_witness);
   bool free_at(double pitch) const;
   bool free_at_remembered(double pitch);
@@ -265,13 +266,9 @@ void Solver::vertex_events() {
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
-      const double a = e.squaredNorm(), b = 2 * e.dot(q0), c = q0.squaredNorm() - rho * rho;
-      const double disc = b * b - 4 * a * c;
-      if (disc < 0) continue;
-      const double r = std::sqrt(disc);
-      const double qq = -0.5 * (b + std::copysign(r, b));
-      const double roots[2] = {qq / a, qq != 0 ? c / qq : qq / a};
-      for (int j = 0; j < (disc == 0 ? 1 : 2); ++j) {
+      std::array<double, 2> roots;
+      const int n = numeric::quadratic_roots(e.squaredNorm(), 2 * e.dot(q0), q0.squaredNorm() - rho * rho, roots);
+      for (int j = 0; j < n; ++j) {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
         // In the window only where the segment point, turned by θ_A, is within π/2 of d.
@@ -437,6 +434,55 @@ void Solver::pivot_face_events() {
   add(angle_of(v.t_out) - kPi / 2, leg(v.piece_out), p_A_, vertex_A_, -1);
 }
 
+// Foot A on a line that is the whole terrain within the robot's reach (a slope, a long flat):
+// each robot point is on the solid's side of the line over one half-turn of pitch, starting where
+// it meets the line ahead of the pivot, so the free set is one interval of the window between
+// closed-form events, and the rest pitch is its lower end: no walk. A point that meets the line
+// ahead at the window's lower edge (hip A: the legs stand square to the spine) is free over the
+// whole window. Returns false, for the walk to decide, when an event falls at the window's upper
+// edge, the interval shrinks to a point or it could reach an edge.
+bool Solver::rest_on_one_line(Pose& pose, double reach) {
+  if (ws_.pieces.size() != 1 || !ws_.vertices.empty()) return false;
+  const Piece& pc = ws_.pieces[0];
+  if (pc.kind != PieceKind::line || piece::vertical(pc) || pc.p0.x() > p_A_.x() - reach ||
+      pc.p1.x() < p_A_.x() + reach)
+    return false;
+  constexpr double kEdge = 1e-9;  // rad: events this close to the window's edges or each other
+  const Vec2 t = (pc.p1 - pc.p0).normalized();
+  double lower = lo_, upper = hi_;
+  bool held = false, edge = false;
+  const std::pair<Vec2, Feature> points[] = {
+      {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
+  for (const auto& [p, f] : points) {
+    const double rho = p.norm();
+    if (rho == 0) return false;
+    // At pitch `ahead` the point lies on the line ahead of the pivot; raising the nose lifts it.
+    const double ahead = wrap_near(angle_between(p, t), theta_A_);
+    if (std::abs(ahead - hi_) < kEdge) return false;
+    if (std::abs(ahead - lo_) < kEdge) {
+      edge = true;
+    } else if (ahead > lo_ && ahead < hi_) {
+      lower = std::max(lower, ahead);
+      held = true;
+      ws_.events.push_back({ahead, f, p_A_ + rho * t, -1, 0});
+    } else {
+      // Free up to where it meets the line behind the pivot, half a turn on.
+      const double behind = ahead < lo_ ? ahead + kPi : ahead - kPi;
+      upper = std::min(upper, behind);
+      ws_.events.push_back({behind, f, p_A_ - rho * t, -1, 0});
+    }
+  }
+  if (std::abs(lower - upper) <= kEdge || (edge && (!held || lower > hi_ - 2 * kEdge))) return false;
+  if (lower > upper || !held) {
+    pose.reason = lower > upper ? NoPoseReason::body_inside : NoPoseReason::out_of_reach;
+    return true;
+  }
+  pose.status = PoseStatus::ok;
+  assemble(pose, lower);
+  classify(pose, lower);
+  return true;
+}
+
 bool Solver::free_at_remembered(double pitch) {
   for (int i = 0; i < n_tested_; ++i)
     if (tested_[i].first == pitch) return tested_[i].second;
@@ -548,6 +594,8 @@ Pose Solver::solve(double q) {
   ws_.events.clear();
   range_lo_ = lo_;
   range_hi_ = hi_;
+  if (rest_on_one_line(pose, reach + margin)) return pose;
+  ws_.events.clear();
   point_events(false);
   vertex_events();
   tangency_events(PieceKind::arc);

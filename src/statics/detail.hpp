@@ -30,6 +30,7 @@ struct LambdaConstraints {
   int n = 0;
   std::array<double, 2> coefficient{};
   std::array<double, 2> lock{};  ///< self_locking_mu of each contact
+  std::array<bool, 2> one_normal{};  ///< contact i on one face: its cone turns about one normal
   bool active(int contact, double k) const { return !(k * coefficient[contact] > lock[contact]); }
 };
 
@@ -45,6 +46,11 @@ double configured_factor(const StaticsProblem& problem);
 /// μ* and the λ interval from constraints built once with mu_star_base, for a line of equilibria
 /// (kind vertical or min_norm).
 MuStar mu_star(const ForceLine& line, const LambdaConstraints& cs);
+/// The two ways mu_star decides: the scan of the factor's events, for any cones; and, for two
+/// contacts on one face each, the crossing of their required coefficients along the line, in
+/// closed form (nullopt where it cannot decide alone: the scan then does).
+MuStar mu_star_scan(const ForceLine& line, const LambdaConstraints& cs);
+std::optional<MuStar> mu_star_crossing(const ForceLine& line, const LambdaConstraints& cs);
 LambdaInterval lambda_interval(const LambdaConstraints& cs, double k);
 
 /// The λ set of the constraints at factor k, with the constraints that bind each end (−1: none).

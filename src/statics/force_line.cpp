@@ -59,6 +59,7 @@ LambdaConstraints lambda_constraints(const StaticsProblem& pb, const ForceLine& 
   for (int i = 0; i < 2; ++i) {
     const FrictionContact& fc = pb.contacts[i];
     cs.lock[i] = self_locking_mu(fc);
+    cs.one_normal[i] = fc.n_cw_W == fc.n_ccw_W;
     const double sigma = i == 0 ? 1.0 : -1.0;  // F_i = F_i⁰ + σ·λ·u
     const double c = coefficient[i];
     const Vec2 n1 = fc.n_cw_W, n2 = fc.n_ccw_W, t1 = tangent_of(n1), t2 = tangent_of(n2);

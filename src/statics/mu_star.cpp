@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numeric/roots.hpp"
 #include "statics/detail.hpp"
 
 namespace footing {
@@ -48,15 +49,8 @@ struct Candidates {
       return;
     }
     add(-d1 / (2 * d2));
-    const double disc = d1 * d1 - 4 * d2 * d0;
-    if (disc < 0) return;
-    const double q = -0.5 * (d1 + std::copysign(std::sqrt(disc), d1));
-    if (q != 0) {
-      add(q / d2);
-      add(d0 / q);
-    } else {
-      add(0.0);
-    }
+    std::array<double, 2> roots;
+    for (int i = 0, m = numeric::quadratic_roots(d2, d1, d0, roots); i < m; ++i) add(roots[i]);
   }
   void sort_unique() {
     std::sort(k.begin(), k.begin() + n);
@@ -215,18 +209,95 @@ Candidates events(const LambdaConstraints& cs) {
   return cand;
 }
 
-}  // namespace
+/// μ* = 0 where equilibrium needs no friction: λ the least squeeze there.
+std::optional<MuStar> frictionless(const ForceLine& line, const LambdaConstraints& cs) {
+  const LambdaBounds b0 = statics_detail::evaluate(cs, 0.0);
+  if (b0.empty) return std::nullopt;
+  MuStar out;
+  out.base = cs.coefficient;
+  out.factor = 0.0;
+  out.mu = std::array<double, 2>{0.0, 0.0};
+  out.attained = true;
+  out.lambda = least_squeeze(b0.lo, b0.hi);
+  out.forces = forces_at(line, *out.lambda);
+  return out;
+}
 
-MuStar statics_detail::mu_star(const ForceLine& line, const LambdaConstraints& cs) {
+/// A function a·λ + b.
+struct Affine {
+  double a = 0, b = 0;
+  double operator()(double lambda) const { return a * lambda + b; }
+};
+
+/// Two contacts on one face each, with no equilibrium at zero friction. Contact i holds at factor
+/// k where |T_i(λ)| ≤ k·A_i(λ): T_i is its force's tangential component and A_i its normal one
+/// times its coefficient, both affine in λ (its edges' constraints read ±T_i + k·A_i ≥ 0). So μ*
+/// is the least over λ, where both A_i > 0, of max_i |T_i|/A_i. Each ratio is strictly monotone on
+/// either side of its zero (T_i/A_i is a Möbius map, unless T_i ∝ A_i), so the larger one is least
+/// where the two cross, T_0·A_1 = ±T_1·A_0: a quadratic. That is the least overall when the larger
+/// ratio rises towards both ends of λ's range: at an end where some A_i vanishes (T_i does not:
+/// they are not proportional) it is unbounded; at infinity ratio i tends to |T_i′|/A_i′, which
+/// must lie above. Where anything is left undecided the scan decides.
+std::optional<MuStar> crossing(const ForceLine& line, const LambdaConstraints& cs) {
+  if (cs.n != 6 || !cs.one_normal[0] || !cs.one_normal[1]) return std::nullopt;
+  std::array<Affine, 2> T, A;
+  double from = -kInf, to = kInf;  // where both A_i > 0
+  for (int i = 0; i < 2; ++i) {
+    const auto& c = cs.c[3 * i + 1];  // the counter-clockwise edge: T_i + k·A_i ≥ 0
+    T[i] = {c.a0, c.b0};
+    A[i] = {c.a1, c.b1};
+    const double ta = T[i].a * A[i].b, at = T[i].b * A[i].a;
+    if (std::abs(ta - at) <= 1e-12 * (std::abs(ta) + std::abs(at))) return std::nullopt;  // T_i ∝ A_i
+    if (A[i].a > 0) from = std::max(from, -A[i].b / A[i].a);
+    else if (A[i].a < 0) to = std::min(to, -A[i].b / A[i].a);
+    else if (A[i].b <= 0) return std::nullopt;
+  }
+  if (!(from < to)) return std::nullopt;
+  double best = kInf, best_lambda = 0;
+  for (const double s : {1.0, -1.0}) {
+    const double d2 = T[0].a * A[1].a - s * T[1].a * A[0].a;
+    const double d1 = T[0].a * A[1].b + T[0].b * A[1].a - s * (T[1].a * A[0].b + T[1].b * A[0].a);
+    const double d0 = T[0].b * A[1].b - s * T[1].b * A[0].b;
+    std::array<double, 2> roots{};
+    int n = 0;
+    if (d2 != 0) n = numeric::quadratic_roots(d2, d1, d0, roots);
+    else if (d1 != 0) roots[0] = -d0 / d1, n = 1;
+    for (int j = 0; j < n; ++j) {
+      const double l = roots[j], a0 = A[0](l), a1 = A[1](l);
+      if (!(l > from && l < to && a0 > 0 && a1 > 0)) continue;
+      const double k = std::max(std::abs(T[0](l)) / a0, std::abs(T[1](l)) / a1);
+      if (k < best) best = k, best_lambda = l;
+    }
+  }
+  const double k_max = kMaxResolvedMu / std::max(cs.coefficient[0], cs.coefficient[1]);
+  if (!(best > 0 && best < k_max)) return std::nullopt;
+  // The limits at infinity, where λ's range reaches it.
+  const auto limit = [&](double sign) {
+    double m = 0;
+    for (int i = 0; i < 2; ++i) m = std::max(m, sign * A[i].a > 0 ? std::abs(T[i].a / A[i].a) : kInf);
+    return m;
+  };
+  constexpr double kClear = 1e-9;  // relative: the crossing below the limits by more than rounding
+  if ((to == kInf && !(best < limit(1.0) * (1 - kClear))) ||
+      (from == -kInf && !(best < limit(-1.0) * (1 - kClear))))
+    return std::nullopt;
+  MuStar out;
+  out.base = cs.coefficient;
+  out.factor = best;
+  out.mu = std::array<double, 2>{best * cs.coefficient[0], best * cs.coefficient[1]};
+  out.attained = true;
+  out.lambda = best_lambda;
+  out.forces = forces_at(line, best_lambda);
+  return out;
+}
+
+/// The scan of the factor's events, with no equilibrium at zero friction.
+MuStar events_scan(const ForceLine& line, const LambdaConstraints& cs) {
   MuStar out;
   out.base = cs.coefficient;
   double k_star = -1;
   double lo = -kInf, hi = kInf;
-  const LambdaBounds b0 = statics_detail::evaluate(cs, 0.0);
-  if (!b0.empty) {  // equilibrium without friction: no events to find
-    k_star = 0, lo = b0.lo, hi = b0.hi;
-    out.attained = true;
-  } else {
+  {
     const Candidates cand = events(cs);
     for (int j = 0; j <= cand.n; ++j) {
       const double left = j == 0 ? 0.0 : cand.k[j - 1];
@@ -275,6 +346,24 @@ MuStar statics_detail::mu_star(const ForceLine& line, const LambdaConstraints& c
   out.lambda = least_squeeze(lo, hi);
   out.forces = forces_at(line, *out.lambda);
   return out;
+}
+
+}  // namespace
+
+MuStar statics_detail::mu_star(const ForceLine& line, const LambdaConstraints& cs) {
+  if (auto m = frictionless(line, cs)) return *m;
+  if (auto m = crossing(line, cs)) return *m;
+  return events_scan(line, cs);
+}
+
+MuStar statics_detail::mu_star_scan(const ForceLine& line, const LambdaConstraints& cs) {
+  if (auto m = frictionless(line, cs)) return *m;
+  return events_scan(line, cs);
+}
+
+std::optional<MuStar> statics_detail::mu_star_crossing(const ForceLine& line, const LambdaConstraints& cs) {
+  if (auto m = frictionless(line, cs)) return m;
+  return crossing(line, cs);
 }
 
 bool in_equilibrium(const StaticsProblem& pb, const ForceLine& line) {

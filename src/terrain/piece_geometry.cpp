@@ -22,13 +22,9 @@ void line_circle(const Vec2& p0, const Vec2& d, const Vec2& centre, double radiu
   const Vec2 w = p0 - centre;
   const double a = d.squaredNorm();
   if (a == 0.0) return;
-  const double b = 2.0 * d.dot(w), c = w.squaredNorm() - radius * radius;
-  const double disc = b * b - 4.0 * a * c;
-  if (disc < 0.0) return;
-  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-  double roots[2] = {q / a, q != 0.0 ? c / q : q / a};
-  if (disc == 0.0) roots[1] = roots[0];
-  for (int i = 0; i < (disc == 0.0 ? 1 : 2); ++i)
+  std::array<double, 2> roots;
+  const int n = numeric::quadratic_roots(a, 2.0 * d.dot(w), w.squaredNorm() - radius * radius, roots);
+  for (int i = 0; i < n; ++i)
     if (roots[i] >= 0.0 && roots[i] <= 1.0) out.push_back(p0 + roots[i] * d);
 }
 

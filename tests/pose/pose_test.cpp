@@ -694,6 +694,35 @@ TEST(RestPoseFlat, UnequalLegsPitchTheSpine) {
   }
 }
 
+// On one line within the robot's reach the rest pose is decided in closed form; the same line
+// drawn as a polyline with a collinear vertex inside the reach goes through the event walk. The
+// two must agree on every pose, down to the contact and what touches.
+TEST(RestPoseSlope, OneLineInClosedFormAgreesWithTheEventWalk) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto U = [&](double a, double b) { return a + (b - a) * u01(rng); };
+  for (int i = 0; i < 300; ++i) {
+    const double th = U(-1.3, 1.3), q = U(-0.3, 0.3);
+    const RobotSpec r = robot(U(0.05, 0.4), U(0.02, 0.3), U(0.02, 0.3), Vec2(U(-0.05, 0.05), U(-0.05, 0.05)));
+    const double reach = std::hypot(r.spine_length, std::max(r.leg_lengths[0], r.leg_lengths[1]));
+    // The kink-free vertex sits within the reach, ahead of or behind foot A.
+    const double xv = q + (u01(rng) < 0.5 ? -1 : 1) * U(0.1, 0.9) * reach * std::cos(th);
+    const double k = std::tan(th);
+    const Model line = make_model(SlopeSpec{th}, r);
+    const Model drawn = make_model(PolylineSpec{{{-3, -3 * k}, {xv, xv * k}, {3, 3 * k}}}, r);
+    Workspace ws;
+    const Pose a = rest_pose(line, ws, q), b = rest_pose(drawn, ws, q);
+    const std::string what = describe_scenario(SlopeSpec{th}, r, q);
+    ASSERT_EQ(a.status, b.status) << what;
+    ASSERT_EQ(a.status, PoseStatus::ok) << what;
+    EXPECT_NEAR(a.pitch, b.pitch, kAngleTol) << what;
+    EXPECT_EQ(a.contacts[1].feature, b.contacts[1].feature) << what;
+    EXPECT_EQ(a.body_contact, b.body_contact) << what;
+    expect_point(a.contacts[1].point_W, b.contacts[1].point_W, what + " contact");
+    EXPECT_LT((a.contacts[1].normal_W - b.contacts[1].normal_W).norm(), 1e-12) << what;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Zig-zag: the seed's five cases (its §1), each with the tips on faces known by hand. The tip lands
 // where the circle of radius L_AB about A first meets the face it reaches, sweeping clockwise from

@@ -18,6 +18,7 @@
 
 #include "footing/model.hpp"
 #include "footing/pose.hpp"
+#include "statics/detail.hpp"
 #include "support/tolerances.hpp"
 
 namespace footing {
@@ -1156,6 +1157,36 @@ TEST(StaticsRandom, MoreFrictionNeverLosesEquilibrium) {
       prev = li;
     }
   }
+}
+
+// μ* decided two ways: the crossing of the two contacts' required coefficients along the line, in
+// closed form for contacts on one face each, and the scan of the factor's events, for any cones.
+// Where the crossing decides, both give the same μ*, λ and forces.
+TEST(StaticsRandom, MuStarCrossingAgreesWithTheEventScan) {
+  std::mt19937_64 rng(kRandomSeed + 1);
+  int decided = 0, one_face = 0;
+  for (int trial = 0; trial < kRandomTrials; ++trial) {
+    const TestProblem tp = random_problem(rng);
+    const StaticsProblem pb = to_problem(tp);
+    const ForceLine line = force_line(pb);
+    const auto cs = statics_detail::lambda_constraints(pb, line, statics_detail::mu_star_base(pb));
+    if (!cs.one_normal[0] || !cs.one_normal[1]) continue;
+    ++one_face;
+    const auto crossing = statics_detail::mu_star_crossing(line, cs);
+    if (!crossing) continue;
+    ++decided;
+    const MuStar scan = statics_detail::mu_star_scan(line, cs);
+    ASSERT_TRUE(scan.factor && crossing->factor) << "trial " << trial;
+    EXPECT_NEAR(*crossing->factor, *scan.factor, kLpTol * scale_of(*scan.factor, 1.0)) << "trial " << trial;
+    ASSERT_EQ(crossing->attained, scan.attained) << "trial " << trial;
+    const double mg = -tp.W.y();
+    EXPECT_NEAR(*crossing->lambda, *scan.lambda, kLpTol * scale_of(*scan.lambda, mg)) << "trial " << trial;
+    EXPECT_LT(equilibrium_residual(pb, *crossing->forces), kEquilibriumTol) << "trial " << trial;
+  }
+  RecordProperty("one_face", one_face);
+  RecordProperty("decided", decided);
+  // Most problems on two faces are decided in closed form.
+  EXPECT_GT(decided, one_face / 2);
 }
 
 }  // namespace
