@@ -71,6 +71,11 @@ std::array<ContactCone, 2> cones_of(const StaticsProblem& problem);
 SupportInterval support_interval(const StaticsProblem& problem,
                                  const std::array<ContactCone, 2>& cones);
 CriticalTilt critical_tilt(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+/// The two ways support_interval decides the general case (no self-locking contact, two points):
+/// for two pointed cones, from the vertices of the polygon of balancing pairs in closed form; for
+/// any cones, by double description.
+SupportInterval support_interval_pointed(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+SupportInterval support_interval_rays(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
 
 /// The load of a leg for a spine along x_b (the unit vector at the pitch), computed once per pose.
 LegLoad leg_load(const Vec2& force_W, const Vec2& point_W, const Vec2& hip_W, const Vec2& x_b);

@@ -148,14 +148,100 @@ SupportInterval support_interval(const StaticsProblem& pb) {
   return statics_detail::support_interval(pb, statics_detail::cones_of(pb));
 }
 
+namespace {
+
+/// The axis across gravity along which the support interval is measured.
+Vec2 gravity_axis(const StaticsProblem& pb) {
+  const Vec2 w_hat = (-pb.weight_W).normalized();
+  return {w_hat.y(), -w_hat.x()};
+}
+
+/// The CoM offsets, from G along the axis, that the balancing pairs of two cones hold: the
+/// moment about G of a pair summing to w, over |w|. The offset is affine in the pair, so its
+/// extremes are at the vertices of the polygon of pairs, or unbounded along a recession
+/// direction on which it grows.
+struct Offsets {
+  double lo = kInf, hi = -kInf;
+  bool open_lo = false, open_hi = false, any = false;
+  void take(double s) { lo = std::min(lo, s), hi = std::max(hi, s), any = true; }
+  void recede(double moment) {
+    if (moment > 0) open_hi = true;
+    else if (moment < 0) open_lo = true;
+  }
+  SupportInterval interval(const Vec2& axis, double s_G) const {
+    SupportInterval out;
+    out.axis_W = axis;
+    if (!any) return out;
+    out.empty = false;
+    if (!open_lo) out.lo = s_G + lo;
+    if (!open_hi) out.hi = s_G + hi;
+    return out;
+  }
+};
+
+/// Two pointed cones: the pairs are F_A in P = C_A ∩ (w − C_B), F_B = w − F_A. P's vertices are
+/// where two of its edges' lines meet that are not parallel: F_A = 0 where w ∈ C_B, F_A = w where
+/// w ∈ C_A, and the crossings of C_A's edges with those of w − C_B (parallel ones, as on one face,
+/// cross nowhere or overlap between vertices of those kinds). Its recession directions are
+/// spanned by the edges of either cone that lie in C_A ∩ −C_B.
+Offsets pointed_offsets(const StaticsProblem& pb, const std::array<ContactCone, 2>& cones) {
+  const Vec2 w = -pb.weight_W;
+  const double wn = w.norm();
+  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  std::array<Vec2, 4> ga, gb;
+  const int na = statics_detail::generators(cones[0], ga), nb = statics_detail::generators(cones[1], gb);
+  const PlanarHull C_A{PlanarHull::Kind::pointed, cones[0].lo, cones[0].hi};
+  const PlanarHull C_B{PlanarHull::Kind::pointed, cones[1].lo, cones[1].hi};
+  const auto offset = [&](const Vec2& F_A) { return (cross(r_A, F_A) + cross(r_B, Vec2(w - F_A))) / wn; };
+  Offsets o;
+  if (statics_detail::contains(C_B, w)) o.take(offset(Vec2::Zero()));
+  if (statics_detail::contains(C_A, w)) o.take(offset(w));
+  constexpr double kParallel = 1e-12;  // unit edges this close to parallel: crossings at 1e12·|w|
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j) {
+      // α·a + β·b = w with α, β ≥ 0: F_A = α·a on C_A's edge and on w − C_B's.
+      const Vec2 &a = ga[i], &b = gb[j];
+      const double c = cross(a, b);
+      if (std::abs(c) <= kParallel) continue;
+      const double alpha = cross(w, b) / c, beta = cross(a, w) / c;
+      if (alpha >= 0 && beta >= 0) o.take(offset(alpha * a));
+    }
+  const Vec2 arm = r_A - r_B;  // the offset's rate along a recession direction d is arm × d / |w|
+  for (int i = 0; i < na; ++i)
+    if (statics_detail::contains(C_B, -ga[i])) o.recede(cross(arm, ga[i]));
+  for (int j = 0; j < nb; ++j)
+    if (statics_detail::contains(C_A, -gb[j])) o.recede(-cross(arm, gb[j]));
+  return o;
+}
+
+/// Any cones, by double description: (F_A, F_B, t) with F_A ∈ C_A, F_B ∈ C_B, t ≥ 0 and
+/// F_A + F_B = t·w; rays with t > 0 are the vertices of the polygon of balancing pairs (scaled
+/// by t), rays with t = 0 its recession rays.
+Offsets ray_offsets(const StaticsProblem& pb, const std::array<ContactCone, 2>& cones) {
+  const Vec2 w = -pb.weight_W;
+  const double wn = w.norm();
+  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  RaySet<5> q0, q1, q2;
+  product_rays(cones, q0);
+  q0.push({0, 0, 0, 0, 1});
+  statics_detail::cut<5>(q0, {1, 0, 1, 0, -w.x()}, q1);
+  statics_detail::cut<5>(q1, {0, 1, 0, 1, -w.y()}, q2);
+  Offsets o;
+  for (int j = 0; j < q2.n; ++j) {
+    const auto& r = q2.r[j];
+    const double moment = cross(r_A, Vec2(r[0], r[1])) + cross(r_B, Vec2(r[2], r[3]));
+    if (r[4] > 0) o.take(moment / (r[4] * wn));
+    else o.recede(moment);
+  }
+  return o;
+}
+
+}  // namespace
+
 SupportInterval statics_detail::support_interval(const StaticsProblem& pb,
                                                  const std::array<ContactCone, 2>& cones) {
   SupportInterval out;
-  const Vec2 w = -pb.weight_W;
-  const double wn = w.norm();
-  const Vec2 w_hat = w / wn;
-  out.axis_W = Vec2(w_hat.y(), -w_hat.x());
-  const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
+  out.axis_W = gravity_axis(pb);
   const double s_G = pb.com_W.dot(out.axis_W);
 
   if (pb.contacts[0].point_W == pb.contacts[1].point_W) {
@@ -180,35 +266,20 @@ SupportInterval statics_detail::support_interval(const StaticsProblem& pb,
     return out;
   }
 
-  // (F_A, F_B, t) with F_A ∈ C_A, F_B ∈ C_B, t ≥ 0 and F_A + F_B = t·w: rays with t > 0 are the
-  // vertices of the polygon of balancing pairs (scaled by t), rays with t = 0 its recession rays.
-  RaySet<5> q0, q1, q2;
-  product_rays(cones, q0);
-  q0.push({0, 0, 0, 0, 1});
-  statics_detail::cut<5>(q0, {1, 0, 1, 0, -w.x()}, q1);
-  statics_detail::cut<5>(q1, {0, 1, 0, 1, -w.y()}, q2);
+  const bool pointed = cones[0].shape == ConeShape::pointed && cones[1].shape == ConeShape::pointed;
+  return (pointed ? pointed_offsets(pb, cones) : ray_offsets(pb, cones)).interval(out.axis_W, s_G);
+}
 
-  // Moment about G of the pair, over t·|w|, is the CoM's offset along e that the pair balances.
-  double lo = kInf, hi = -kInf;
-  bool open_lo = false, open_hi = false, any = false;
-  for (int j = 0; j < q2.n; ++j) {
-    const auto& r = q2.r[j];
-    const Vec2 F_A(r[0], r[1]), F_B(r[2], r[3]);
-    const double moment = cross(r_A, F_A) + cross(r_B, F_B);
-    if (r[4] > 0) {
-      const double s = moment / (r[4] * wn);
-      lo = std::min(lo, s), hi = std::max(hi, s), any = true;
-    } else if (moment > 0) {
-      open_hi = true;
-    } else if (moment < 0) {
-      open_lo = true;
-    }
-  }
-  if (!any) return out;
-  out.empty = false;
-  if (!open_lo) out.lo = s_G + lo;
-  if (!open_hi) out.hi = s_G + hi;
-  return out;
+SupportInterval statics_detail::support_interval_pointed(const StaticsProblem& pb,
+                                                         const std::array<ContactCone, 2>& cones) {
+  const Vec2 axis = gravity_axis(pb);
+  return pointed_offsets(pb, cones).interval(axis, pb.com_W.dot(axis));
+}
+
+SupportInterval statics_detail::support_interval_rays(const StaticsProblem& pb,
+                                                      const std::array<ContactCone, 2>& cones) {
+  const Vec2 axis = gravity_axis(pb);
+  return ray_offsets(pb, cones).interval(axis, pb.com_W.dot(axis));
 }
 
 std::optional<double> support_margin(const SupportInterval& in, double s) {

@@ -1189,5 +1189,39 @@ TEST(StaticsRandom, MuStarCrossingAgreesWithTheEventScan) {
   EXPECT_GT(decided, one_face / 2);
 }
 
+// The support interval of two pointed cones decided two ways: from the vertices of the polygon of
+// balancing pairs in closed form, and by double description. Both give the same ends. Every other
+// problem has both contacts on one face, as on a slope: the two cones' edges are parallel.
+TEST(StaticsRandom, SupportIntervalOfPointedConesAgreesWithTheRays) {
+  std::mt19937_64 rng(kRandomSeed + 2);
+  int pointed = 0, open = 0, empty = 0;
+  for (int trial = 0; trial < kRandomTrials; ++trial) {
+    TestProblem tp = random_problem(rng);
+    if (trial % 2) tp.c[1].normals = tp.c[0].normals, tp.c[1].mu = tp.c[0].mu;
+    const StaticsProblem pb = to_problem(tp);
+    const auto cones = statics_detail::cones_of(pb);
+    if (cones[0].shape != ConeShape::pointed || cones[1].shape != ConeShape::pointed) continue;
+    ++pointed;
+    const auto closed = statics_detail::support_interval_pointed(pb, cones);
+    const SupportInterval rays = statics_detail::support_interval_rays(pb, cones);
+    ASSERT_EQ(closed.empty, rays.empty) << "trial " << trial;
+    empty += rays.empty;
+    open += !rays.empty && (!rays.lo || !rays.hi);
+    EXPECT_LT((closed.axis_W - rays.axis_W).norm(), 1e-15) << "trial " << trial;
+    for (const auto& [got, want] : {std::pair{closed.lo, rays.lo}, std::pair{closed.hi, rays.hi}}) {
+      ASSERT_EQ(got.has_value(), want.has_value()) << "trial " << trial;
+      if (want) {
+        EXPECT_NEAR(*got, *want, kLpTol * scale_of(*want, 1.0)) << "trial " << trial;
+      }
+    }
+  }
+  RecordProperty("pointed", pointed);
+  RecordProperty("open", open);
+  RecordProperty("empty", empty);
+  EXPECT_GT(pointed, kRandomTrials / 2);
+  EXPECT_GT(open, pointed / 100);
+  EXPECT_GT(empty, pointed / 100);
+}
+
 }  // namespace
 }  // namespace footing
