@@ -100,6 +100,9 @@ struct PoseDerivatives {
 /// Stage `pose_derivatives`. nullopt where the pose is not twice differentiable in q: foot A or
 /// a tip on a vertex, a robot side along a straight piece or tangent to an analytic one.
 std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Pose& pose);
+/// The same, for the pose the workspace's last rest_pose solved: reads the terrain pieces it
+/// fetched instead of fetching them again.
+std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Workspace& ws, const Pose& pose);
 
 /// The robot's three segments (leg A: tip→hip, spine, leg B: hip→tip) for foot A at p_A_W, pitch β.
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch);

@@ -47,6 +47,14 @@ class Robot {
   /// γ: body-frame angle of the virtual link A→B, rad; its world angle is β + γ.
   double link_angle() const { return link_angle_; }
 
+  /// Hip A, hip B, tip B and the CoM seen from tip A, the pivot of every rest pose, in the body
+  /// frame (m), with the polar angles of the first three (rad): fixed, so computed once.
+  struct FromTipA {
+    Vec2 hip_A, hip_B, tip_B, com;
+    std::array<double, 3> angle;  ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
+  };
+  const FromTipA& from_tip_A() const { return from_tip_A_; }
+
   const RobotSpec& spec() const { return spec_; }
 
  private:
@@ -55,6 +63,7 @@ class Robot {
   double spine_length_ = 0, mass_ = 0, inertia_ = 0, tip_distance_ = 0, link_angle_ = 0;
   std::array<double, 2> leg_lengths_{}, mu_static_{}, mu_kinetic_{};
   Vec2 com_B_ = Vec2::Zero();
+  FromTipA from_tip_A_{};
 };
 
 /// Validates every field (throws SpecError naming it) and returns the immutable robot.

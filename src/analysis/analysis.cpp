@@ -6,7 +6,7 @@ Analysis analyze(const Model& model, Workspace& ws, double q, const StaticsOptio
   Analysis a;
   a.pose = rest_pose(model, ws, q);
   if (a.pose.status != PoseStatus::ok) return a;
-  a.derivatives = pose_derivatives(model, a.pose);
+  a.derivatives = pose_derivatives(model, ws, a.pose);
   if (a.derivatives) {
     a.dV = model.weight() * a.derivatives->dcom.y();
     a.d2V = model.weight() * a.derivatives->d2com.y();

@@ -1,6 +1,7 @@
 // Stage `pose_derivatives`: β(q) is defined implicitly by the second contact's constraint
 // F(q, β) = 0 with foot A at (q, h(q)); β′ = −F_q/F_β and β″ from differentiating F twice.
 #include <cmath>
+#include <span>
 #include <tuple>
 
 #include "footing/pose.hpp"
@@ -10,32 +11,45 @@
 namespace footing {
 namespace {
 
-// The rigid point at body offset `rel` from tip A: w = R(β)·rel, dw/dβ = perp(w), d²w/dβ² = −w.
-Vec2 world_offset(const Vec2& rel, double pitch) { return rotate(rel, pitch); }
 
 // The pieces within 1e-9 of x, in a per-thread buffer: no allocation per pose.
-const std::vector<Piece>& pieces_at(const Terrain& t, double x) {
+std::span<const Piece> pieces_at(const Terrain& t, double x) {
   thread_local std::vector<Piece> ps;
   t.pieces(x - 1e-9, x + 1e-9, ps);
   return ps;
 }
 
-std::optional<Jet> jet_at_point(const Terrain& t, const Vec2& p) {
-  const auto& ps = pieces_at(t, p.x());
-  for (const Piece& pc : ps)
+// The jet at p of the first graph piece over p.x among `near`, or those within 1e-9 of it.
+std::optional<Jet> jet_at_point(const Terrain& t, std::span<const Piece> near, const Vec2& p) {
+  for (const Piece& pc : near.empty() ? pieces_at(t, p.x()) : near)
     if (!piece::vertical(pc) && p.x() >= piece::x_lo(pc) && p.x() <= piece::x_hi(pc)) return piece::jet_at(t, pc, p.x());
   return std::nullopt;
 }
 
+std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near, const Pose& pose);
+
 }  // namespace
 
 std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose) {
+  return derivatives(m, {}, pose);
+}
+
+std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Workspace& ws, const Pose& pose) {
+  return derivatives(m, ws.pieces, pose);
+}
+
+namespace {
+
+// `near`: pieces about both contacts (the rest pose's), or empty to fetch them.
+std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near, const Pose& pose) {
   if (pose.status != PoseStatus::ok || pose.contacts[0].on_vertex) return std::nullopt;
   const Terrain& t = *m.terrain;
   const Robot& r = m.robot;
   const Contact& c = pose.contacts[1];
-  const double beta = pose.pitch;
-  const auto jA = jet_at_point(t, pose.feet_W[0]);
+  // The rigid point at body offset `rel` from tip A is w = R(β)·rel, dw/dβ = perp(w),
+  // d²w/dβ² = −w; R(β) read off the spine, x_b = (H_B − H_A)/Ls, without trigonometry.
+  const Rotation to_world = Rotation::between(Vec2::UnitX(), (pose.hips_W[1] - pose.hips_W[0]).normalized());
+  const auto jA = jet_at_point(t, near, pose.feet_W[0]);
   if (!jA) return std::nullopt;
   const Vec2 dpA(1.0, jA->dh), d2pA(0.0, jA->d2h);
   const Vec2 tipA = r.tip_B(kFootA);
@@ -49,8 +63,8 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
     if (c.on_vertex) return std::nullopt;
     if (c.feature == Feature::B_tip) rel_contact = r.tip_B(kFootB) - tipA;
     else rel_contact = ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
-    const Vec2 w = world_offset(rel_contact, beta);
-    const auto jP = jet_at_point(t, c.point_W);
+    const Vec2 w = to_world(rel_contact);
+    const auto jP = jet_at_point(t, near, c.point_W);
     if (!jP) return std::nullopt;
     F = implicit::point_on_curve(*jA, *jP, w);
   } else {
@@ -59,9 +73,8 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
     Vec2 centre = c.point_W;
     double radius = 0;
     if (!c.on_vertex) {
-      const auto& ps = pieces_at(t, c.point_W.x());
       const Piece* arc = nullptr;
-      for (const Piece& pc : ps)
+      for (const Piece& pc : near.empty() ? pieces_at(t, c.point_W.x()) : near)
         if (pc.kind == PieceKind::arc && pc.index == c.piece) arc = &pc;
       if (!arc) return std::nullopt;
       centre = arc->centre;
@@ -76,18 +89,19 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
     F.qb = -perp(n).dot(dpA);
     F.bb = -n.dot(D);
     (void)radius;  // the constant offset c_s + σr drops out of every derivative
-    rel_contact = rotate(c.point_W - pose.feet_W[0], -beta);
+    rel_contact = to_world.inverse(c.point_W - pose.feet_W[0]);
   }
   if (F.b == 0.0 || !std::isfinite(F.b)) return std::nullopt;
   PoseDerivatives d;
   std::tie(d.dpitch, d.d2pitch) = implicit::pitch_slopes(F);
-  const Vec2 g = world_offset(r.com_B() - tipA, beta);
+  const Vec2 g = to_world(r.com_B() - tipA);
   d.dfoot_A = dpA;
   d.d2foot_A = d2pA;
   d.dcom = dpA + perp(g) * d.dpitch;
   d.d2com = d2pA + perp(g) * d.d2pitch - g * (d.dpitch * d.dpitch);
-  d.dcontact_B = dpA + perp(world_offset(rel_contact, beta)) * d.dpitch;
+  d.dcontact_B = dpA + perp(to_world(rel_contact)) * d.dpitch;
   return d;
 }
 
+}  // namespace
 }  // namespace footing

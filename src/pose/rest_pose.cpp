@@ -35,8 +35,8 @@ struct Relative {
 };
 
 Relative relative_points(const Robot& r) {
-  const Vec2 a = r.tip_B(kFootA);
-  return {r.hip_B(kFootA) - a, r.hip_B(kFootB) - a, r.tip_B(kFootB) - a, r.com_B() - a};
+  const auto& f = r.from_tip_A();
+  return {f.hip_A, f.hip_B, f.tip_B, f.com};
 }
 
 // The three robot segments in pivot-relative body coordinates.
@@ -163,9 +163,15 @@ class Solver {
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
   // the tests of the intervals those did not split, at the same pitches.
-  std::array<std::pair<double, bool>, 32> tested_{};
+  // Left uninitialised: only the first n_tested_ are read, and a pose need not clear them.
+  struct Tested {
+    double pitch;
+    bool free;
+  };
+  std::array<Tested, 32> tested_;
   int n_tested_ = 0;
   int vertex_A_ = -1;
+  long piece_A_ = -1;  // the piece foot A stands on (off a vertex)
 };
 
 bool Solver::place_foot_a(double q, Pose& pose) {
@@ -207,6 +213,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     c.tangent_angle = theta_A_;
     c.on_vertex = false;
     c.piece = pc.index;
+    piece_A_ = pc.index;
     return true;
   }
   return false;
@@ -453,11 +460,13 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
   bool held = false, edge = false;
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
-  for (const auto& [p, f] : points) {
+  for (int i = 0; i < 3; ++i) {
+    const auto& [p, f] = points[i];
     const double rho = p.norm();
     if (rho == 0) return false;
-    // At pitch `ahead` the point lies on the line ahead of the pivot; raising the nose lifts it.
-    const double ahead = wrap_near(angle_between(p, t), theta_A_);
+    // At pitch `ahead` the point lies on the line ahead of the pivot (its polar angle turned onto
+    // the line's); raising the nose lifts it.
+    const double ahead = theta_A_ - m_.robot.from_tip_A().angle[i];
     if (std::abs(ahead - hi_) < kEdge) return false;
     if (std::abs(ahead - lo_) < kEdge) {
       edge = true;
@@ -485,7 +494,7 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
 
 bool Solver::free_at_remembered(double pitch) {
   for (int i = 0; i < n_tested_; ++i)
-    if (tested_[i].first == pitch) return tested_[i].second;
+    if (tested_[i].pitch == pitch) return tested_[i].free;
   const bool free = free_at(pitch);
   if (n_tested_ < static_cast<int>(tested_.size())) tested_[n_tested_++] = {pitch, free};
   return free;
@@ -520,7 +529,9 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const
   c.normals_W = {c.normal_W, c.normal_W};
   c.normal_count = 1;
   c.piece = pc.index;
-  c.tangent_angle = angle_of(tg);
+  // On the straight piece foot A stands on, the tangent is foot A's: its angle is known.
+  const bool on_A_line = pc.kind == PieceKind::line && vertex_A_ < 0 && pc.index == piece_A_;
+  c.tangent_angle = on_A_line ? theta_A_ : angle_of(tg);
   return c;
 }
 

@@ -72,6 +72,10 @@ Robot compile(const RobotSpec& s) {
   const double dl = s.leg_lengths[1] - s.leg_lengths[0];
   r.tip_distance_ = std::hypot(s.spine_length, dl);
   r.link_angle_ = std::atan2(-dl, s.spine_length);
+  const Vec2 a = r.tip_B(kFootA);
+  auto& f = r.from_tip_A_;
+  f.hip_A = r.hip_B(kFootA) - a, f.hip_B = r.hip_B(kFootB) - a, f.tip_B = r.tip_B(kFootB) - a, f.com = r.com_B() - a;
+  f.angle = {angle_of(f.hip_A), angle_of(f.hip_B), angle_of(f.tip_B)};
   return r;
 }
 

@@ -316,12 +316,26 @@ CriticalTilt statics_detail::critical_tilt(const StaticsProblem& pb,
       K.kind = v.positive || v.negative ? PlanarHull::Kind::half_plane : PlanarHull::Kind::line;
     }
   } else {
-    RaySet<4> q0, q1;
-    product_rays(cones, q0);
-    statics_detail::cut<4>(q0, {-r_A.y(), r_A.x(), -r_B.y(), r_B.x()}, q1);
-    std::array<Vec2, RaySet<4>::kCapacity> sums;
-    for (int j = 0; j < q1.n; ++j) sums[j] = Vec2(q1.r[j][0] + q1.r[j][2], q1.r[j][1] + q1.r[j][3]);
-    K = statics_detail::planar_hull(sums.data(), q1.n);
+    // The cut of C_A × C_B by the hyperplane of zero moment, summed to F_A + F_B: spanned by the
+    // generators of either cone with no moment about G, and by each pair of opposite moments
+    // combined to none, m_p·g_q − m_q·g_p (double description, in the plane of the sums).
+    std::array<Vec2, 8> gens;
+    std::array<double, 8> moment;
+    int n = 0;
+    for (int c = 0; c < 2; ++c) {
+      std::array<Vec2, 4> g;
+      const int m = statics_detail::generators(cones[c], g);
+      for (int j = 0; j < m; ++j) gens[n] = g[j], moment[n] = cross(c == 0 ? r_A : r_B, g[j]), ++n;
+    }
+    std::array<Vec2, 24> sums;
+    int ns = 0;
+    for (int p = 0; p < n; ++p) {
+      if (moment[p] == 0) sums[ns++] = gens[p];
+      if (!(moment[p] > 0)) continue;
+      for (int q = 0; q < n; ++q)
+        if (moment[q] < 0) sums[ns++] = moment[p] * gens[q] - moment[q] * gens[p];
+    }
+    K = statics_detail::planar_hull(sums.data(), ns);
   }
 
   const Vec2 w0 = (-pb.weight_W).normalized();

@@ -110,6 +110,32 @@ TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
   }
 }
 
+// The derivatives read from the rest pose's pieces are those of a fresh fetch, on every example
+// along a stretch of q (vertices, arcs and analytic pieces included): to rounding, as a straight
+// piece's slope is read from ends that depend on the stretch fetched.
+TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-13 * (1 + std::abs(a)); };
+  const auto near2 = [&](const Vec2& a, const Vec2& b) { return near(a.x(), b.x()) && near(a.y(), b.y()); };
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+    const Scenario sc = load_scenario(entry.path());
+    const Model m = compile(sc.model);
+    Workspace ws;
+    for (int i = 0; i <= 100; ++i) {
+      const Pose p = rest_pose(m, ws, sc.q - 0.1 + 0.002 * i);
+      const auto fetched = pose_derivatives(m, p), reused = pose_derivatives(m, ws, p);
+      ASSERT_EQ(fetched.has_value(), reused.has_value()) << entry.path() << " q = " << p.q;
+      if (!fetched) continue;
+      EXPECT_TRUE(near(fetched->dpitch, reused->dpitch)) << entry.path() << " q = " << p.q;
+      EXPECT_TRUE(near(fetched->d2pitch, reused->d2pitch)) << entry.path() << " q = " << p.q;
+      EXPECT_TRUE(near2(fetched->d2com, reused->d2com)) << entry.path() << " q = " << p.q;
+      EXPECT_TRUE(near2(fetched->dcontact_B, reused->dcontact_B)) << entry.path() << " q = " << p.q;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 TEST(Potential, NullWhereThePoseIsNotDifferentiable) {
   // Foot A on a zig-zag peak (a vertex).
   ModelSpec s;
