@@ -358,6 +358,11 @@ double least_gap(const RefTerrain& ref, const Segment& s, double spacing, double
   const auto u_at = [&](int i) { return u_from + (1 - u_from) * i / n; };
   double best = std::min({g(u_from), g(1.0), golden_min(g, u_at(0), u_at(1), iterations),
                           golden_min(g, u_at(n - 1), u_at(n), iterations)});
+  // Every sampled local minimum is refined; where faces reach vertical, so is every cell with an
+  // end within one cell's length of the terrain: a dip there can lie between a sample barely
+  // clear and a rising one (a leg by a cusp between two discs). Elsewhere the gap's slope along a
+  // segment is bounded and a dip shows as a sampled minimum.
+  const double cell = ref.steep ? len * (1 - u_from) / n : -kInf;
   double g_prev = g(u_at(0)), g_cur = g(u_at(1));
   for (int i = 1; i < n; ++i) {
     const double g_next = g(u_at(i + 1));
@@ -365,6 +370,7 @@ double least_gap(const RefTerrain& ref, const Segment& s, double spacing, double
     if (g_cur < g_prev && g_cur <= g_next) {
       best = std::min(best, golden_min(g, u_at(i - 1), u_at(i + 1), iterations));
     }
+    if (std::min(g_cur, g_next) < cell) best = std::min(best, golden_min(g, u_at(i), u_at(i + 1), iterations));
     g_prev = g_cur;
     g_cur = g_next;
   }
@@ -1484,7 +1490,9 @@ int failed_parts() {
 TEST_P(RestPoseProperty, NeverPenetratesRestsOnTheTerrainAndMatchesTheBruteForce) {
   const RandomKind kind = GetParam();
   const int n = static_cast<int>(400 * property_scale());
-  const int brute_every = 8;
+  // Every 8th scenario against the brute force; FOOTING_BRUTE_EVERY=1 checks them all.
+  const char* every = std::getenv("FOOTING_BRUTE_EVERY");
+  const int brute_every = every && std::atoi(every) > 0 ? std::atoi(every) : 8;
   std::mt19937_64 rng(0x5eed0000u + static_cast<unsigned>(kind));
   Workspace ws;  // reused from pose to pose
   PropertyStats st;
@@ -1553,6 +1561,7 @@ TEST_P(RestPoseProperty, NeverPenetratesRestsOnTheTerrainAndMatchesTheBruteForce
   RecordProperty("summary", o.str());
   std::printf("%s\n", o.str().c_str());
 }
+
 
 INSTANTIATE_TEST_SUITE_P(AllKinds, RestPoseProperty,
                          ::testing::Values(RandomKind::flat, RandomKind::slope, RandomKind::zigzag,
