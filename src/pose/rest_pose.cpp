@@ -45,12 +45,14 @@ std::array<Segment, 3> relative_segments(const Relative& p) {
 }
 
 // The robot's points in the world with the pivot at p_A and pitch β.
-void place(const Relative& rel, const Vec2& p_A, double pitch, Pose& pose) {
+void place(const Relative& rel, const Vec2& p_A, double pitch, Pose& pose, const Rotation& rot) {
   pose.pitch = pitch;
-  const Rotation rot(pitch);
   pose.feet_W = {p_A, p_A + rot(rel.B)};
   pose.hips_W = {p_A + rot(rel.H1), p_A + rot(rel.H2)};
   pose.com_W = p_A + rot(rel.G);
+}
+void place(const Relative& rel, const Vec2& p_A, double pitch, Pose& pose) {
+  place(rel, p_A, pitch, pose, Rotation(pitch));
 }
 
 // The robot's segments in the world with the pivot at p_A and the body turned by `rot`.
@@ -458,6 +460,7 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
   const Vec2 t = (pc.p1 - pc.p0).normalized();
   double lower = lo_, upper = hi_;
   bool held = false, edge = false;
+  Vec2 rest_point = Vec2::Zero();  // the point at the lower end, relative to the pivot
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   for (int i = 0; i < 3; ++i) {
@@ -471,7 +474,7 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
     if (std::abs(ahead - lo_) < kEdge) {
       edge = true;
     } else if (ahead > lo_ && ahead < hi_) {
-      lower = std::max(lower, ahead);
+      if (!held || ahead > lower) lower = ahead, rest_point = p;
       held = true;
       ws_.events.push_back({ahead, f, p_A_ + rho * t, -1, 0});
     } else {
@@ -487,7 +490,8 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
     return true;
   }
   pose.status = PoseStatus::ok;
-  assemble(pose, lower);
+  // The body turned so that the resting point's direction lies along the line: no trigonometry.
+  place(rel_, p_A_, lower, pose, Rotation::between(rest_point.normalized(), t));
   classify(pose, lower);
   return true;
 }
