@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "footing/pose.hpp"
 #include "numeric/roots.hpp"
@@ -181,6 +182,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
   c.feature = Feature::A_tip;
   // On a vertex (the highest, where a vertical face has two at one x).
   vertex_A_ = -1;
+  piece_A_ = -1;
   for (int i = 0; i < static_cast<int>(ws_.vertices.size()); ++i) {
     const Vertex& v = ws_.vertices[i];
     if (std::abs(v.point.x() - q) <= kVertexSnap &&
@@ -546,6 +548,8 @@ void Solver::classify(Pose& pose, double pitch) const {
     if (ev.feature == Feature::A_leg || ev.feature == Feature::spine) pose.body_contact = true;
     if (!best || priority(ev.feature) < priority(best->feature)) best = &ev;
   }
+  // The rest pitch is always an event's: anything else is a defect of the search, not an outcome.
+  if (!best) throw std::logic_error(fmt::format("rest pose at q = {}: no event at the rest pitch {}", pose.q, pitch));
   // Only leg A, tangent at its own tip to a curved face, holds the nose: a side contact of leg A.
   const Feature best_feature = best->feature == Feature::A_tip ? Feature::A_leg : best->feature;
   if (best_feature == Feature::A_leg) pose.body_contact = true;
