@@ -48,6 +48,15 @@ Model symmetric(double theta, double legs, double d) {
   return compile(s);
 }
 
+// Calls f(path, scenario, model) for every example scenario.
+template <class F>
+void for_each_example(const F& f) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+    const Scenario sc = load_scenario(entry.path());
+    f(entry.path(), sc, compile(sc.model));
+  }
+}
+
 // V″ = ∓4·mg·t²·(t/2 ∓ e/L)/L (MODEL.md §7) with e the height of G above the feet's line.
 TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
   const double theta = 20 * std::numbers::pi / 180, t = std::tan(theta), L = 0.30;
@@ -117,22 +126,20 @@ TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
   const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-13 * (1 + std::abs(a)); };
   const auto near2 = [&](const Vec2& a, const Vec2& b) { return near(a.x(), b.x()) && near(a.y(), b.y()); };
   int compared = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
-    const Scenario sc = load_scenario(entry.path());
-    const Model m = compile(sc.model);
+  for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
     for (int i = 0; i <= 100; ++i) {
       const Pose p = rest_pose(m, ws, sc.q - 0.1 + 0.002 * i);
       const auto fetched = pose_derivatives(m, p), reused = pose_derivatives(m, ws, p);
-      ASSERT_EQ(fetched.has_value(), reused.has_value()) << entry.path() << " q = " << p.q;
+      ASSERT_EQ(fetched.has_value(), reused.has_value()) << path << " q = " << p.q;
       if (!fetched) continue;
-      EXPECT_TRUE(near(fetched->dpitch, reused->dpitch)) << entry.path() << " q = " << p.q;
-      EXPECT_TRUE(near(fetched->d2pitch, reused->d2pitch)) << entry.path() << " q = " << p.q;
-      EXPECT_TRUE(near2(fetched->d2com, reused->d2com)) << entry.path() << " q = " << p.q;
-      EXPECT_TRUE(near2(fetched->dcontact_B, reused->dcontact_B)) << entry.path() << " q = " << p.q;
+      EXPECT_TRUE(near(fetched->dpitch, reused->dpitch)) << path << " q = " << p.q;
+      EXPECT_TRUE(near(fetched->d2pitch, reused->d2pitch)) << path << " q = " << p.q;
+      EXPECT_TRUE(near2(fetched->d2com, reused->d2com)) << path << " q = " << p.q;
+      EXPECT_TRUE(near2(fetched->dcontact_B, reused->dcontact_B)) << path << " q = " << p.q;
       ++compared;
     }
-  }
+  });
   EXPECT_GT(compared, 1000);
 }
 
@@ -151,9 +158,7 @@ TEST(Potential, NullWhereThePoseIsNotDifferentiable) {
 
 TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
-    const Scenario sc = load_scenario(entry.path());
-    const Model m = compile(sc.model);
+  for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
     for (int i = 0; i <= 40; ++i) {
       const double q = sc.q - 0.1 + 0.005 * i;
@@ -167,22 +172,20 @@ TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
         const Vec2 sum = (*f)[0] + (*f)[1] + W;
         const double moment = cross(a.pose.contacts[0].point_W - a.pose.com_W, (*f)[0]) +
                               cross(a.pose.contacts[1].point_W - a.pose.com_W, (*f)[1]);
-        EXPECT_LE(sum.norm(), test::kEquilibriumTol * m.weight()) << entry.path() << " q = " << q;
-        EXPECT_LE(std::abs(moment), test::kEquilibriumTol * m.weight() * m.robot.spine_length()) << entry.path();
+        EXPECT_LE(sum.norm(), test::kEquilibriumTol * m.weight()) << path << " q = " << q;
+        EXPECT_LE(std::abs(moment), test::kEquilibriumTol * m.weight() * m.robot.spine_length()) << path;
         EXPECT_LE(equilibrium_residual(prob, *f), test::kEquilibriumTol);
         ++checked;
       }
     }
-  }
+  });
   EXPECT_GT(checked, 500);
 }
 
 // A sweep allocates nothing per pose: after a warm-up that sizes the workspace and the per-thread
 // buffers, a whole period of analyses on every example makes no allocation at all.
 TEST(Workspace, NoAllocationPerPose) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
-    const Scenario sc = load_scenario(entry.path());
-    const Model m = compile(sc.model);
+  for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
     const auto sweep = [&] {
       double sink = 0;
@@ -192,8 +195,8 @@ TEST(Workspace, NoAllocationPerPose) {
     sweep();
     const long before = g_allocations.load();
     const double sink = sweep();
-    EXPECT_EQ(g_allocations.load() - before, 0) << entry.path() << " (" << sink << ")";
-  }
+    EXPECT_EQ(g_allocations.load() - before, 0) << path << " (" << sink << ")";
+  });
 }
 
 }  // namespace
