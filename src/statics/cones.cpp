@@ -72,7 +72,7 @@ ContactCone cone_edges(const FrictionContact& c) {
 ContactCone contact_cone(const FrictionContact& c) {
   ContactCone cone = statics_detail::cone_edges(c);
   const double delta =
-      std::atan2(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
+      polar_angle(std::max(0.0, cross(c.n_cw_W, c.n_ccw_W)), c.n_cw_W.dot(c.n_ccw_W));
   cone.opening = delta + 2 * std::atan(c.mu);
   return cone;
 }
@@ -106,7 +106,7 @@ std::optional<double> required_mu(const FrictionContact& c, const Vec2& f) {
   }
   if (f1 <= 0 && f2 >= 0 && (c.n_cw_W + c.n_ccw_W).dot(f) >= 0) return 0.0;  // inside the sector
   // Outside: the angle to the nearer end of the sector, measured from that end's normal.
-  const double a1 = std::atan2(f1, n1), a2 = std::atan2(-f2, n2);  // > 0 outside that end
+  const double a1 = polar_angle(f1, n1), a2 = polar_angle(-f2, n2);  // > 0 outside that end
   const double tan_psi =
       (a1 > 0 && (a2 <= 0 || a1 <= a2)) ? (n1 > 0 ? f1 / n1 : kInf) : (n2 > 0 ? -f2 / n2 : kInf);
   return std::min(tan_psi, lock);

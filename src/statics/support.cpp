@@ -359,8 +359,8 @@ CriticalTilt statics_detail::critical_tilt(const StaticsProblem& pb,
   out.in_equilibrium = true;
   // Turning the terrain counter-clockwise turns −ĝ clockwise, towards K's clockwise edge lo. Both
   // crosses are ≥ 0 inside K; max keeps a −0 from turning an angle of π into −π.
-  const double to_lo = std::atan2(std::max(0.0, cross(K.lo, w0)), K.lo.dot(w0));
-  const double to_hi = std::atan2(std::max(0.0, cross(w0, K.hi)), w0.dot(K.hi));
+  const double to_lo = polar_angle(std::max(0.0, cross(K.lo, w0)), K.lo.dot(w0));
+  const double to_hi = polar_angle(std::max(0.0, cross(w0, K.hi)), w0.dot(K.hi));
   if (to_lo < half_pi) out.up = to_lo;
   if (to_hi < half_pi) out.down = to_hi;
   return out;
