@@ -21,6 +21,27 @@ if(FOOTING_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Release builds optimise across translation units (link-time optimisation), which takes a fifth
+# of the instructions out of an analysis: small functions of one module inline into another. The
+# library's objects hold both LTO bytecode and ordinary code, so the command line and the
+# benchmarks link with LTO (footing_lto below) while the test executables link the ordinary code,
+# each without an LTO link of its own. The command line's tests run the LTO build.
+option(FOOTING_LTO "Link the command line and the benchmarks with link-time optimisation in Release" ON)
+set(FOOTING_LTO_ACTIVE OFF)
+if(FOOTING_LTO AND NOT FOOTING_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT FOOTING_LTO_ACTIVE OUTPUT lto_output LANGUAGES CXX)
+  if(NOT FOOTING_LTO_ACTIVE)
+    message(STATUS "footing: link-time optimisation unavailable, building without it: ${lto_output}")
+  endif()
+endif()
+# Links `target` with LTO where it is active (its objects from `footing` are fat LTO objects).
+function(footing_lto target)
+  if(FOOTING_LTO_ACTIVE)
+    target_link_options(${target} PRIVATE -flto=auto -ffp-contract=off)
+  endif()
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -4,3 +4,4 @@ set_target_properties(footing_cli PROPERTIES OUTPUT_NAME footing RUNTIME_OUTPUT_
 target_link_libraries(footing_cli PRIVATE footing CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_options(footing_cli PRIVATE ${FOOTING_WARNINGS})
 target_compile_definitions(footing_cli PRIVATE FOOTING_VERSION="${PROJECT_VERSION}")
+footing_lto(footing_cli)
