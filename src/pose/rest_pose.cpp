@@ -28,6 +28,7 @@ constexpr double kMergeTol = 1e-11;    // events this close in pitch happen toge
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
+constexpr double kOutsideCos = 1e-9;   // a turn whose cosine is below −this is more than π/2, certainly
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
 // Body-frame points relative to tip A (the pivot).
@@ -327,6 +328,8 @@ void Solver::tangency_events(PieceKind kind) {
             if (!(touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() && touch.x() <= pc.p1.x()))
               continue;
             const Rotation rot = Rotation::between(ne, n);
+            // Pitches certainly more than π/2 from θ_A are outside the window: no arctangent.
+            if (rot.c * to_window_.c + rot.s * to_window_.s < -kOutsideCos) continue;
             if (inner(touch, rot)) add(rot.angle(), feature_on_segment(k, 0.5), touch, -1, i);
           }
         }

@@ -45,6 +45,9 @@ bool segments_cross(const Segment& s, const Segment& t) {
   return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
 }
 
+// Relative margin of the tests that a circle misses a line (ends inside it, box clear of it).
+constexpr double kMissMargin = 1e-12;
+
 // Cells this fraction of the sampling step that a certified search still cannot decide get the
 // sampled search (double roots).
 constexpr double kMinCellFraction = 1.0 / 1024.0;
@@ -114,15 +117,25 @@ void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo,
 
 }  // namespace
 
+namespace {
+
+// The heights of a line and an arc piece, one expression each for jet_at and height_at, so that
+// both give the same bits.
+double line_slope(const Piece& pc) { return (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x()); }
+double line_height(const Piece& pc, double m, double x) { return pc.p0.y() + m * (x - pc.p0.x()); }
+double arc_rise(const Piece& pc, double u) { return std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0)); }
+
+}  // namespace
+
 Jet jet_at(const Terrain& t, const Piece& pc, double x) {
   switch (pc.kind) {
     case PieceKind::line: {
-      const double m = (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x());
-      return {pc.p0.y() + m * (x - pc.p0.x()), m, 0.0, 0.0};
+      const double m = line_slope(pc);
+      return {line_height(pc, m, x), m, 0.0, 0.0};
     }
     case PieceKind::arc: {
       const double u = x - pc.centre.x();
-      const double s = std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0));
+      const double s = arc_rise(pc, u);
       const double r2 = pc.radius * pc.radius, s3 = s * s * s;
       return {pc.centre.y() + s, -u / s, -r2 / s3, -3 * r2 * u / (s3 * s * s)};
     }
@@ -143,16 +156,32 @@ Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
   return Vec2::UnitX();
 }
 
-double height_at(const Terrain& t, const Piece& pc, double x) { return jet_at(t, pc, x).h; }
+double height_at(const Terrain& t, const Piece& pc, double x) {
+  switch (pc.kind) {
+    case PieceKind::line: return line_height(pc, line_slope(pc), x);
+    case PieceKind::arc: return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
+    case PieceKind::smooth: return t.smooth_jet(x).h;
+  }
+  return 0.0;
+}
 
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
                           std::vector<Vec2>& out, const Directions& wanted) {
   switch (pc.kind) {
     case PieceKind::line: {
-      // A line wholly beyond either edge of the directions wanted has no wanted point.
+      // The circle misses a line with both ends inside it, or whose box lies clear of it: tests
+      // without a root, kept on the safe side of rounding by a margin.
+      const Vec2 d0 = pc.p0 - centre, d1 = pc.p1 - centre;
+      if (std::max(d0.squaredNorm(), d1.squaredNorm()) < radius * radius * (1 - kMissMargin)) return;
+      const double reach = radius * (1 + kMissMargin);
+      if (std::min(d0.x(), d1.x()) > reach || std::max(d0.x(), d1.x()) < -reach ||
+          std::min(d0.y(), d1.y()) > reach || std::max(d0.y(), d1.y()) < -reach)
+        return;
+      // A line wholly beyond either edge of the directions wanted has no wanted point. The
+      // slack scales with |d|₁ ≥ |d|, wider than asked and free of square roots.
       if (!wanted.every) {
-        const Vec2 d0 = pc.p0 - centre, d1 = pc.p1 - centre;
-        const double t0 = wanted.slack * d0.norm(), t1 = wanted.slack * d1.norm();
+        const double t0 = wanted.slack * (std::abs(d0.x()) + std::abs(d0.y()));
+        const double t1 = wanted.slack * (std::abs(d1.x()) + std::abs(d1.y()));
         if (cross(wanted.from, d0) < -t0 && cross(wanted.from, d1) < -t1) return;
         if (cross(d0, wanted.to) < -t0 && cross(d1, wanted.to) < -t1) return;
       }
@@ -214,13 +243,18 @@ double vertical_segment_gap(const Terrain& t, std::span<const Piece> pieces, con
   const double x = s.a.x(), y = std::min(s.a.y(), s.b.y());
   double h = kInf;
   for (const Piece& pc : pieces)
-    if (!vertical(pc) && x >= x_lo(pc) && x <= x_hi(pc)) h = std::min(h, jet_at(t, pc, x).h);
+    if (!vertical(pc) && x >= x_lo(pc) && x <= x_hi(pc)) h = std::min(h, height_at(t, pc, x));
   return h == kInf ? kInf : y - h;
 }
 
 // Least of y_s − h over [lo, hi] on a line or an arc, in closed form; on a smooth piece the ends.
 double closed_form_gap(const Terrain& t, const Piece& pc, const SegmentGraph& sg, double lo, double hi) {
-  const auto f = [&](double x) { return sg.y(x) - jet_at(t, pc, x).h; };
+  if (pc.kind == PieceKind::line) {
+    // Two lines: the least is at an end. The piece's slope is divided out once.
+    const double m = line_slope(pc);
+    return std::min(sg.y(lo) - line_height(pc, m, lo), sg.y(hi) - line_height(pc, m, hi));
+  }
+  const auto f = [&](double x) { return sg.y(x) - height_at(t, pc, x); };
   double gap = std::min(f(lo), f(hi));
   if (pc.kind == PieceKind::arc) {
     // y_s − h is convex over an arc: its least value is where the slopes match.
@@ -257,7 +291,12 @@ double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segme
 bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment& s, double depth) {
   if (s.a.x() == s.b.x()) return vertical_segment_gap(t, pieces, s) < -depth;
   const SegmentGraph sg(s);
-  for (const Piece& pc : pieces) {
+  // The pieces run left to right: only those from the first reaching the segment's left end to
+  // the last starting before its right end lie under it.
+  const auto first = std::partition_point(pieces.begin(), pieces.end(),
+                                          [&](const Piece& pc) { return x_hi(pc) < sg.p.x(); });
+  for (auto it = first; it != pieces.end() && x_lo(*it) <= sg.q.x(); ++it) {
+    const Piece& pc = *it;
     if (vertical(pc)) continue;
     const double lo = std::max(sg.p.x(), x_lo(pc)), hi = std::min(sg.q.x(), x_hi(pc));
     if (lo > hi) continue;
