@@ -127,6 +127,12 @@ class Terrain {
   virtual double sample_step() const { return std::numeric_limits<double>::infinity(); }
   /// Global bounds of the analytic graph and its derivatives (smooth pieces only).
   virtual JetBounds smooth_bounds() const { return {}; }
+  /// The least over x in [lo, hi] of y0 + m·(x − x0) − h(x), a line's height above the analytic
+  /// graph, where the terrain knows where it is least in closed form; nullopt: search for it.
+  virtual std::optional<double> least_above_graph(double y0, double m, double x0, double lo, double hi) const {
+    (void)y0, (void)m, (void)x0, (void)lo, (void)hi;
+    return std::nullopt;
+  }
   /// The spec the terrain was compiled from.
   virtual const TerrainSpec& spec() const = 0;
 };

@@ -276,6 +276,10 @@ double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segme
     if (lo > hi) continue;
     gap = std::min(gap, closed_form_gap(t, pc, sg, lo, hi));
     if (pc.kind == PieceKind::smooth) {
+      if (const auto least = t.least_above_graph(sg.p.y(), sg.m, sg.p.x(), lo, hi)) {
+        gap = std::min(gap, *least);
+        continue;
+      }
       const double x = numeric::find_minimum(
           [&](double xx) {
             const Jet j = t.smooth_jet(xx);
@@ -308,6 +312,10 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
     // cannot dip.
     const JetBounds jb = t.smooth_bounds();
     if (std::min(sg.y(lo), sg.y(hi)) - jb.h_hi >= -depth) continue;
+    if (const auto least = t.least_above_graph(sg.p.y(), sg.m, sg.p.x(), lo, hi)) {
+      if (*least < -depth) return true;
+      continue;
+    }
     const auto f = [&](double x) {
       const Jet j = t.smooth_jet(x);
       return numeric::ValueSlope{sg.y(x) - j.h, sg.m - j.dh, -j.d2h};

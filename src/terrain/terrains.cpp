@@ -111,6 +111,20 @@ class Sinusoid : public Analytic<SinusoidSpec> {
     return {a * s + spec_.offset, a * w * c, -a * w * w * s, -a * w * w * w * c};
   }
   double sample_step() const override { return spec_.period / 64.0; }
+  // g(x) = y0 + m·(x − x0) − h(x) has g″ = a·ω²·sin u (a ≥ 0): its interior minima are where
+  // h′ = m, cos u = m/(a·ω), with sin u > 0: u = acos(m/(a·ω)) + 2πk. There h is the same, so g
+  // grows with x like the line: the least of them is the first or the last.
+  std::optional<double> least_above_graph(double y0, double m, double x0, double lo, double hi) const override {
+    const auto g = [&](double x) { return y0 + m * (x - x0) - smooth_jet(x).h; };
+    double least = std::min(g(lo), g(hi));
+    const double a = spec_.amplitude, w = omega_, c = m / (a * w);
+    if (!(std::abs(c) < 1) || !(hi > lo)) return least;  // g monotone: least at an end
+    const double u_min = std::acos(c) - spec_.phase, two_pi = 2 * kPi;
+    const double k_lo = std::ceil((w * lo - u_min) / two_pi), k_hi = std::floor((w * hi - u_min) / two_pi);
+    for (const double k : {k_lo, k_hi})
+      if (k_lo <= k_hi) least = std::min(least, g(std::clamp((u_min + two_pi * k) / w, lo, hi)));
+    return least;
+  }
   JetBounds smooth_bounds() const override {
     const double a = std::abs(spec_.amplitude);
     const double w = omega_;

@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -510,6 +511,41 @@ TEST(TerrainSinusoid, SegmentDippingIntoTheCurveNearAnInflection) {
     EXPECT_NEAR(clearance(*t, Segment{a, b}), deepest, 1e-12 + 1e-6 * std::abs(deepest))
         << "x0 = " << x0;
   }
+}
+
+// The closed-form least height of a line above the sinusoid, against dense sampling refined by
+// ternary search about the lowest sample (an independent minimiser): random sinusoids, lines
+// shallow (interior minima) and steep (least at an end).
+TEST(TerrainSinusoid, LeastHeightOfALineAboveTheGraphIsTheSampledMinimum) {
+  constexpr double kLeastTol = 1e-13;  // m: the minimiser's and the closed form's rounding
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int interior = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double A = 0.005 + 0.05 * u(rng), T = 0.05 + 0.5 * u(rng);
+    const double phi = 6 * u(rng) - 3, B = 0.02 * u(rng), w = 2 * kPi / T;
+    const auto t = compile(SinusoidSpec{A, T, phi, B});
+    const double lo = 2 * u(rng) - 1, hi = lo + 0.6 * u(rng);
+    const double m = (trial % 4 == 0 ? 3.0 : 1.2) * A * w * (2 * u(rng) - 1);
+    const double x0 = lo + (hi - lo) * u(rng), y0 = B + 0.1 * u(rng) - 0.05;
+    const auto g = [&](double x) { return y0 + m * (x - x0) - (A * std::sin(w * x + phi) + B); };
+    constexpr int kSamples = 20000;
+    int best = 0;
+    for (int i = 1; i <= kSamples; ++i)
+      if (g(lo + (hi - lo) * i / kSamples) < g(lo + (hi - lo) * best / kSamples)) best = i;
+    double a = lo + (hi - lo) * std::max(best - 1, 0) / kSamples;
+    double b = lo + (hi - lo) * std::min(best + 1, kSamples) / kSamples;
+    for (int it = 0; it < 200; ++it) {
+      const double p = a + (b - a) / 3, q = b - (b - a) / 3;
+      (g(p) < g(q) ? b : a) = g(p) < g(q) ? q : p;
+    }
+    const double want = std::min({g(lo), g(hi), g(0.5 * (a + b))});
+    if (best > 0 && best < kSamples) ++interior;
+    const auto got = t->least_above_graph(y0, m, x0, lo, hi);
+    ASSERT_TRUE(got.has_value());
+    EXPECT_NEAR(*got, want, kLeastTol) << "trial " << trial << ": A = " << A << ", T = " << T << ", m = " << m;
+  }
+  EXPECT_GT(interior, 100) << "the premise: many lines are least inside the range";
 }
 
 TEST(TerrainSinusoid, RejectsBadSpecs) {
