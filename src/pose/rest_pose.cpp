@@ -28,6 +28,7 @@ constexpr double kMergeTol = 1e-11;    // events this close in pitch happen toge
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
+constexpr double kReachMargin = 1e-9;  // relative: an arc this much beyond a segment's distances may still touch it
 constexpr double kOutsideCos = 1e-9;   // a turn whose cosine is below −this is more than π/2, certainly
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
@@ -146,8 +147,8 @@ class Solver {
   void vertex_events();
   void tangency_events(PieceKind kind);
   template <class Inner>
-  void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
-                         const Inner& inner);
+  void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, double r_min,
+                         double r_max, int piece_i, const Inner& inner);
   void pivot_face_events();
   bool rest_on_one_line(Pose& pose, double reach);
   Walk walk(bool close_witness);
@@ -302,6 +303,8 @@ void Solver::tangency_events(PieceKind kind) {
     const double len = dq.norm();
     const Vec2 e = dq / len, ne = perp(e);
     const double c_s = ne.dot(q0);
+    // The distances from the pivot of the segment's points: a touch point lies among them.
+    const double r_min = distance(segs[k], Vec2::Zero()), r_max = std::max(q0.norm(), segs[k].b.norm());
     // Whether the touch point is inside the segment with the body turned by `rot`.
     const auto inner = [&](const Vec2& touch, const Rotation& rot) {
       const double s = (rot.inverse(touch - p_A_) - q0).dot(e) / len;
@@ -317,6 +320,9 @@ void Solver::tangency_events(PieceKind kind) {
         const Vec2 D = pc.centre - p_A_;
         const double delta = D.norm();
         if (delta == 0) continue;
+        // The arc's points lie within r of its centre: none at the segment's distances.
+        if (delta - pc.radius > r_max * (1 + kReachMargin) || delta + pc.radius < r_min * (1 - kReachMargin))
+          continue;
         const Vec2 u = D / delta;
         for (double sigma : {1.0, -1.0}) {
           const double val = (c_s + sigma * pc.radius) / delta;
@@ -334,7 +340,7 @@ void Solver::tangency_events(PieceKind kind) {
           }
         }
       } else if (pc.kind == PieceKind::smooth) {
-        smooth_tangencies(k, segs[k], c_s, angle_of(e), i, inner);
+        smooth_tangencies(k, segs[k], c_s, angle_of(e), r_min, r_max, i, inner);
       }
     }
   }
@@ -350,8 +356,8 @@ void Solver::tangency_events(PieceKind kind) {
 // (|h′| ≤ D, D ≥ 1) certify the search. Only pitches in (range_lo_, range_hi_] are wanted: the
 // pitch is atan h′ plus a constant, so that bounds h′, a second guard.
 template <class Inner>
-void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, int piece_i,
-                               const Inner& inner) {
+void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, double r_min,
+                               double r_max, int piece_i, const Inner& inner) {
   const Piece& pc = ws_.pieces[piece_i];
   const JetBounds jb = t_.smooth_bounds();
   const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
@@ -364,7 +370,6 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
     return centre + half > p_lo && centre - half < p_hi;
   };
   if (!reaches(1.0) && (c_s == 0.0 || !reaches(-1.0))) return;
-  const double r_min = distance(seg, Vec2::Zero()), r_max = std::max(seg.a.norm(), seg.b.norm());
   const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
   double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
   // At a pitch in (p_lo, p_hi] the segment's points lie at polar angles about the pivot of their
