@@ -12,3 +12,11 @@ foreach(src ${FOOTING_BENCHES})
   list(APPEND FOOTING_BENCH_RUNS COMMAND ${name} --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
 endforeach()
 add_custom_target(bench ${FOOTING_BENCH_RUNS} DEPENDS ${FOOTING_BENCHES} USES_TERMINAL)
+
+# The fixed workload whose instructions bench/instructions.sh counts (not a benchmark: not run by
+# the `bench` target).
+add_executable(count_poses count_poses.cpp)
+target_link_libraries(count_poses PRIVATE footing)
+target_compile_options(count_poses PRIVATE ${FOOTING_WARNINGS})
+target_compile_definitions(count_poses PRIVATE FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+footing_lto(count_poses)
