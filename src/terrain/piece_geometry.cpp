@@ -115,10 +115,6 @@ void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo,
   }
 }
 
-}  // namespace
-
-namespace {
-
 // The heights of a line and an arc piece, one expression each for jet_at and height_at, so that
 // both give the same bits.
 double line_slope(const Piece& pc) { return (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x()); }
