@@ -21,8 +21,8 @@ if(FOOTING_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Release builds optimise across translation units (link-time optimisation), which takes a fifth
-# of the instructions out of an analysis: small functions of one module inline into another. The
+# Release builds optimise across translation units (link-time optimisation): small functions of
+# one module inline into another (4-11 % of a rest pose's instructions, docs/performance.md). The
 # library's objects hold both LTO bytecode and ordinary code, so the command line and the
 # benchmarks link with LTO (footing_lto below) while the test executables link the ordinary code,
 # each without an LTO link of its own. The command line's tests run the LTO build.
