@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """footing sweep against the two Python references on the same sweep: agreement and poses/second.
 
-For each case (a scenario and a q range) it runs `footing sweep --threads 1` over COUNT poses, the
-vectorised NumPy reference on the same q (read back from footing's CSV, so the doubles are the
-same) and the per-pose SciPy reference on an evenly spaced subset of them. It keeps the rows where
+For each case (a scenario and a q range) it runs `footing sweep --threads 1` over COUNT poses,
+writing NumPy's .npy (and, timed apart, CSV), the vectorised NumPy reference on the same q (read
+back from footing's .npy file, so the doubles are the same) and the per-pose SciPy reference on an evenly spaced subset of them. It keeps the rows where
 the hand model holds (status ok, contact_B_feature B_tip, body_contact false: it says how many
 it drops), checks that every reference value agrees with footing's to the tolerance of its field,
 and prints poses per second of each and the ratios.
@@ -59,7 +59,7 @@ FIELDS = (("pitch", "pitch", GEOMETRY), ("com_x", "com_x", GEOMETRY), ("com_y", 
 
 
 def run_footing(footing, scenario, lo, hi, count, out):
-    """Wall-clock seconds of one `footing sweep` run (process start to exit, CSV written)."""
+    """Wall-clock seconds of one `footing sweep` run (process start to exit, `out` written)."""
     cmd = [footing, "sweep", scenario, "--q", f"{lo!r}:{hi!r}:{count}", "--threads", "1",
            "--quiet", "--out", out]
     t0 = time.perf_counter()
@@ -71,16 +71,11 @@ def run_footing(footing, scenario, lo, hi, count, out):
 
 
 def read_footing(path):
-    with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(f))
-    columns = {}
-    for name in rows[0]:
-        cells = [r[name] for r in rows]
-        try:
-            columns[name] = np.array([float(c) if c != "" else np.nan for c in cells])
-        except ValueError:
-            columns[name] = np.array(cells)
-    return columns
+    """footing's .npy sweep as columns: numbers as floats (NaN: no value), words as str, flags
+    as bools."""
+    table = np.load(path)
+    return {name: np.char.decode(table[name], "ascii") if table.dtype[name].kind == "S" else table[name]
+            for name in table.dtype.names}
 
 
 def allowed(tolerance, values):
@@ -138,16 +133,16 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     weight = s.mass * s.gravity
     tolerances = {c: (TOLERANCE[kind] * weight, TOLERANCE[kind]) if kind == FORCE
                   else (TOLERANCE[kind], 0.0) for _, c, kind in FIELDS}
-    csv_path = os.path.join(tmp, "sweep.csv")
+    npy_path, csv_path = os.path.join(tmp, "sweep.npy"), os.path.join(tmp, "sweep.csv")
 
-    # The first footing run gives the rows and q; then the timed runs, interleaved (footing, its
-    # 1-pose start-up, NumPy, SciPy) so that each repetition sees the machine in the same state.
-    t_footing = [run_footing(footing, path, lo, hi, poses, csv_path)]
-    f = read_footing(csv_path)
+    # The first footing run gives the rows and q; then the timed runs, interleaved (footing to
+    # .npy and to CSV, its 1-pose start-up, NumPy, SciPy) so that each repetition sees the
+    # machine in the same state.
+    t_footing = [run_footing(footing, path, lo, hi, poses, npy_path)]
+    f = read_footing(npy_path)
     for column, delta in perturb.items():
         f[column] = f[column] + delta
-    valid = (f["status"] == "ok") & (f["contact_B_feature"] == "B_tip") & \
-            (f["body_contact"] == "false")
+    valid = (f["status"] == "ok") & (f["contact_B_feature"] == "B_tip") & ~f["body_contact"]
     rows = np.flatnonzero(valid)
     if len(rows) == 0:
         print(f"compare: {case}: no pose where the hand model holds", file=sys.stderr)
@@ -157,12 +152,13 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     pick = np.linspace(0, len(rows) - 1, min(scipy_poses, len(rows)))
     pick = np.unique(np.round(pick).astype(int))
 
-    t_start, t_numpy, t_scipy = [], [], []
+    t_csv, t_start, t_numpy, t_scipy = [], [], [], []
     for k in range(repeats):
         if k > 0:
-            t_footing.append(run_footing(footing, path, lo, hi, poses, csv_path))
+            t_footing.append(run_footing(footing, path, lo, hi, poses, npy_path))
         if not check_only:
-            t_start.append(run_footing(footing, path, lo, lo, 1, os.path.join(tmp, "one.csv")))
+            t_csv.append(run_footing(footing, path, lo, hi, poses, csv_path))
+            t_start.append(run_footing(footing, path, lo, lo, 1, os.path.join(tmp, "one.npy")))
         t0 = time.perf_counter()
         ref_numpy = numpy_vectorised.sweep(s, q)
         t_numpy.append(time.perf_counter() - t0)
@@ -198,19 +194,23 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
         return 3 if failed else 0
 
     med_f, med_start = statistics.median(t_footing), statistics.median(t_start)
+    med_csv = statistics.median(t_csv)
     med_n, med_s = statistics.median(t_numpy), statistics.median(t_scipy)
     r_f, r_f_net = rate(poses, med_f), rate(poses, med_f - med_start)
     r_n, r_s = rate(len(rows), med_n), rate(len(pick), med_s)
     print(f"\n   single thread, medians of {repeats} runs ({len(t_scipy)} for SciPy)")
-    print(f"   {'':34} {'poses':>8} {'seconds':>9} {'poses/s':>11} {'footing/it':>11}")
-    table = (("footing sweep CLI, wall clock", poses, med_f, r_f),
+    print(f"   {'':38} {'poses':>8} {'seconds':>9} {'poses/s':>11} {'footing/it':>11}")
+    table = (("footing sweep CLI to .npy, wall clock", poses, med_f, r_f),
              ("  less process start (1-pose run)", poses, med_f - med_start, r_f_net),
+             ("footing sweep CLI to CSV", poses, med_csv, rate(poses, med_csv)),
              ("NumPy vectorised", len(rows), med_n, r_n),
              ("SciPy per pose", len(pick), med_s, r_s))
     for label, n, sec, r in table:
-        print(f"   {label:34} {n:8d} {sec:9.3f} {fmt_rate(r):>11} {r_f / r:11.3g}")
+        print(f"   {label:38} {n:8d} {sec:9.3f} {fmt_rate(r):>11} {r_f / r:11.3g}")
+    r_csv = rate(poses, med_csv)
     print(f"   footing/NumPy = {r_f / r_n:.3g}, footing/SciPy = {r_f / r_s:.3g} "
-          f"(poses per second, footing timed with its CSV write and process start)")
+          f"(poses per second, footing timed with its .npy write and process start; with CSV "
+          f"{r_csv / r_n:.3g} and {r_csv / r_s:.3g})")
 
     return 3 if failed else 0
 

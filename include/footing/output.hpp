@@ -33,19 +33,26 @@ nlohmann::ordered_json to_json(const Simulation& simulation);
 /// Its samples as CSV (t, q, v, N_A, N_B, energy, stuck), header first.
 std::string to_csv(const Simulation& simulation);
 
-/// A selection of the sweep's CSV columns, in the order asked for (empty: every column).
-struct CsvColumns {
+/// A selection of the sweep's columns, in the order asked for (empty: every column).
+struct SweepColumns {
   std::vector<int> index;
 };
 /// Parses comma-separated column names; throws std::invalid_argument naming an unknown column
 /// and the columns there are.
-CsvColumns parse_csv_columns(const std::string& names);
+SweepColumns parse_sweep_columns(const std::string& names);
 
-/// Sweep rows (CSV): the header line, and one line per analysis appended to `out`. Numbers are
+/// Sweep rows as CSV: the header line, and one line per analysis appended to `out`. Numbers are
 /// written to round-trip exactly; a missing value is an empty cell.
-std::string csv_header(const CsvColumns& columns = {});
-void append_csv_row(const Model& model, const Analysis& analysis, std::string& out,
-                    const CsvColumns& columns = {});
+std::string csv_header(const SweepColumns& columns = {});
+void append_csv_row(const Analysis& analysis, std::string& out, const SweepColumns& columns = {});
+
+/// Sweep rows as a NumPy .npy file (format 1.0): a header describing a structured array of
+/// `rows` records, then one record per analysis appended to `out`. The fields are the CSV's
+/// columns: numbers as native doubles (NaN where the CSV cell is empty), words as byte strings,
+/// flags as booleans (false where the CSV cell is empty). The records hold the same doubles the
+/// CSV's text reads back to.
+std::string npy_header(const SweepColumns& columns, long rows);
+void append_npy_record(const Analysis& analysis, std::string& out, const SweepColumns& columns = {});
 
 /// One line naming the terrain and its parameters ("slope θ = 20°").
 std::string describe(const Terrain& terrain);

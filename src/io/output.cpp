@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 namespace footing {
 namespace {
@@ -261,11 +265,110 @@ std::string to_csv(const Simulation& sim) {
 
 namespace {
 
-constexpr std::string_view kCsvColumns =
-    "q,status,pitch,com_x,com_y,foot_A_x,foot_A_y,contact_B_feature,contact_B_x,contact_B_y,body_contact,"
-    "seed_case,vertical_N_A,vertical_f_A,vertical_N_B,vertical_f_B,vertical_mu_required,mu_star_A,mu_star_B,"
-    "lambda_at_mu_star,mu_star_N_A,mu_star_f_A,mu_star_N_B,mu_star_f_B,feasible,lambda_lo,lambda_hi,"
-    "support_lo,support_hi,margin,dV,d2V,tilt_down,tilt_up";
+// The sweep's columns, in file order: each a number (NaN: missing), a word of at most `width`
+// bytes, or a flag. CSV and .npy write the same cells from this one table.
+enum class Kind : unsigned char { number, word, flag };
+struct ColumnSpec {
+  std::string_view name;
+  Kind kind;
+  int width;  // bytes of a word's field in a .npy record
+};
+constexpr Kind N = Kind::number, W = Kind::word, F = Kind::flag;
+constexpr std::array<ColumnSpec, 34> kColumns = {{
+    {"q", N, 0}, {"status", W, 7}, {"pitch", N, 0}, {"com_x", N, 0}, {"com_y", N, 0},
+    {"foot_A_x", N, 0}, {"foot_A_y", N, 0}, {"contact_B_feature", W, 5}, {"contact_B_x", N, 0},
+    {"contact_B_y", N, 0}, {"body_contact", F, 0}, {"seed_case", W, 9}, {"vertical_N_A", N, 0},
+    {"vertical_f_A", N, 0}, {"vertical_N_B", N, 0}, {"vertical_f_B", N, 0},
+    {"vertical_mu_required", N, 0}, {"mu_star_A", N, 0}, {"mu_star_B", N, 0},
+    {"lambda_at_mu_star", N, 0}, {"mu_star_N_A", N, 0}, {"mu_star_f_A", N, 0},
+    {"mu_star_N_B", N, 0}, {"mu_star_f_B", N, 0}, {"feasible", F, 0}, {"lambda_lo", N, 0},
+    {"lambda_hi", N, 0}, {"support_lo", N, 0}, {"support_hi", N, 0}, {"margin", N, 0},
+    {"dV", N, 0}, {"d2V", N, 0}, {"tilt_down", N, 0}, {"tilt_up", N, 0}}};
+constexpr std::size_t kColumnCount = kColumns.size();
+
+// One analysis's cells, by column. A missing cell: NaN, an empty word, flag −1.
+struct Cells {
+  std::array<double, kColumnCount> number;
+  std::array<std::string_view, kColumnCount> word;
+  std::array<signed char, kColumnCount> flag;
+};
+
+// Fills the cells in column order; each put checks the column's kind, so the table and this
+// order cannot drift apart unnoticed.
+class CellWriter {
+ public:
+  explicit CellWriter(Cells& c) : c_(c) {}
+  void number(double v) { c_.number[next(Kind::number)] = v; }
+  void number(const std::optional<double>& v) { number(v ? *v : kNaN); }
+  void word(std::string_view w) { c_.word[next(Kind::word)] = w; }
+  void flag(bool f) { c_.flag[next(Kind::flag)] = f ? 1 : 0; }
+  // The remaining cells missing.
+  void rest_missing() {
+    for (; k_ < kColumnCount; ++k_) c_.number[k_] = kNaN, c_.word[k_] = {}, c_.flag[k_] = -1;
+  }
+  void finish() const {
+    if (k_ != kColumnCount) throw std::logic_error(fmt::format("sweep row: {} cells for {} columns", k_, kColumnCount));
+  }
+
+ private:
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::size_t next(Kind kind) {
+    if (k_ >= kColumnCount || kColumns[k_].kind != kind) [[unlikely]]
+      mismatch(k_);
+    return k_++;
+  }
+  [[noreturn, gnu::cold, gnu::noinline]] static void mismatch(std::size_t k) {
+    throw std::logic_error(fmt::format("sweep row: cell {} does not match its column", k));
+  }
+  Cells& c_;
+  std::size_t k_ = 0;
+};
+
+void fill_cells(const Analysis& a, Cells& cells) {
+  CellWriter w(cells);
+  const Pose& p = a.pose;
+  w.number(p.q);
+  w.word(to_string(p.status));
+  if (p.status != PoseStatus::ok) {
+    w.rest_missing();
+    return;
+  }
+  w.number(p.pitch);
+  w.number(p.com_W.x());
+  w.number(p.com_W.y());
+  w.number(p.feet_W[0].x());
+  w.number(p.feet_W[0].y());
+  w.word(to_string(p.contacts[1].feature));
+  w.number(p.contacts[1].point_W.x());
+  w.number(p.contacts[1].point_W.y());
+  w.flag(p.body_contact);
+  w.word(to_string(p.seed_case));
+  const Statics& s = *a.statics;
+  const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f) {
+    for (int i = 0; i < 2; ++i) {
+      const auto nt = f ? std::optional(components(p.contacts[i], (*f)[i])) : std::nullopt;
+      w.number(nt ? std::optional(nt->first) : std::nullopt);
+      w.number(nt ? std::optional(nt->second) : std::nullopt);
+    }
+  };
+  forces(s.vertical_defined ? s.particular : std::nullopt);
+  w.number(s.vertical_mu_required);
+  w.number(s.mu_star ? std::optional((*s.mu_star)[0]) : std::nullopt);
+  w.number(s.mu_star ? std::optional((*s.mu_star)[1]) : std::nullopt);
+  w.number(s.lambda_at_mu_star);
+  forces(s.mu_star_forces);
+  w.flag(s.feasible);
+  w.number(s.lambda_lo);
+  w.number(s.lambda_hi);
+  w.number(s.support_interval ? s.support_interval->lo : std::nullopt);
+  w.number(s.support_interval ? s.support_interval->hi : std::nullopt);
+  w.number(s.margin);
+  w.number(a.dV);
+  w.number(a.d2V);
+  w.number(s.critical_tilt_down);
+  w.number(s.critical_tilt_up);
+  w.finish();
+}
 
 // The shortest text that reads back to the same double (std::to_chars: no allocation, no format
 // string to parse; the sweep writes millions of these).
@@ -275,124 +378,157 @@ void append_shortest(double v, std::string& out) {
   out.append(buf, r.ptr);
 }
 
-// The comma-separated cells of a line, as views into it, in `cells` (at most its size).
-template <std::size_t N>
-std::size_t split_cells(std::string_view line, std::array<std::string_view, N>& cells) {
-  std::size_t n = 0, start = 0;
-  while (n < N) {
-    const std::size_t comma = line.find(',', start);
-    cells[n++] = line.substr(start, comma == std::string_view::npos ? comma : comma - start);
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return n;
+// The chosen columns' indices: all of them, in order, when none were chosen.
+const std::vector<int>& chosen(const SweepColumns& columns) {
+  static const std::vector<int> all = [] {
+    std::vector<int> v(kColumnCount);
+    for (std::size_t k = 0; k < kColumnCount; ++k) v[k] = static_cast<int>(k);
+    return v;
+  }();
+  return columns.index.empty() ? all : columns.index;
 }
 
-// Appends the chosen cells of a full line (no newline) to `out`, comma-separated.
-void append_selected(std::string_view line, const CsvColumns& columns, std::string& out) {
-  std::array<std::string_view, 64> cells;
-  split_cells(line, cells);
-  for (std::size_t k = 0; k < columns.index.size(); ++k) {
-    if (k > 0) out += ',';
-    out += cells[static_cast<std::size_t>(columns.index[k])];
+std::string all_names() {
+  std::string s;
+  for (const ColumnSpec& c : kColumns) {
+    if (!s.empty()) s += ',';
+    s += c.name;
   }
+  return s;
 }
 
-void append_full_csv_row(const Model& model, const Analysis& a, std::string& out) {
-  (void)model;
-  const auto num = [&](double v) {
-    out += ',';
-    append_shortest(v, out);
-  };
-  const auto onum = [&](const std::optional<double>& v) {
-    if (v && std::isfinite(*v)) num(*v);
-    else out += ',';
-  };
-  const Pose& p = a.pose;
-  append_shortest(p.q, out);
-  out += ',';
-  out += to_string(p.status);
-  if (p.status != PoseStatus::ok) {
-    out.append(32, ',');
-    out += '\n';
-    return;
+// Bytes of a column's field in a .npy record, and where each field of a whole record starts.
+constexpr std::size_t field_size(const ColumnSpec& c) {
+  return c.kind == Kind::number ? sizeof(double) : c.kind == Kind::word ? static_cast<std::size_t>(c.width) : 1;
+}
+constexpr auto kFieldOffset = [] {
+  std::array<std::size_t, kColumnCount + 1> at{};
+  for (std::size_t k = 0; k < kColumnCount; ++k) at[k + 1] = at[k] + field_size(kColumns[k]);
+  return at;
+}();
+constexpr std::size_t kRecordSize = kFieldOffset[kColumnCount];
+
+// Field K of a whole record at p (zeroed beforehand), its kind known at compile time: the record
+// is written in straight-line code.
+template <std::size_t K>
+void put_field(const Cells& c, char* p) {
+  if constexpr (kColumns[K].kind == Kind::number) {
+    std::memcpy(p, &c.number[K], sizeof(double));
+  } else if constexpr (kColumns[K].kind == Kind::word) {
+    if (c.word[K].size() > static_cast<std::size_t>(kColumns[K].width)) [[unlikely]]
+      throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", kColumns[K].name, c.word[K]));
+    std::memcpy(p, c.word[K].data(), c.word[K].size());
+  } else {
+    *p = c.flag[K] == 1 ? 1 : 0;
   }
-  num(p.pitch);
-  num(p.com_W.x());
-  num(p.com_W.y());
-  num(p.feet_W[0].x());
-  num(p.feet_W[0].y());
-  out += ',';
-  out += to_string(p.contacts[1].feature);
-  num(p.contacts[1].point_W.x());
-  num(p.contacts[1].point_W.y());
-  out += p.body_contact ? ",true," : ",false,";
-  out += to_string(p.seed_case);
-  const Statics& s = *a.statics;
-  const auto force_cells = [&](const std::optional<std::array<Vec2, 2>>& f) {
-    for (int i = 0; i < 2; ++i) {
-      if (f) {
-        const auto [n, t] = components(p.contacts[i], (*f)[i]);
-        num(n);
-        num(t);
-      } else {
-        out += ",,";
-      }
-    }
-  };
-  force_cells(s.vertical_defined ? s.particular : std::nullopt);
-  onum(s.vertical_mu_required);
-  onum(s.mu_star ? std::optional<double>((*s.mu_star)[0]) : std::nullopt);
-  onum(s.mu_star ? std::optional<double>((*s.mu_star)[1]) : std::nullopt);
-  onum(s.lambda_at_mu_star);
-  force_cells(s.mu_star_forces);
-  out += s.feasible ? ",true" : ",false";
-  onum(s.lambda_lo);
-  onum(s.lambda_hi);
-  onum(s.support_interval ? s.support_interval->lo : std::nullopt);
-  onum(s.support_interval ? s.support_interval->hi : std::nullopt);
-  onum(s.margin);
-  onum(a.dV);
-  onum(a.d2V);
-  onum(s.critical_tilt_down);
-  onum(s.critical_tilt_up);
-  out += '\n';
+}
+template <std::size_t... K>
+void put_record(const Cells& c, char* p, std::index_sequence<K...>) {
+  (put_field<K>(c, p + kFieldOffset[K]), ...);
+}
+
+// The .npy field type of a column: native doubles, byte strings, one-byte booleans.
+std::string npy_type(const ColumnSpec& c) {
+  switch (c.kind) {
+    case Kind::number: return std::endian::native == std::endian::little ? "<f8" : ">f8";
+    case Kind::word: return fmt::format("|S{}", c.width);
+    case Kind::flag: return "|b1";
+  }
+  return "";
 }
 
 }  // namespace
 
-CsvColumns parse_csv_columns(const std::string& names) {
-  std::array<std::string_view, 64> all, asked;
-  const std::size_t n_all = split_cells(kCsvColumns, all), n_asked = split_cells(std::string_view(names), asked);
-  if (n_asked == asked.size()) throw std::invalid_argument("names too many columns");
-  CsvColumns c;
-  for (std::size_t k = 0; k < n_asked; ++k) {
-    const auto it = std::find(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n_all), asked[k]);
-    if (it == all.begin() + static_cast<std::ptrdiff_t>(n_all))
-      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", asked[k], kCsvColumns));
-    c.index.push_back(static_cast<int>(it - all.begin()));
+SweepColumns parse_sweep_columns(const std::string& names) {
+  SweepColumns c;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = names.find(',', start);
+    const std::string_view name =
+        std::string_view(names).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto it = std::find_if(kColumns.begin(), kColumns.end(), [&](const ColumnSpec& s) { return s.name == name; });
+    if (it == kColumns.end())
+      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", name, all_names()));
+    c.index.push_back(static_cast<int>(it - kColumns.begin()));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   return c;
 }
 
-std::string csv_header(const CsvColumns& columns) {
+std::string csv_header(const SweepColumns& columns) {
   std::string out;
-  if (columns.index.empty()) out = kCsvColumns;
-  else append_selected(kCsvColumns, columns, out);
-  return out + '\n';
+  for (int k : chosen(columns)) {
+    if (!out.empty()) out += ',';
+    out += kColumns[static_cast<std::size_t>(k)].name;
+  }
+  out += '\n';
+  return out;
 }
 
-void append_csv_row(const Model& model, const Analysis& a, std::string& out, const CsvColumns& columns) {
+void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& columns) {
+  Cells cells;
+  fill_cells(a, cells);
+  bool first = true;
+  for (int i : chosen(columns)) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!first) out += ',';
+    first = false;
+    switch (kColumns[k].kind) {
+      case Kind::number:
+        if (std::isfinite(cells.number[k])) append_shortest(cells.number[k], out);
+        break;
+      case Kind::word: out += cells.word[k]; break;
+      case Kind::flag:
+        if (cells.flag[k] >= 0) out += cells.flag[k] ? "true" : "false";
+        break;
+    }
+  }
+  out += '\n';
+}
+
+// NumPy's format 1.0: magic, version, the header's length (two bytes, little-endian), then a
+// Python dict literal padded with spaces and ended by a newline to a multiple of 64 bytes.
+std::string npy_header(const SweepColumns& columns, long rows) {
+  std::string descr;
+  for (int k : chosen(columns)) {
+    const ColumnSpec& c = kColumns[static_cast<std::size_t>(k)];
+    descr += fmt::format("{}('{}', '{}')", descr.empty() ? "" : ", ", c.name, npy_type(c));
+  }
+  std::string dict = fmt::format("{{'descr': [{}], 'fortran_order': False, 'shape': ({},), }}", descr, rows);
+  constexpr std::size_t kPrefix = 10;  // magic (6), version (2), length (2)
+  dict.append(63 - (kPrefix + dict.size()) % 64, ' ');
+  dict += '\n';
+  if (dict.size() > 65535) throw std::logic_error("npy header longer than format 1.0 allows");
+  std::string out = "\x93NUMPY";
+  out += '\x01';
+  out += '\x00';
+  out += static_cast<char>(dict.size() & 0xff);
+  out += static_cast<char>(dict.size() >> 8);
+  return out + dict;
+}
+
+void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& columns) {
+  Cells cells;
+  fill_cells(a, cells);
+  const std::size_t at = out.size();
   if (columns.index.empty()) {
-    append_full_csv_row(model, a, out);
+    out.resize(at + kRecordSize);  // zero bytes: a word's padding
+    put_record(cells, out.data() + at, std::make_index_sequence<kColumnCount>{});
     return;
   }
-  thread_local std::string line;
-  line.clear();
-  append_full_csv_row(model, a, line);
-  line.pop_back();  // the newline
-  append_selected(line, columns, out);
-  out += '\n';
+  char full[kRecordSize] = {};
+  put_record(cells, full, std::make_index_sequence<kColumnCount>{});
+  std::size_t size = 0;
+  for (int k : columns.index) size += kFieldOffset[static_cast<std::size_t>(k) + 1] - kFieldOffset[static_cast<std::size_t>(k)];
+  out.resize(at + size);
+  char* p = out.data() + at;
+  for (int i : columns.index) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::size_t n = kFieldOffset[k + 1] - kFieldOffset[k];
+    std::memcpy(p, full + kFieldOffset[k], n);
+    p += n;
+  }
 }
 
 }  // namespace footing

@@ -3,6 +3,9 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -125,14 +128,14 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
       {"pose --format xml", "format"},
       {"sweep --q 0:1:0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "COUNT"},
       {"sweep --q 0:1 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "FROM:TO:COUNT"},
-      {"sweep --q 0:1:5 --out " + (fs::temp_directory_path() / "footing_bad_sweep.txt").string(), ".csv or .json"},
+      {"sweep --q 0:1:5 --out " + (fs::temp_directory_path() / "footing_bad_sweep.txt").string(), ".csv, .npy or .json"},
       {"sweep --q 0:1:5 --shard 3/2 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "K <= N"},
       {"sweep --q 0:1:5 --set robot.mass=0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
        "robot.mass"},
       {"sweep --q 0:1:5 --columns q,pich --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
        "no column 'pich'"},
       {"sweep --q 0:1:5 --columns q --out " + (fs::temp_directory_path() / "footing_bad_sweep.json").string(),
-       "CSV output only"},
+       "CSV and .npy output only"},
       {"map --q 0:1:5 --vary robot.mass --out " + (fs::temp_directory_path() / "footing_bad_map.csv").string(), "KEY=FROM:TO:M"},
       {"draw --out " + (fs::temp_directory_path() / "footing_bad.png").string(), ".svg"},
       {"frobnicate", "subcommand"},
@@ -180,7 +183,7 @@ TEST(Cli, SweepCsvHasOneRowPerQ) {
 TEST(Cli, SweepIsIdenticalForAnyThreadCountAndShardsConcatenate) {
   const fs::path dir = fs::temp_directory_path();
   const std::string base = "sweep " + example("zigzag_ridge.yaml") + " --q -0.1:0.3:1001 --quiet ";
-  for (const std::string ext : {".csv", ".json"}) {
+  for (const std::string ext : {".csv", ".npy", ".json"}) {
     const fs::path one = dir / ("footing_t1" + ext), two = dir / ("footing_t2" + ext);
     ASSERT_EQ(run(base + "--threads 1 --out " + one.string()).code, 0);
     ASSERT_EQ(run(base + "--threads 2 --out " + two.string()).code, 0);
@@ -238,6 +241,97 @@ TEST(Cli, SweepColumnsAreTheFullRowsCells) {
   EXPECT_FALSE(std::getline(b, lb));
   EXPECT_EQ(rows, 201);
   EXPECT_GT(no_pose, 0);
+}
+
+// A .npy file read by hand (NumPy's format 1.0): its header, fields and records.
+struct NpyFile {
+  struct Field {
+    std::string name, type;
+    std::size_t offset = 0, size = 0;
+  };
+  std::vector<Field> fields;
+  std::size_t record = 0, rows = 0, data = 0;
+  std::string bytes;
+};
+
+NpyFile read_npy(const fs::path& path) {
+  NpyFile f;
+  f.bytes = slurp(path);
+  EXPECT_EQ(f.bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t length = static_cast<unsigned char>(f.bytes[8]) + 256u * static_cast<unsigned char>(f.bytes[9]);
+  f.data = 10 + length;
+  EXPECT_EQ(f.data % 64, 0u);
+  const std::string header = f.bytes.substr(10, length);
+  EXPECT_EQ(header.back(), '\n');
+  EXPECT_NE(header.find("'fortran_order': False"), std::string::npos) << header;
+  const std::size_t shape = header.find("'shape': (");
+  EXPECT_NE(shape, std::string::npos) << header;
+  f.rows = std::stoul(header.substr(shape + 10));
+  // descr: a list of ('name', 'type') pairs.
+  for (std::size_t at = header.find("('"); at != std::string::npos; at = header.find("('", at + 1)) {
+    const std::size_t name_end = header.find("', '", at), type_end = header.find("')", name_end);
+    NpyFile::Field field{header.substr(at + 2, name_end - at - 2), header.substr(name_end + 4, type_end - name_end - 4)};
+    field.size = field.type == "<f8" ? 8 : field.type == "|b1" ? 1 : std::stoul(field.type.substr(2));
+    EXPECT_TRUE(field.type == "<f8" || field.type == "|b1" || field.type.rfind("|S", 0) == 0) << field.type;
+    field.offset = f.record;
+    f.record += field.size;
+    f.fields.push_back(field);
+  }
+  return f;
+}
+
+// The .npy records hold the CSV's cells: the same doubles (bit for bit) where the cell has a
+// number, a non-finite double where it is empty, the same words and flags.
+TEST(Cli, SweepNpyHoldsTheCsvCells) {
+  const fs::path dir = fs::temp_directory_path();
+  // The step leaves the polyline (no-pose rows); the cylinders give body contacts and open
+  // support intervals.
+  for (const std::string& args : {"sweep " + example("step.yaml") + " --q -2:2:201",
+                                  "sweep " + example("cylinders_case2.yaml") + " --q -0.3:0.5:301",
+                                  "sweep " + example("step.yaml") + " --q -2:2:51 --columns feasible,q,seed_case,margin"}) {
+    SCOPED_TRACE(args);
+    const fs::path csv = dir / "footing_npy_check.csv", npy = dir / "footing_npy_check.npy";
+    ASSERT_EQ(run(args + " --quiet --out " + csv.string()).code, 0);
+    ASSERT_EQ(run(args + " --quiet --out " + npy.string()).code, 0);
+    const NpyFile f = read_npy(npy);
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = cells_of(line);
+    ASSERT_EQ(f.fields.size(), header.size());
+    for (std::size_t k = 0; k < header.size(); ++k) EXPECT_EQ(f.fields[k].name, header[k]);
+    ASSERT_EQ(f.bytes.size(), f.data + f.rows * f.record);
+    std::size_t row = 0, empty_numbers = 0;
+    while (std::getline(in, line)) {
+      ASSERT_LT(row, f.rows);
+      const std::vector<std::string> cells = cells_of(line);
+      const char* rec = f.bytes.data() + f.data + row * f.record;
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        const NpyFile::Field& field = f.fields[k];
+        const std::string& cell = cells[k];
+        SCOPED_TRACE(field.name + " in " + line);
+        if (field.type == "<f8") {
+          double v;
+          std::memcpy(&v, rec + field.offset, 8);
+          if (cell.empty()) {
+            EXPECT_FALSE(std::isfinite(v));
+            ++empty_numbers;
+          } else {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(std::stod(cell)));
+          }
+        } else if (field.type == "|b1") {
+          EXPECT_EQ(rec[field.offset], cell == "true" ? 1 : 0);
+        } else {
+          const std::string word(rec + field.offset, field.size);
+          EXPECT_EQ(word.substr(0, word.find('\0')), cell);
+          EXPECT_EQ(word.find_first_not_of('\0', cell.size()), std::string::npos);
+        }
+      }
+      ++row;
+    }
+    EXPECT_EQ(row, f.rows);
+    EXPECT_GT(empty_numbers, 0u);
+  }
 }
 
 TEST(Cli, PoseJsonHasTheDocumentedShape) {
