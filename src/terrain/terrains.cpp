@@ -150,13 +150,15 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
       bounds_.d3 += c * k * k * k;
       bounds_.d4 += c * k * k * k * k;
     }
-    terms_.assign((series_.a.size() - 1 + 3) / 4 * 4, Term{});
+    groups_.assign((series_.a.size() - 1 + 3) / 4, Group{});
     for (std::size_t n = 1; n < series_.a.size(); ++n) {
       const double k = series_.omega * static_cast<double>(n);
+      Group& g = groups_[(n - 1) / 4];
+      const std::size_t chain = (n - 1) % 4;
       double power = 1;
       for (int d = 0; d < 4; ++d, power *= k) {
-        terms_[n - 1].a[d] = series_.a[n] * power;
-        terms_[n - 1].b[d] = series_.b[n] * power;
+        g.a[d][chain / 2][chain % 2] = series_.a[n] * power;
+        g.b[d][chain / 2][chain % 2] = series_.b[n] * power;
       }
     }
   }
@@ -164,29 +166,29 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
   Jet smooth_jet(double x) const override {
     // cos(nωx), sin(nωx) by angle addition from one sine and cosine, in four chains n ≡ 1, 2, 3,
     // 4 (mod 4) each stepped by 4ωx: independent products the processor overlaps, where one chain
-    // would wait on every step. Each chain sums its own terms; the sums are added at the end.
+    // would wait on every step. Each chain sums its own terms; the sums are added at the end. The
+    // chains are the lanes of one vector: each lane does the operations a scalar chain would, in
+    // the same order, so the bits are the same as scalar code's, in fewer instructions.
     const double c1 = std::cos(series_.omega * x), s1 = std::sin(series_.omega * x);
-    double c[4], s[4];
-    c[0] = c1, s[0] = s1;
-    c[1] = c1 * c1 - s1 * s1, s[1] = 2 * s1 * c1;
-    c[2] = c[1] * c1 - s[1] * s1, s[2] = s[1] * c1 + c[1] * s1;
-    c[3] = c[1] * c[1] - s[1] * s[1], s[3] = 2 * s[1] * c[1];
-    const double c4 = c[3], s4 = s[3];
-    double h[4] = {0, 0, 0, 0}, d1[4] = {0, 0, 0, 0}, d2[4] = {0, 0, 0, 0}, d3[4] = {0, 0, 0, 0};
-    for (std::size_t n = 0; n < terms_.size(); n += 4) {
-      for (int i = 0; i < 4; ++i) {
-        const Term& t = terms_[n + static_cast<std::size_t>(i)];
-        h[i] += t.a[0] * c[i] + t.b[0] * s[i];
-        d1[i] += t.b[1] * c[i] - t.a[1] * s[i];
-        d2[i] -= t.a[2] * c[i] + t.b[2] * s[i];
-        d3[i] -= t.b[3] * c[i] - t.a[3] * s[i];
-        const double cn = c[i] * c4 - s[i] * s4;
-        s[i] = s[i] * c4 + c[i] * s4;
-        c[i] = cn;
+    const double c2 = c1 * c1 - s1 * s1, s2 = 2 * s1 * c1;
+    const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
+    const double c4 = c2 * c2 - s2 * s2, s4 = 2 * s2 * c2;
+    // Chains 1, 2 in one pair of lanes, 3, 4 in the other.
+    Pair c[2] = {{c1, c2}, {c3, c4}}, s[2] = {{s1, s2}, {s3, s4}};
+    Pair h[2] = {}, d1[2] = {}, d2[2] = {}, d3[2] = {};
+    for (const Group& g : groups_) {
+      for (int k = 0; k < 2; ++k) {
+        h[k] += g.a[0][k] * c[k] + g.b[0][k] * s[k];
+        d1[k] += g.b[1][k] * c[k] - g.a[1][k] * s[k];
+        d2[k] -= g.a[2][k] * c[k] + g.b[2][k] * s[k];
+        d3[k] -= g.b[3][k] * c[k] - g.a[3][k] * s[k];
+        const Pair cn = c[k] * c4 - s[k] * s4;
+        s[k] = s[k] * c4 + c[k] * s4;
+        c[k] = cn;
       }
     }
-    return {series_.a[0] + ((h[0] + h[1]) + (h[2] + h[3])), (d1[0] + d1[1]) + (d1[2] + d1[3]),
-            (d2[0] + d2[1]) + (d2[2] + d2[3]), (d3[0] + d3[1]) + (d3[2] + d3[3])};
+    return {series_.a[0] + ((h[0][0] + h[0][1]) + (h[1][0] + h[1][1])), (d1[0][0] + d1[0][1]) + (d1[1][0] + d1[1][1]),
+            (d2[0][0] + d2[0][1]) + (d2[1][0] + d2[1][1]), (d3[0][0] + d3[0][1]) + (d3[1][0] + d3[1][1])};
   }
   double sample_step() const override {
     return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
@@ -194,13 +196,16 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
   JetBounds smooth_bounds() const override { return bounds_; }
 
  private:
-  // Harmonic n's coefficients times (nω)^k, k = 0 … 3, for h and its derivatives.
-  struct Term {
-    double a[4], b[4];
+  // Two doubles operated on lane by lane: one packed SSE2 instruction (GCC's vector extension).
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+  // Harmonics 4g + 1 … 4g + 4 (chain i: 4g + i + 1), their coefficients times (nω)^d for the
+  // d-th derivative, d = 0 … 3: chains 1, 2 in the first pair, 3, 4 in the second.
+  struct Group {
+    Pair a[4][2], b[4][2];  // [d][pair]
   };
   FourierSeries series_;
   JetBounds bounds_;
-  std::vector<Term> terms_;  // n = 1 … N, padded with zeros to a multiple of 4
+  std::vector<Group> groups_;  // n = 1 … N, padded with zeros to a multiple of 4
 };
 
 // Half-discs standing on y = 0, with flat ground between.
