@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 
 #include "footing/geometry.hpp"
 
@@ -52,6 +53,8 @@ class Robot {
   struct FromTipA {
     Vec2 hip_A, hip_B, tip_B, com;
     std::array<double, 3> angle;  ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
+    /// The least and greatest distance from tip A of the points of leg A, the spine and leg B.
+    std::array<std::pair<double, double>, 3> reach;
   };
   const FromTipA& from_tip_A() const { return from_tip_A_; }
 

@@ -28,7 +28,7 @@ constexpr double kMergeTol = 1e-11;    // events this close in pitch happen toge
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
-constexpr double kReachMargin = 1e-9;  // relative: an arc this much beyond a segment's distances may still touch it
+constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
 constexpr double kOutsideCos = 1e-9;   // a turn whose cosine is below −this is more than π/2, certainly
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
@@ -85,9 +85,13 @@ int priority(Feature f) {
 
 Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
 
-// Negative unless direction d is certainly more than π/2 from `ahead` (a unit vector): events
-// there are outside the pitch window, and the margin leaves the borderline ones to the exact test.
-double outside_window_slack(const Vec2& ahead, const Vec2& d) { return -ahead.dot(d) - 1e-9 * d.norm(); }
+// Whether direction d is within π/2 of `ahead` (a unit vector) or too close to tell: events
+// certainly more than π/2 away are outside the pitch window, and the margin leaves the borderline
+// ones to the exact test. Ahead of the pivot it needs no square root.
+bool maybe_in_window(const Vec2& ahead, const Vec2& d) {
+  const double along = ahead.dot(d);
+  return along > 0 || -along - 1e-9 * d.norm() < 0;
+}
 
 // The x extent of the points at distances [r0, r1] from c, at polar angles from φ0 to φ1
 // (counter-clockwise, φ1 − φ0 < 2π), with heights in [y0, y1]: a compact region whose extremes in
@@ -262,7 +266,7 @@ void Solver::point_events(bool deferred) {
       hits.clear();
       piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits, wanted);
       for (const Vec2& x : hits)
-        if (outside_window_slack(ahead, x - p_A_) < 0) add(angle_between(p, x - p_A_), f, x, -1, i);
+        if (maybe_in_window(ahead, x - p_A_)) add(angle_between(p, x - p_A_), f, x, -1, i);
     }
   }
 }
@@ -272,12 +276,23 @@ void Solver::point_events(bool deferred) {
 void Solver::vertex_events() {
   const auto segs = relative_segments(rel_);
   const Rotation& to_window = to_window_;
+  // The squared distances from the pivot of each segment's points, widened: a vertex outside
+  // them meets no point of the segment, which spares its quadratic.
+  std::array<std::pair<double, double>, 3> reach2;
+  for (int k = 0; k < 3; ++k) {
+    const auto [r_min, r_max] = m_.robot.from_tip_A().reach[k];
+    reach2[k] = {r_min * r_min * (1 - kReachMargin), r_max * r_max * (1 + kReachMargin)};
+  }
   for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
+    const double rho2 = d.squaredNorm();
+    if (std::none_of(reach2.begin(), reach2.end(), [&](const auto& r) { return rho2 >= r.first && rho2 <= r.second; }))
+      continue;
     const double rho = d.norm();
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
+      if (rho2 < reach2[k].first || rho2 > reach2[k].second) continue;
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
       std::array<double, 2> roots;
       const int n = numeric::quadratic_roots(e.squaredNorm(), 2 * e.dot(q0), q0.squaredNorm() - rho * rho, roots);
@@ -285,7 +300,7 @@ void Solver::vertex_events() {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
         // In the window only where the segment point, turned by θ_A, is within π/2 of d.
-        if (outside_window_slack(to_window(q0 + s * e), d) < 0)
+        if (maybe_in_window(to_window(q0 + s * e), d))
           add(angle_between(q0 + s * e, d), feature_on_segment(k, s), v, vi, -1);
       }
     }
@@ -304,7 +319,7 @@ void Solver::tangency_events(PieceKind kind) {
     const Vec2 e = dq / len, ne = perp(e);
     const double c_s = ne.dot(q0);
     // The distances from the pivot of the segment's points: a touch point lies among them.
-    const double r_min = distance(segs[k], Vec2::Zero()), r_max = std::max(q0.norm(), segs[k].b.norm());
+    const auto [r_min, r_max] = m_.robot.from_tip_A().reach[k];
     // Whether the touch point is inside the segment with the body turned by `rot`.
     const auto inner = [&](const Vec2& touch, const Rotation& rot) {
       const double s = (rot.inverse(touch - p_A_) - q0).dot(e) / len;

@@ -301,6 +301,8 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
     const double lo = std::max(sg.p.x(), x_lo(pc)), hi = std::min(sg.q.x(), x_hi(pc));
     if (lo > hi) continue;
     if (pc.kind != PieceKind::smooth) {
+      // A segment wholly above an arc's top cannot dip into it: no square roots.
+      if (pc.kind == PieceKind::arc && std::min(sg.p.y(), sg.q.y()) >= pc.centre.y() + pc.radius) continue;
       if (closed_form_gap(t, pc, sg, lo, hi) < -depth) return true;
       continue;
     }
@@ -384,7 +386,7 @@ double distance(const Terrain& t, const Piece& pc, const Segment& s) {
 void vertices_between(const Terrain& t, std::span<const Piece> pieces, std::vector<Vertex>& out) {
   for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
     const Piece &a = pieces[i], &b = pieces[i + 1];
-    if ((a.p1 - b.p0).norm() > kJoinTol) continue;
+    if ((a.p1 - b.p0).squaredNorm() > kJoinTol * kJoinTol) continue;
     const Vec2 t_in = tangent_at(t, a, a.p1), t_out = tangent_at(t, b, b.p0);
     const double c = cross(t_in, t_out);
     if (std::abs(c) <= kParallelTol && t_in.dot(t_out) > 0) continue;
