@@ -20,11 +20,6 @@ std::string extension(const std::string& path) {
   return dot == std::string::npos ? "" : path.substr(dot);
 }
 
-// A missing value is NaN here: an empty CSV cell, a JSON null.
-std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
-nlohmann::ordered_json value(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
-double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
-
 }  // namespace
 
 Action add_map(CLI::App& app) {
@@ -36,19 +31,20 @@ Action add_map(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "map", "μ*, feasibility and margin on a grid over q and one parameter (CSV, JSON, or an SVG heat map of μ*)");
+      "map", "μ*, feasibility and margin on a grid over q and one parameter (CSV, NumPy .npy, JSON, or an SVG heat "
+      "map of μ*)");
   o->scenario.add_to(*cmd);
   cmd->add_option("--q", o->q, "FROM:TO:N, m")->required();
   cmd->add_option("--vary", o->vary, "KEY=FROM:TO:M: the scenario key to vary (e.g. robot.leg_lengths, terrain.gap)")
       ->required();
-  cmd->add_option("--out", o->out, "Output file: .csv, .json or .svg")->required();
+  cmd->add_option("--out", o->out, "Output file: .csv, .npy, .json or .svg")->required();
   cmd->add_option("--threads", o->threads, "Threads (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--shard", o->shard, "K/N: compute only the K-th of N contiguous parts (CSV and JSON)");
+  cmd->add_option("--shard", o->shard, "K/N: compute only the K-th of N contiguous parts (CSV, .npy and JSON)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     const std::string ext = extension(o->out);
-    if (ext != ".csv" && ext != ".json" && ext != ".svg")
-      throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .json or .svg");
+    if (ext != ".csv" && ext != ".npy" && ext != ".json" && ext != ".svg")
+      throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .npy, .json or .svg");
     const auto eq = o->vary.find('=');
     if (eq == std::string::npos) throw InputError("--vary " + o->vary, 0, "--vary", "must be KEY=FROM:TO:M");
     const std::string key = o->vary.substr(0, eq);
@@ -88,27 +84,20 @@ Action add_map(CLI::App& app) {
       return kOk;
     }
     const bool json = ext == ".json";
-    if (shard.index == 1) file.write(json ? "[\n" : fmt::format("{},q,status,mu_star,feasible,margin,vertical_mu_required\n", key));
+    // Shard 1 carries the header (the .npy header counts the whole grid) or the opening bracket.
+    if (shard.index == 1) file.write(json ? "[\n" : ext == ".npy" ? map_npy_header(key, total) : map_csv_header(key));
     run_ordered(
         shard.begin(total), shard.end(total), run, make,
         [&](long i, ItemContext& ctx, std::string& text) {
           const long r = i / qr.count, k = i % qr.count;
-          const Analysis a = analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k));
-          const Statics* s = a.statics ? &*a.statics : nullptr;
-          const double mu = s ? or_nan(s->mu_star_factor) : std::nan("");
-          const double margin = s ? or_nan(s->margin) : std::nan("");
-          const double vmu = s ? or_nan(s->vertical_mu_required) : std::nan("");
+          const MapPoint p = map_point(vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k)));
           if (json) {
-            nlohmann::ordered_json j = {{"value", vr.at(r)}, {"q", qr.at(k)}, {"status", to_string(a.pose.status)}};
-            j["mu_star"] = value(mu);
-            j["feasible"] = s && s->feasible;
-            j["margin"] = value(margin);
-            j["vertical_mu_required"] = value(vmu);
             if (i > 0) text += ",\n";
-            text += j.dump();
+            text += to_json(p).dump();
+          } else if (ext == ".npy") {
+            append_map_npy_record(p, text);
           } else {
-            fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{}\n", vr.at(r), qr.at(k),
-                           to_string(a.pose.status), cell(mu), s && s->feasible ? "true" : "false", cell(margin), cell(vmu));
+            append_map_csv_row(p, text);
           }
         },
         [&](const std::string& text) { file.write(text); });

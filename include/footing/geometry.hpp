@@ -63,8 +63,10 @@ inline double angle_between(const Vec2& a, const Vec2& b) { return polar_angle(c
 
 /// `angle` moved by a multiple of 2π into [centre − π, centre + π).
 inline double wrap_near(double angle, double centre) {
-  constexpr double two_pi = 2.0 * std::numbers::pi;
-  return angle - two_pi * std::floor((angle - centre + std::numbers::pi) / two_pi);
+  // A product, not a quotient: the turn count differs only where the angle is a half-turn from
+  // the centre to rounding, where either end of the range is as good.
+  constexpr double two_pi = 2.0 * std::numbers::pi, turns_per_rad = 1.0 / two_pi;
+  return angle - two_pi * std::floor((angle - centre + std::numbers::pi) * turns_per_rad);
 }
 
 /// A straight segment from a to b.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,26 @@ void append_csv_row(const Analysis& analysis, std::string& out, const SweepColum
 /// CSV's text reads back to.
 std::string npy_header(const SweepColumns& columns, long rows);
 void append_npy_record(const Analysis& analysis, std::string& out, const SweepColumns& columns = {});
+
+/// One grid point of `footing map`: the varied key's value, q, the pose's status, μ* (as the
+/// factor on the configured μ), feasibility at the configured μ, the margin of x_G and the
+/// vertical solution's friction requirement. NaN where a value does not exist (no pose, no μ*,
+/// an empty support interval); the margin is +inf where the support interval has no finite end.
+struct MapPoint {
+  double value = 0, q = 0;
+  PoseStatus status = PoseStatus::no_pose;
+  double mu_star = std::numeric_limits<double>::quiet_NaN(), margin = mu_star, vertical_mu_required = mu_star;
+  bool feasible = false;
+};
+MapPoint map_point(double value, const Analysis& analysis);
+/// Map rows as CSV (header: the key, q, status, mu_star, feasible, margin, vertical_mu_required;
+/// an empty cell where a value is not finite), as JSON objects, and as .npy records (the CSV's
+/// columns, numbers as doubles, status as bytes, feasible as a boolean).
+std::string map_csv_header(const std::string& key);
+void append_map_csv_row(const MapPoint& point, std::string& out);
+nlohmann::ordered_json to_json(const MapPoint& point);
+std::string map_npy_header(const std::string& key, long rows);
+void append_map_npy_record(const MapPoint& point, std::string& out);
 
 /// One line naming the terrain and its parameters ("slope θ = 20°").
 std::string describe(const Terrain& terrain);

@@ -265,6 +265,9 @@ std::string to_csv(const Simulation& sim) {
 
 namespace {
 
+// A native double in a .npy field type.
+constexpr std::string_view kNpyDouble = std::endian::native == std::endian::little ? "<f8" : ">f8";
+
 // The sweep's columns, in file order: each a number (NaN: missing), a word of at most `width`
 // bytes, or a flag. CSV and .npy write the same cells from this one table.
 enum class Kind : unsigned char { number, word, flag };
@@ -430,7 +433,7 @@ void put_record(const Cells& c, char* p, std::index_sequence<K...>) {
 // The .npy field type of a column: native doubles, byte strings, one-byte booleans.
 std::string npy_type(const ColumnSpec& c) {
   switch (c.kind) {
-    case Kind::number: return std::endian::native == std::endian::little ? "<f8" : ">f8";
+    case Kind::number: return std::string(kNpyDouble);
     case Kind::word: return fmt::format("|S{}", c.width);
     case Kind::flag: return "|b1";
   }
@@ -487,13 +490,16 @@ void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& col
   out += '\n';
 }
 
+namespace {
+
 // NumPy's format 1.0: magic, version, the header's length (two bytes, little-endian), then a
-// Python dict literal padded with spaces and ended by a newline to a multiple of 64 bytes.
-std::string npy_header(const SweepColumns& columns, long rows) {
+// Python dict literal padded with spaces and ended by a newline to a multiple of 64 bytes. `fields`
+// lists the structured array's fields, ('name', 'type') each.
+std::string npy_header_of(const std::vector<std::pair<std::string, std::string>>& fields, long rows) {
   std::string descr;
-  for (int k : chosen(columns)) {
-    const ColumnSpec& c = kColumns[static_cast<std::size_t>(k)];
-    descr += fmt::format("{}('{}', '{}')", descr.empty() ? "" : ", ", c.name, npy_type(c));
+  for (const auto& [name, type] : fields) {
+    if (name.find_first_of("'\\") != std::string::npos) throw std::invalid_argument("a field name with a quote or backslash");
+    descr += fmt::format("{}('{}', '{}')", descr.empty() ? "" : ", ", name, type);
   }
   std::string dict = fmt::format("{{'descr': [{}], 'fortran_order': False, 'shape': ({},), }}", descr, rows);
   constexpr std::size_t kPrefix = 10;  // magic (6), version (2), length (2)
@@ -506,6 +512,24 @@ std::string npy_header(const SweepColumns& columns, long rows) {
   out += static_cast<char>(dict.size() & 0xff);
   out += static_cast<char>(dict.size() >> 8);
   return out + dict;
+}
+
+template <class T>
+void append_bytes(const T& v, std::string& out) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof bytes);
+  out.append(bytes, sizeof bytes);
+}
+
+}  // namespace
+
+std::string npy_header(const SweepColumns& columns, long rows) {
+  std::vector<std::pair<std::string, std::string>> fields;
+  for (int k : chosen(columns)) {
+    const ColumnSpec& c = kColumns[static_cast<std::size_t>(k)];
+    fields.emplace_back(std::string(c.name), npy_type(c));
+  }
+  return npy_header_of(fields, rows);
 }
 
 void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& columns) {
@@ -529,6 +553,61 @@ void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& 
     std::memcpy(p, full + kFieldOffset[k], n);
     p += n;
   }
+}
+
+MapPoint map_point(double value, const Analysis& a) {
+  MapPoint p;
+  p.value = value;
+  p.q = a.pose.q;
+  p.status = a.pose.status;
+  if (!a.statics) return p;
+  const Statics& s = *a.statics;
+  const auto or_nan = [](const std::optional<double>& v) { return v ? *v : std::numeric_limits<double>::quiet_NaN(); };
+  p.mu_star = or_nan(s.mu_star_factor);
+  p.margin = or_nan(s.margin);
+  p.vertical_mu_required = or_nan(s.vertical_mu_required);
+  p.feasible = s.feasible;
+  return p;
+}
+
+std::string map_csv_header(const std::string& key) {
+  return fmt::format("{},q,status,mu_star,feasible,margin,vertical_mu_required\n", key);
+}
+
+void append_map_csv_row(const MapPoint& p, std::string& out) {
+  // A missing value is an empty cell.
+  const auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
+  fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", p.value, p.q, to_string(p.status), cell(p.mu_star),
+                 p.feasible ? "true" : "false", cell(p.margin), cell(p.vertical_mu_required));
+}
+
+nlohmann::ordered_json to_json(const MapPoint& p) {
+  const auto value = [](double v) { return std::isfinite(v) ? ojson(v) : ojson(); };
+  ojson j = {{"value", p.value}, {"q", p.q}, {"status", to_string(p.status)}};
+  j["mu_star"] = value(p.mu_star);
+  j["feasible"] = p.feasible;
+  j["margin"] = value(p.margin);
+  j["vertical_mu_required"] = value(p.vertical_mu_required);
+  return j;
+}
+
+std::string map_npy_header(const std::string& key, long rows) {
+  const std::string d(kNpyDouble);
+  return npy_header_of({{key, d}, {"q", d}, {"status", "|S7"}, {"mu_star", d}, {"feasible", "|b1"}, {"margin", d},
+                        {"vertical_mu_required", d}},
+                       rows);
+}
+
+void append_map_npy_record(const MapPoint& p, std::string& out) {
+  append_bytes(p.value, out);
+  append_bytes(p.q, out);
+  const std::string_view status = to_string(p.status);
+  out += status;
+  out.append(7 - status.size(), '\0');
+  append_bytes(p.mu_star, out);
+  out += p.feasible ? '\x01' : '\x00';
+  append_bytes(p.margin, out);
+  append_bytes(p.vertical_mu_required, out);
 }
 
 }  // namespace footing

@@ -280,8 +280,51 @@ NpyFile read_npy(const fs::path& path) {
   return f;
 }
 
-// The .npy records hold the CSV's cells: the same doubles (bit for bit) where the cell has a
-// number, a non-finite double where it is empty, the same words and flags.
+// The .npy file holds the CSV file's cells: the same doubles (bit for bit) where the cell has a
+// number, a non-finite double where it is empty, the same words and flags. Returns how many
+// numbers were empty cells.
+std::size_t expect_npy_holds_csv(const fs::path& npy, const fs::path& csv) {
+  const NpyFile f = read_npy(npy);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = cells_of(line);
+  EXPECT_EQ(f.fields.size(), header.size());
+  if (f.fields.size() != header.size()) return 0;
+  for (std::size_t k = 0; k < header.size(); ++k) EXPECT_EQ(f.fields[k].name, header[k]);
+  EXPECT_EQ(f.bytes.size(), f.data + f.rows * f.record);
+  std::size_t row = 0, empty_numbers = 0;
+  while (std::getline(in, line) && row < f.rows) {
+    const std::vector<std::string> cells = cells_of(line);
+    const char* rec = f.bytes.data() + f.data + row * f.record;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const NpyFile::Field& field = f.fields[k];
+      const std::string& cell = cells[k];
+      SCOPED_TRACE(field.name + " in " + line);
+      if (field.type == "<f8") {
+        double v;
+        std::memcpy(&v, rec + field.offset, 8);
+        if (cell.empty()) {
+          EXPECT_FALSE(std::isfinite(v));
+          ++empty_numbers;
+        } else {
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(std::stod(cell)));
+        }
+      } else if (field.type == "|b1") {
+        EXPECT_EQ(rec[field.offset], cell == "true" ? 1 : 0);
+      } else {
+        const std::string word(rec + field.offset, field.size);
+        EXPECT_EQ(word.substr(0, word.find('\0')), cell);
+        EXPECT_EQ(word.find_first_not_of('\0', cell.size()), std::string::npos);
+      }
+    }
+    ++row;
+  }
+  EXPECT_EQ(row, f.rows);
+  EXPECT_FALSE(std::getline(in, line)) << "more CSV rows than .npy records";
+  return empty_numbers;
+}
+
 TEST(Cli, SweepNpyHoldsTheCsvCells) {
   const fs::path dir = fs::temp_directory_path();
   // The step leaves the polyline (no-pose rows); the cylinders give body contacts and open
@@ -293,45 +336,24 @@ TEST(Cli, SweepNpyHoldsTheCsvCells) {
     const fs::path csv = dir / "footing_npy_check.csv", npy = dir / "footing_npy_check.npy";
     ASSERT_EQ(run(args + " --quiet --out " + csv.string()).code, 0);
     ASSERT_EQ(run(args + " --quiet --out " + npy.string()).code, 0);
-    const NpyFile f = read_npy(npy);
-    std::ifstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    const std::vector<std::string> header = cells_of(line);
-    ASSERT_EQ(f.fields.size(), header.size());
-    for (std::size_t k = 0; k < header.size(); ++k) EXPECT_EQ(f.fields[k].name, header[k]);
-    ASSERT_EQ(f.bytes.size(), f.data + f.rows * f.record);
-    std::size_t row = 0, empty_numbers = 0;
-    while (std::getline(in, line)) {
-      ASSERT_LT(row, f.rows);
-      const std::vector<std::string> cells = cells_of(line);
-      const char* rec = f.bytes.data() + f.data + row * f.record;
-      for (std::size_t k = 0; k < cells.size(); ++k) {
-        const NpyFile::Field& field = f.fields[k];
-        const std::string& cell = cells[k];
-        SCOPED_TRACE(field.name + " in " + line);
-        if (field.type == "<f8") {
-          double v;
-          std::memcpy(&v, rec + field.offset, 8);
-          if (cell.empty()) {
-            EXPECT_FALSE(std::isfinite(v));
-            ++empty_numbers;
-          } else {
-            EXPECT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(std::stod(cell)));
-          }
-        } else if (field.type == "|b1") {
-          EXPECT_EQ(rec[field.offset], cell == "true" ? 1 : 0);
-        } else {
-          const std::string word(rec + field.offset, field.size);
-          EXPECT_EQ(word.substr(0, word.find('\0')), cell);
-          EXPECT_EQ(word.find_first_not_of('\0', cell.size()), std::string::npos);
-        }
-      }
-      ++row;
-    }
-    EXPECT_EQ(row, f.rows);
-    EXPECT_GT(empty_numbers, 0u);
+    EXPECT_GT(expect_npy_holds_csv(npy, csv), 0u);
   }
+}
+
+TEST(Cli, MapNpyHoldsTheCsvCellsAndItsShardsConcatenate) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string base = "map " + example("step.yaml") + " --q -2:2:41 --vary robot.leg_lengths[1]=0.05:0.2:5 --quiet ";
+  const fs::path csv = dir / "footing_map_check.csv", npy = dir / "footing_map_check.npy";
+  ASSERT_EQ(run(base + "--out " + csv.string()).code, 0);
+  ASSERT_EQ(run(base + "--threads 2 --out " + npy.string()).code, 0);
+  EXPECT_GT(expect_npy_holds_csv(npy, csv), 0u);
+  std::string joined;
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path part = dir / ("footing_map_shard" + std::to_string(k) + ".npy");
+    ASSERT_EQ(run(base + "--shard " + std::to_string(k) + "/3 --out " + part.string()).code, 0);
+    joined += slurp(part);
+  }
+  EXPECT_EQ(joined, slurp(npy));
 }
 
 TEST(Cli, PoseJsonHasTheDocumentedShape) {
