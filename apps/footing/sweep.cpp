@@ -1,6 +1,8 @@
 // footing sweep: one row per q, streamed in order from all cores, to CSV, NumPy's .npy or JSON.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli.hpp"
 #include "footing/output.hpp"
 #include "footing/sweep.hpp"
@@ -50,6 +52,10 @@ Action add_sweep(CLI::App& app) {
       throw InputError("--columns " + o->columns, 0, "--columns", "applies to CSV and .npy output only");
     const SweepColumns columns =
         o->columns.empty() ? SweepColumns{} : parse_option("--columns", o->columns, parse_sweep_columns);
+    // A .npy record's fields need distinct names (numpy.load refuses a repeated one).
+    for (std::size_t k = 0; format == Format::npy && k < columns.index.size(); ++k)
+      if (std::count(columns.index.begin(), columns.index.begin() + static_cast<std::ptrdiff_t>(k), columns.index[k]) > 0)
+        throw InputError("--columns " + o->columns, 0, "--columns", "names a column twice; a .npy file's fields must differ");
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
