@@ -49,9 +49,9 @@ void append_csv_row(const Analysis& analysis, std::string& out, const SweepColum
 
 /// Sweep rows as a NumPy .npy file (format 1.0): a header describing a structured array of
 /// `rows` records, then one record per analysis appended to `out`. The fields are the CSV's
-/// columns: numbers as native doubles (NaN where the CSV cell is empty), words as byte strings,
-/// flags as booleans (false where the CSV cell is empty). The records hold the same doubles the
-/// CSV's text reads back to.
+/// columns: numbers as native doubles (where the CSV cell is empty, NaN, or +inf for a margin
+/// without bound), words as byte strings, flags as booleans (false where the CSV cell is empty).
+/// The records hold the same doubles the CSV's text reads back to.
 std::string npy_header(const SweepColumns& columns, long rows);
 void append_npy_record(const Analysis& analysis, std::string& out, const SweepColumns& columns = {});
 
