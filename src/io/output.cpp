@@ -420,7 +420,7 @@ void put_field(const Cells& c, char* p) {
   } else if constexpr (kColumns[K].kind == Kind::word) {
     if (c.word[K].size() > static_cast<std::size_t>(kColumns[K].width)) [[unlikely]]
       throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", kColumns[K].name, c.word[K]));
-    std::memcpy(p, c.word[K].data(), c.word[K].size());
+    if (!c.word[K].empty()) std::memcpy(p, c.word[K].data(), c.word[K].size());  // a missing word's data is null
   } else {
     *p = c.flag[K] == 1 ? 1 : 0;
   }
