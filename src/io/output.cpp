@@ -391,11 +391,12 @@ const std::vector<int>& chosen(const SweepColumns& columns) {
   return columns.index.empty() ? all : columns.index;
 }
 
-std::string all_names() {
+// The chosen columns' names, comma-separated.
+std::string names_of(const SweepColumns& columns) {
   std::string s;
-  for (const ColumnSpec& c : kColumns) {
+  for (int k : chosen(columns)) {
     if (!s.empty()) s += ',';
-    s += c.name;
+    s += kColumns[static_cast<std::size_t>(k)].name;
   }
   return s;
 }
@@ -451,7 +452,7 @@ SweepColumns parse_sweep_columns(const std::string& names) {
         std::string_view(names).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const auto it = std::find_if(kColumns.begin(), kColumns.end(), [&](const ColumnSpec& s) { return s.name == name; });
     if (it == kColumns.end())
-      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", name, all_names()));
+      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", name, names_of({})));
     c.index.push_back(static_cast<int>(it - kColumns.begin()));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -459,15 +460,7 @@ SweepColumns parse_sweep_columns(const std::string& names) {
   return c;
 }
 
-std::string csv_header(const SweepColumns& columns) {
-  std::string out;
-  for (int k : chosen(columns)) {
-    if (!out.empty()) out += ',';
-    out += kColumns[static_cast<std::size_t>(k)].name;
-  }
-  out += '\n';
-  return out;
-}
+std::string csv_header(const SweepColumns& columns) { return names_of(columns) + '\n'; }
 
 void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& columns) {
   Cells cells;
