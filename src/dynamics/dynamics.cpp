@@ -288,23 +288,34 @@ bool Simulator::phase(double& t, State& x, int dir) {
   while (true) {
     std::pair<double, double> span;
     const double t_before = stepper.current_time();
+    // A step with a stage past the end of B's branch is taken again from its start with half
+    // the step, until the step is within the event tolerance: the end of the branch is then
+    // located as closely as any event, whatever step the controller happened to be taking.
+    const auto branch_ends = [&](const State& from, double at, double step) {
+      if (step > opt_.event_tol) {
+        stepper.initialize(from, at, 0.5 * step);
+        return false;
+      }
+      t = at;
+      x = from;
+      event(t, EventKind::jump, "tip B cannot stay on the terrain (its branch ends)");
+      finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
+      return true;
+    };
     try {
       span = stepper.do_step(rhs);
     } catch (const BranchLost&) {
-      t = t_before;
-      x = stepper.current_state();
-      event(t, EventKind::jump, "tip B cannot stay on the terrain (its branch ends)");
-      finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
-      return false;
+      // The stepper keeps its state and time when a stage throws.
+      if (branch_ends(stepper.current_state(), t_before, stepper.current_time_step())) return false;
+      continue;
     }
     const double t0 = span.first, t1 = span.second;
     std::vector<double> g1;
     try {
       g1 = events_at(stepper.current_state());
     } catch (const BranchLost&) {
-      event(t0, EventKind::jump, "tip B cannot stay on the terrain (its branch ends)");
-      finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
-      return false;
+      if (branch_ends(state_at(t0), t0, t1 - t0)) return false;
+      continue;
     }
     // The earliest event function to change sign in the step, located by bisection on the
     // dense output.

@@ -1396,6 +1396,30 @@ TEST(Events, JumpAtTheEndOfBsBranchAtTheReferenceTime) {
   EXPECT_NEAR(sim.samples.back().q, pose_of(b, h, ref.final).q, 1e-6);
 }
 
+// The same fold with loose tolerances and steps up to 0.2 s: a step whose stages pass the end of
+// B's branch is taken again in halves, so the jump is still found near the reference time, not at
+// the start of the long step that crossed it (0.19 s here).
+TEST(Events, AJumpInsideALongStepIsLocatedNotReportedAtTheStepsStart) {
+  constexpr double kLooseEventTol = 1e-3;  // s: the integration error at rtol = atol = 1e-5
+  const ModelSpec spec = make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01,
+                                   {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0});
+  const double q0 = 0.105;
+  const Model model = compile(spec);
+  const RefBody b = ref_body(spec);
+  const RefTerrain h(spec.terrain);
+  const RefRecord ref = reference_run(b, h, start_pose(model, b, h, q0), 0.0, 1.0);
+  ASSERT_EQ(ref.events.size(), 2u) << describe(ref);
+  ASSERT_EQ(ref.events[1].first, EventKind::jump) << describe(ref);
+  DynamicsOptions loose;
+  loose.rtol = loose.atol = 1e-5;
+  loose.max_step = 0.2;
+  const Simulation sim = simulate(model, q0, 0.0, 1.0, 0.01, loose);
+  EXPECT_EQ(sim.status, SimulationStatus::jump) << describe(sim);
+  ASSERT_FALSE(sim.events.empty());
+  EXPECT_EQ(sim.events.back().kind, EventKind::jump);
+  EXPECT_NEAR(sim.events.back().t, ref.events[1].second, kLooseEventTol);
+}
+
 // A tip reaches a kink of a polyline slope. While both tips are on the face of angle θ the motion
 // is test 1's: q(t) = q0 + v0·t + ½·a·t², a = ∓g·(sin θ ± μ_k·cos θ)·cos θ (friction opposes the
 // motion: the upper signs sliding down, the lower ones sliding up).
