@@ -1,9 +1,12 @@
 // The planar helpers (include/footing/geometry.hpp): polar_angle against std::atan2, its
-// conventions at zeros and infinities, and the angles built on it.
+// conventions at zeros and infinities, and the angles built on it; sin_cos against long double's
+// sinl and cosl (11 more bits), over its reduction's quadrants and their edges, small and large
+// angles, and its fallback beyond kFastTrigLimit.
 #include "footing/geometry.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -54,6 +57,68 @@ TEST(PolarAngle, AnglesOfTurnedVectorsAreTheTurns) {
     EXPECT_NEAR(angle_between(a, Rotation(theta)(a)), theta, kTurnTol) << theta;
     EXPECT_NEAR(Rotation(theta).angle(), theta, kTurnTol) << theta;
     EXPECT_NEAR(angle_of(unit(theta)), theta, kTurnTol) << theta;
+  }
+}
+
+// sin_cos: units in the last place of the exact value as a double (1.6 seen over 10⁷ angles).
+constexpr double kTrigUlps = 2.0;
+
+// |got − exact| in units of the last place of exact rounded to a double (the least normal's
+// where it is smaller, so that zeros compare absolutely).
+double trig_ulps(double got, long double exact) {
+  const double e = static_cast<double>(exact);
+  const double ulp = std::max(std::nextafter(std::abs(e), std::numeric_limits<double>::infinity()) - std::abs(e),
+                              std::numeric_limits<double>::denorm_min());
+  return static_cast<double>(std::abs(static_cast<long double>(got) - exact)) / ulp;
+}
+
+void expect_close(double u) {
+  const SinCos sc = sin_cos(u);
+  const long double lu = u;  // the double u exactly
+  EXPECT_LE(trig_ulps(sc.sin, std::sin(lu)), kTrigUlps) << "sin at u = " << u;
+  EXPECT_LE(trig_ulps(sc.cos, std::cos(lu)), kTrigUlps) << "cos at u = " << u;
+}
+
+TEST(SinCos, WithinTwoUlpsOfLongDoubleOverManyAngles) {
+  std::mt19937_64 rng(20261217);
+  for (const double range : {1e-3, 1.0, 4.0, 50.0, 3e3, kFastTrigLimit}) {
+    std::uniform_real_distribution<double> pick(-range, range);
+    for (int i = 0; i < 20000; ++i) expect_close(pick(rng));
+  }
+}
+
+TEST(SinCos, QuadrantEdgesAndMultiplesOfHalfPi) {
+  // Where the reduction switches quadrant, and near k·π/2, where r is tiny and the cancellation
+  // in u − k·π/2 would show a reduction that is not exact.
+  constexpr double kHalfPi = std::numbers::pi / 2;
+  for (int k = -2000; k <= 2000; ++k)
+    for (const double off : {0.0, 1e-12, -1e-12, kHalfPi / 2, -kHalfPi / 2}) {
+      const double u = k * kHalfPi + off;
+      for (double v = u, n = 0; n < 3; ++n, v = std::nextafter(v, 1e300)) expect_close(v);
+    }
+  // Large k: still exact near a multiple.
+  expect_close(60000 * kHalfPi);
+  expect_close(63661 * kHalfPi);
+}
+
+TEST(SinCos, SmallAnglesZeroAndTheFallback) {
+  for (const double u : {0.0, -0.0, 1e-300, 5e-324, 1e-8, -3e-5}) expect_close(u);
+  EXPECT_EQ(sin_cos(0.0).sin, 0.0);
+  EXPECT_EQ(sin_cos(0.0).cos, 1.0);
+  // Beyond the limit, and non-finite: the library's own results.
+  for (const double u : {kFastTrigLimit * 1.5, -1e9, 1e300}) {
+    EXPECT_EQ(sin_cos(u).sin, std::sin(u));
+    EXPECT_EQ(sin_cos(u).cos, std::cos(u));
+  }
+  EXPECT_TRUE(std::isnan(sin_cos(std::numeric_limits<double>::quiet_NaN()).sin));
+  EXPECT_TRUE(std::isnan(sin_cos(std::numeric_limits<double>::infinity()).cos));
+}
+
+TEST(SinCos, SineSquaredPlusCosineSquaredIsOne) {
+  // An invariant the terrains' jets rely on: h′ and h‴ come from the same cosine as h from the sine.
+  for (double u = -20; u <= 20; u += 0.0137) {
+    const SinCos sc = sin_cos(u);
+    EXPECT_NEAR(sc.sin * sc.sin + sc.cos * sc.cos, 1.0, 4 * std::numeric_limits<double>::epsilon()) << u;
   }
 }
 
