@@ -122,6 +122,9 @@ class Terrain {
   virtual void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const = 0;
   /// Height and exact derivatives at x for smooth pieces (the analytic terrains).
   virtual Jet smooth_jet(double x) const;
+  /// The jet without h‴, for the searches that read only h, h′ and h″ (circles, clearance,
+  /// distances): d3h is NaN where leaving it out saves work (the Fourier series), else h‴.
+  virtual Jet smooth_jet2(double x) const { return smooth_jet(x); }
   /// Spacing at which an analytic terrain is sampled to bracket roots: well below its finest
   /// feature, so that a function built from it changes monotonicity at most once per step.
   virtual double sample_step() const { return std::numeric_limits<double>::infinity(); }

@@ -444,7 +444,7 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
       numeric::isolate_roots(chi, x_lo, x_hi, cert, min_width, ws_.samples);
     }
     for (double x : ws_.samples) {
-      const Jet j = t_.smooth_jet(x);
+      const Jet j = t_.smooth_jet2(x);
       const Vec2 touch(x, j.h), tg = sign * Vec2(1.0, j.dh).normalized();
       const double pitch = angle_of(tg) - phi_e;
       if (inner(touch, Rotation(pitch))) add(pitch, feature_on_segment(k, 0.5), touch, -1, piece_i);

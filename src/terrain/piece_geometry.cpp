@@ -147,7 +147,7 @@ Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
       const Vec2 v = (p - pc.centre).normalized();
       return {v.y(), -v.x()};
     }
-    case PieceKind::smooth: return Vec2(1.0, t.smooth_jet(p.x()).dh).normalized();
+    case PieceKind::smooth: return Vec2(1.0, t.smooth_jet2(p.x()).dh).normalized();
   }
   return Vec2::UnitX();
 }
@@ -156,7 +156,7 @@ double height_at(const Terrain& t, const Piece& pc, double x) {
   switch (pc.kind) {
     case PieceKind::line: return line_height(pc, line_slope(pc), x);
     case PieceKind::arc: return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
-    case PieceKind::smooth: return t.smooth_jet(x).h;
+    case PieceKind::smooth: return t.smooth_jet2(x).h;
   }
   return 0.0;
 }
@@ -204,7 +204,7 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       const numeric::Certificate cert{2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2),
                                       2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
       const auto g = [&](double x) {
-        const Jet j = t.smooth_jet(x);
+        const Jet j = t.smooth_jet2(x);
         const double dx = x - centre.x(), dy = j.h - centre.y();
         return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh),
                                    2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
@@ -215,7 +215,7 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), wanted, ranges);
       for (const auto& [lo, hi] : ranges)
         numeric::isolate_roots(g, lo, hi, cert, t.sample_step() * kMinCellFraction, xs);
-      for (double x : xs) out.emplace_back(x, t.smooth_jet(x).h);
+      for (double x : xs) out.emplace_back(x, t.smooth_jet2(x).h);
       return;
     }
   }
@@ -278,11 +278,11 @@ double vertical_gap(const Terrain& t, std::span<const Piece> pieces, const Segme
       }
       const double x = numeric::find_minimum(
           [&](double xx) {
-            const Jet j = t.smooth_jet(xx);
+            const Jet j = t.smooth_jet2(xx);
             return numeric::ValueSlope{sg.y(xx) - j.h, sg.m - j.dh, -j.d2h};
           },
           lo, hi, t.sample_step());
-      gap = std::min(gap, sg.y(x) - t.smooth_jet(x).h);
+      gap = std::min(gap, sg.y(x) - t.smooth_jet2(x).h);
     }
   }
   return gap;
@@ -315,7 +315,7 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
       continue;
     }
     const auto f = [&](double x) {
-      const Jet j = t.smooth_jet(x);
+      const Jet j = t.smooth_jet2(x);
       return numeric::ValueSlope{sg.y(x) - j.h, sg.m - j.dh, -j.d2h};
     };
     if (numeric::dips_below(f, lo, hi, {jb.d2, jb.d3}, -depth, t.sample_step() * kMinCellFraction))
@@ -331,13 +331,13 @@ double distance(const Terrain& t, const Piece& pc, const Vec2& p) {
     case PieceKind::smooth: {
       const double x = numeric::find_minimum(
           [&](double xx) {
-            const Jet j = t.smooth_jet(xx);
+            const Jet j = t.smooth_jet2(xx);
             const double dx = xx - p.x(), dy = j.h - p.y();
             return numeric::ValueSlope{dx * dx + dy * dy, 2.0 * (dx + dy * j.dh),
                                        2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
           },
           pc.p0.x(), pc.p1.x(), t.sample_step());
-      return (Vec2(x, t.smooth_jet(x).h) - p).norm();
+      return (Vec2(x, t.smooth_jet2(x).h) - p).norm();
     }
   }
   return kInf;
@@ -369,12 +369,12 @@ double distance(const Terrain& t, const Piece& pc, const Segment& s) {
       const double hi = std::min(pc.p1.x(), std::max(s.a.x(), s.b.x()));
       if (lo >= hi) return d;
       const auto phi = [&](double x) {
-        const Jet j = t.smooth_jet(x);
+        const Jet j = t.smooth_jet2(x);
         const double v = n.dot(Vec2(x, j.h) - s.a);
         return numeric::ValueSlope{v * v, 2.0 * v * n.dot(Vec2(1.0, j.dh))};
       };
       const double x = numeric::find_minimum(phi, lo, hi, t.sample_step());
-      const Vec2 c(x, t.smooth_jet(x).h);
+      const Vec2 c(x, t.smooth_jet2(x).h);
       const double along = (c - s.a).dot(e) / (len * len);
       if (along >= 0.0 && along <= 1.0) d = std::min(d, std::sqrt(phi(x).f));
       return d;

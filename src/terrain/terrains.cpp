@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "footing/error.hpp"
 #include "footing/terrain.hpp"
@@ -93,8 +94,8 @@ class Analytic : public TerrainOf<Spec> {
     out.clear();
     Piece p;
     p.kind = PieceKind::smooth;
-    p.p0 = {x_lo, this->smooth_jet(x_lo).h};
-    p.p1 = {x_hi, this->smooth_jet(x_hi).h};
+    p.p0 = {x_lo, this->smooth_jet2(x_lo).h};
+    p.p1 = {x_hi, this->smooth_jet2(x_hi).h};
     p.index = 0;
     out.push_back(p);
   }
@@ -110,6 +111,8 @@ class Sinusoid : public Analytic<SinusoidSpec> {
     const double a = spec_.amplitude, w = omega_;
     return {a * s + spec_.offset, a * w * c, -a * w * w * s, -a * w * w * w * c};
   }
+  // h‴ is one product more: the same jet, without a second virtual call.
+  Jet smooth_jet2(double x) const override { return Sinusoid::smooth_jet(x); }
   double sample_step() const override { return spec_.period / 64.0; }
   // g(x) = y0 + m·(x − x0) − h(x) has g″ = a·ω²·sin u (a ≥ 0): its interior minima are where
   // h′ = m, cos u = m/(a·ω), with sin u > 0: u = acos(m/(a·ω)) + 2πk. There h is the same, so g
@@ -163,7 +166,17 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
     }
   }
   TerrainKind kind() const override { return TerrainKind::zigzag_fourier; }
-  Jet smooth_jet(double x) const override {
+  Jet smooth_jet(double x) const override { return evaluate<true>(x); }
+  Jet smooth_jet2(double x) const override { return evaluate<false>(x); }
+  double sample_step() const override {
+    return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
+  }
+  JetBounds smooth_bounds() const override { return bounds_; }
+
+ private:
+  // The jet, with h‴ where kThird (else NaN): h, h′ and h″ are the same bits either way.
+  template <bool kThird>
+  Jet evaluate(double x) const {
     // cos(nωx), sin(nωx) by angle addition from one sine and cosine, in four chains n ≡ 1, 2, 3,
     // 4 (mod 4) each stepped by 4ωx: independent products the processor overlaps, where one chain
     // would wait on every step. Each chain sums its own terms; the sums are added at the end. The
@@ -181,21 +194,17 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
         h[k] += g.a[0][k] * c[k] + g.b[0][k] * s[k];
         d1[k] += g.b[1][k] * c[k] - g.a[1][k] * s[k];
         d2[k] -= g.a[2][k] * c[k] + g.b[2][k] * s[k];
-        d3[k] -= g.b[3][k] * c[k] - g.a[3][k] * s[k];
+        if constexpr (kThird) d3[k] -= g.b[3][k] * c[k] - g.a[3][k] * s[k];
         const Pair cn = c[k] * c4 - s[k] * s4;
         s[k] = s[k] * c4 + c[k] * s4;
         c[k] = cn;
       }
     }
     return {series_.a[0] + ((h[0][0] + h[0][1]) + (h[1][0] + h[1][1])), (d1[0][0] + d1[0][1]) + (d1[1][0] + d1[1][1]),
-            (d2[0][0] + d2[0][1]) + (d2[1][0] + d2[1][1]), (d3[0][0] + d3[0][1]) + (d3[1][0] + d3[1][1])};
+            (d2[0][0] + d2[0][1]) + (d2[1][0] + d2[1][1]),
+            kThird ? (d3[0][0] + d3[0][1]) + (d3[1][0] + d3[1][1]) : std::numeric_limits<double>::quiet_NaN()};
   }
-  double sample_step() const override {
-    return 2 * kPi / series_.omega / (16.0 * std::max(4, spec_.harmonics));
-  }
-  JetBounds smooth_bounds() const override { return bounds_; }
 
- private:
   // Two doubles operated on lane by lane: one packed SSE2 instruction (GCC's vector extension).
   using Pair = double __attribute__((vector_size(2 * sizeof(double))));
   // Harmonics 4g + 1 … 4g + 4 (chain i: 4g + i + 1), their coefficients times (nω)^d for the

@@ -829,7 +829,7 @@ namespace {
 
 // h‴ from surface() against the hand formula (the sinusoid) or the series of Fourier integrals
 // computed here by quadrature (the zig-zag's), and the published bounds of h … h⁗ against a dense
-// sampling of those independent references. The root isolation is only as sound as these bounds.
+// sampling of those independent references; smooth_jet2 against surface()'s h, h′, h″. The root isolation is only as sound as these bounds.
 TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
   struct Derivatives {
     double d[5];  // h, h′, h″, h‴, h⁗
@@ -871,6 +871,9 @@ TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
       const Jet j = *surface(t, x);
       const Derivatives r = c.ref(x);
       EXPECT_NEAR(j.d3h, r.d[3], 1e-9 * (1 + jb.d3)) << to_string(t.kind()) << " x = " << x;
+      // The jet without h‴ is the same h, h′ and h″, to the bit.
+      const Jet j2 = t.smooth_jet2(x);
+      EXPECT_TRUE(j2.h == j.h && j2.dh == j.dh && j2.d2h == j.d2h) << to_string(t.kind()) << " x = " << x;
       h_lo = std::min(h_lo, r.d[0]), h_hi = std::max(h_hi, r.d[0]);
       for (int k = 1; k < 5; ++k) most[k] = std::max(most[k], std::abs(r.d[k]));
     }
