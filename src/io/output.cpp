@@ -563,44 +563,82 @@ MapPoint map_point(double value, const Analysis& a) {
   return p;
 }
 
+namespace {
+
+// A map point's cell after the varied key's: its column and its value, a number (NaN: missing),
+// a word or a flag.
+struct MapCell {
+  ColumnSpec column;
+  double number = 0;
+  std::string_view word = {};
+  bool flag = false;
+};
+
+// The map's columns, each named once with its value in p: the CSV header and rows, the JSON
+// objects and the .npy descr and records are all written from these.
+std::array<MapCell, 6> map_cells(const MapPoint& p) {
+  return {{{{"q", N, 0}, p.q},
+           {{"status", W, 7}, 0, to_string(p.status)},
+           {{"mu_star", N, 0}, p.mu_star},
+           {{"feasible", F, 0}, 0, {}, p.feasible},
+           {{"margin", N, 0}, p.margin},
+           {{"vertical_mu_required", N, 0}, p.vertical_mu_required}}};
+}
+
+}  // namespace
+
 std::string map_csv_header(const std::string& key) {
-  return fmt::format("{},q,status,mu_star,feasible,margin,vertical_mu_required\n", key);
+  std::string out = key;
+  for (const MapCell& c : map_cells({})) out += fmt::format(",{}", c.column.name);
+  return out + '\n';
 }
 
 void append_map_csv_row(const MapPoint& p, std::string& out) {
-  // A missing value is an empty cell.
-  const auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
-  fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", p.value, p.q, to_string(p.status), cell(p.mu_star),
-                 p.feasible ? "true" : "false", cell(p.margin), cell(p.vertical_mu_required));
+  fmt::format_to(std::back_inserter(out), "{}", p.value);
+  for (const MapCell& c : map_cells(p)) {
+    out += ',';
+    switch (c.column.kind) {
+      case Kind::number:  // a missing value is an empty cell
+        if (std::isfinite(c.number)) fmt::format_to(std::back_inserter(out), "{}", c.number);
+        break;
+      case Kind::word: out += c.word; break;
+      case Kind::flag: out += c.flag ? "true" : "false"; break;
+    }
+  }
+  out += '\n';
 }
 
 nlohmann::ordered_json to_json(const MapPoint& p) {
-  const auto value = [](double v) { return std::isfinite(v) ? ojson(v) : ojson(); };
-  ojson j = {{"value", p.value}, {"q", p.q}, {"status", to_string(p.status)}};
-  j["mu_star"] = value(p.mu_star);
-  j["feasible"] = p.feasible;
-  j["margin"] = value(p.margin);
-  j["vertical_mu_required"] = value(p.vertical_mu_required);
+  ojson j = {{"value", p.value}};
+  for (const MapCell& c : map_cells(p)) {
+    ojson& v = j[std::string(c.column.name)];
+    switch (c.column.kind) {
+      case Kind::number: v = std::isfinite(c.number) ? ojson(c.number) : ojson(); break;
+      case Kind::word: v = c.word; break;
+      case Kind::flag: v = c.flag; break;
+    }
+  }
   return j;
 }
 
 std::string map_npy_header(const std::string& key, long rows) {
-  const std::string d(kNpyDouble);
-  return npy_header_of({{key, d}, {"q", d}, {"status", "|S7"}, {"mu_star", d}, {"feasible", "|b1"}, {"margin", d},
-                        {"vertical_mu_required", d}},
-                       rows);
+  std::vector<std::pair<std::string, std::string>> fields = {{key, std::string(kNpyDouble)}};
+  for (const MapCell& c : map_cells({})) fields.emplace_back(std::string(c.column.name), npy_type(c.column));
+  return npy_header_of(fields, rows);
 }
 
 void append_map_npy_record(const MapPoint& p, std::string& out) {
   append_bytes(p.value, out);
-  append_bytes(p.q, out);
-  const std::string_view status = to_string(p.status);
-  out += status;
-  out.append(7 - status.size(), '\0');
-  append_bytes(p.mu_star, out);
-  out += p.feasible ? '\x01' : '\x00';
-  append_bytes(p.margin, out);
-  append_bytes(p.vertical_mu_required, out);
+  for (const MapCell& c : map_cells(p)) {
+    switch (c.column.kind) {
+      case Kind::number: append_bytes(c.number, out); break;
+      case Kind::word:
+        out += c.word;
+        out.append(static_cast<std::size_t>(c.column.width) - c.word.size(), '\0');
+        break;
+      case Kind::flag: out += c.flag ? '\x01' : '\x00'; break;
+    }
+  }
 }
 
 }  // namespace footing
