@@ -103,7 +103,10 @@ class Analytic : public TerrainOf<Spec> {
 
 class Sinusoid : public Analytic<SinusoidSpec> {
  public:
-  explicit Sinusoid(SinusoidSpec s) : Analytic(s), omega_(2 * kPi / s.period) {}
+  explicit Sinusoid(SinusoidSpec s) : Analytic(s), omega_(2 * kPi / s.period) {
+    const double a = std::abs(spec_.amplitude), w = omega_;
+    bounds_ = {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w};
+  }
   TerrainKind kind() const override { return TerrainKind::sinusoid; }
   Jet smooth_jet(double x) const override {
     const double u = omega_ * x + spec_.phase;
@@ -128,14 +131,11 @@ class Sinusoid : public Analytic<SinusoidSpec> {
       if (k_lo <= k_hi) least = std::min(least, g(std::clamp((u_min + two_pi * k) / w, lo, hi)));
     return least;
   }
-  JetBounds smooth_bounds() const override {
-    const double a = std::abs(spec_.amplitude);
-    const double w = omega_;
-    return {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w};
-  }
+  JetBounds smooth_bounds() const override { return bounds_; }
 
  private:
   double omega_;
+  JetBounds bounds_;  // read by every search: computed once
 };
 
 class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
