@@ -18,11 +18,11 @@ inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y()
 /// a rotated counter-clockwise by 90°.
 inline Vec2 perp(const Vec2& a) { return {-a.y(), a.x()}; }
 
-/// The sine and cosine of one angle, together, for the analytic terrains' jets, whose angles are
-/// large (ω·x): there the library's range reduction makes it about twice the cost. Within about
-/// 1.6 units in the last place (tested against long double's sinl and cosl); beyond |u| ≤
-/// kFastTrigLimit, and for NaN or infinity, std::sin and std::cos. Small angles (pitches) cost
-/// the library less than this, so rotations keep std::cos and std::sin.
+/// The sine and cosine of one angle, together, for the analytic terrains' jets, whose angles (ω·x)
+/// are large and cross quadrants at random along a search: there it takes about 0.6 of the
+/// library's time. Within about 1.6 units in the last place (tested against long double's sinl
+/// and cosl); beyond |u| ≤ kFastTrigLimit, and for NaN or infinity, std::sin and std::cos. Small
+/// angles (pitches) cost the library less, so rotations keep std::cos and std::sin.
 struct SinCos {
   double sin, cos;
 };
@@ -54,9 +54,13 @@ inline SinCos sin_cos(double u) {
     }
     return inv;
   }();
-  const double z = r * r;
-  const double ps = -f[3] + z * (f[5] + z * (-f[7] + z * (f[9] + z * (-f[11] + z * (f[13] + z * (-f[15] + z * f[17]))))));
-  const double pc = f[4] + z * (-f[6] + z * (f[8] + z * (-f[10] + z * (f[12] + z * (-f[14] + z * (f[16] - z * f[18]))))));
+  // Estrin's scheme: the powers of z and the pairs of terms are independent products, so the
+  // evaluation waits on four multiplications in turn, not on eight as by Horner's rule.
+  const double z = r * r, z2 = z * z, z4 = z2 * z2;
+  const double ps = ((-f[3] + z * f[5]) + z2 * (-f[7] + z * f[9])) +
+                    z4 * ((-f[11] + z * f[13]) + z2 * (-f[15] + z * f[17]));
+  const double pc = ((f[4] - z * f[6]) + z2 * (f[8] - z * f[10])) +
+                    z4 * ((f[12] - z * f[14]) + z2 * (f[16] - z * f[18]));
   const double s = r + r * z * ps;
   const double c = (1 - 0.5 * z) + z * z * pc;
   switch (static_cast<long>(k) & 3) {
