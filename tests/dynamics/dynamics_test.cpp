@@ -1361,6 +1361,12 @@ TEST(Events, LiftOffOverACrestAtTheReferenceTime) {
   check_samples(spec, sim, start, v0, 0.01);
 }
 
+// The steep sinusoid on which B's branch ends while sliding from rest at q0 = 0.105.
+ModelSpec branch_end_spec() {
+  return make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01, {0.0, 0.0}, {0.0, 0.0},
+                   {0.0, 0.0});
+}
+
 // The end of B's branch. On the steep sinusoid A = 0.12, T = 0.3 (slopes up to 2.5) with
 // Ls = 0.2, L1 = 0.1, L2 = 0.2, the rest pose near q = 0.1 is a fold of F(q, β) = 0: on the branch
 // through q0 = 0.105 the circle of radius L_AB about A becomes tangent to the terrain at B
@@ -1370,8 +1376,7 @@ TEST(Events, LiftOffOverACrestAtTheReferenceTime) {
 // smoothly, so the reference finds the time where ∂F/∂β changes sign; q̇ vanishes at the same
 // instant (F_q·q̇ + F_β·β̇ = 0).
 TEST(Events, JumpAtTheEndOfBsBranchAtTheReferenceTime) {
-  const ModelSpec spec = make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01,
-                                   {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0});
+  const ModelSpec spec = branch_end_spec();
   const double q0 = 0.105, t_end = 1.0;
   const Model model = compile(spec);
   const RefBody b = ref_body(spec);
@@ -1401,8 +1406,7 @@ TEST(Events, JumpAtTheEndOfBsBranchAtTheReferenceTime) {
 // the start of the long step that crossed it (0.19 s here).
 TEST(Events, AJumpInsideALongStepIsLocatedNotReportedAtTheStepsStart) {
   constexpr double kLooseEventTol = 1e-3;  // s: the integration error at rtol = atol = 1e-5
-  const ModelSpec spec = make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01,
-                                   {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0});
+  const ModelSpec spec = branch_end_spec();
   const double q0 = 0.105;
   const Model model = compile(spec);
   const RefBody b = ref_body(spec);
