@@ -594,12 +594,12 @@ std::string map_csv_header(const std::string& key) {
 }
 
 void append_map_csv_row(const MapPoint& p, std::string& out) {
-  fmt::format_to(std::back_inserter(out), "{}", p.value);
+  append_shortest(p.value, out);
   for (const MapCell& c : map_cells(p)) {
     out += ',';
     switch (c.column.kind) {
       case Kind::number:  // a missing value is an empty cell
-        if (std::isfinite(c.number)) fmt::format_to(std::back_inserter(out), "{}", c.number);
+        if (std::isfinite(c.number)) append_shortest(c.number, out);
         break;
       case Kind::word: out += c.word; break;
       case Kind::flag: out += c.flag ? "true" : "false"; break;
@@ -633,6 +633,8 @@ void append_map_npy_record(const MapPoint& p, std::string& out) {
     switch (c.column.kind) {
       case Kind::number: append_bytes(c.number, out); break;
       case Kind::word:
+        if (c.word.size() > static_cast<std::size_t>(c.column.width)) [[unlikely]]
+          throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", c.column.name, c.word));
         out += c.word;
         out.append(static_cast<std::size_t>(c.column.width) - c.word.size(), '\0');
         break;
