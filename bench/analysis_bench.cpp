@@ -1,8 +1,10 @@
-// ns per rest pose and per full analysis (rest pose + derivatives + statics: μ*, λ and support
-// intervals, tilt) on each built-in terrain, and sweep throughput against the thread count.
+// ns per rest pose, per full analysis (rest pose + derivatives + statics: μ*, λ and support
+// intervals, leg loads, tilt) and per map point (what `footing map` computes: no derivatives, leg
+// loads or tilt) on each built-in terrain, and sweep throughput against the thread count.
 #include <benchmark/benchmark.h>
 
 #include "footing/analysis.hpp"
+#include "footing/output.hpp"
 #include "footing/scenario.hpp"
 #include "footing/sweep.hpp"
 
@@ -36,6 +38,11 @@ void rest_pose(benchmark::State& state, const char* example, double q_from, doub
 
 void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
   over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); });
+}
+
+void map_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
+  const footing::AnalysisOptions needs = footing::analysis_for_map();
+  over_q(state, example, q_from, q_to, [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
 }
 
 struct Context : footing::ItemContext {
@@ -89,18 +96,17 @@ void independent_threads(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(rest_pose, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
-BENCHMARK_CAPTURE(rest_pose, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);
-BENCHMARK_CAPTURE(rest_pose, cylinders, "cylinders_case1.yaml", 0.0, 0.15);
-BENCHMARK_CAPTURE(rest_pose, step, "step.yaml", -0.2, 0.3);
-BENCHMARK_CAPTURE(rest_pose, sinusoid, "sinusoid.yaml", 0.0, 0.4);
-BENCHMARK_CAPTURE(rest_pose, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
-BENCHMARK_CAPTURE(full_analysis, slope, "slope_unequal_legs.yaml", -0.2, 0.2);
-BENCHMARK_CAPTURE(full_analysis, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);
-BENCHMARK_CAPTURE(full_analysis, cylinders, "cylinders_case1.yaml", 0.0, 0.15);
-BENCHMARK_CAPTURE(full_analysis, step, "step.yaml", -0.2, 0.3);
-BENCHMARK_CAPTURE(full_analysis, sinusoid, "sinusoid.yaml", 0.0, 0.4);
-BENCHMARK_CAPTURE(full_analysis, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
+// Each stage on each built-in terrain: the example scenario and one period of q.
+#define FOOTING_ON_EVERY_TERRAIN(stage)                                               \
+  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);              \
+  BENCHMARK_CAPTURE(stage, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);                   \
+  BENCHMARK_CAPTURE(stage, cylinders, "cylinders_case1.yaml", 0.0, 0.15);             \
+  BENCHMARK_CAPTURE(stage, step, "step.yaml", -0.2, 0.3);                             \
+  BENCHMARK_CAPTURE(stage, sinusoid, "sinusoid.yaml", 0.0, 0.4);                      \
+  BENCHMARK_CAPTURE(stage, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25)
+FOOTING_ON_EVERY_TERRAIN(rest_pose);
+FOOTING_ON_EVERY_TERRAIN(full_analysis);
+FOOTING_ON_EVERY_TERRAIN(map_analysis);
 BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(independent_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Instructions per pose (callgrind) for the rest pose and the full analysis on each terrain of
+# Instructions per pose (callgrind) for the rest pose, the full analysis and a map point on each terrain of
 # analysis_bench: (count with 4 passes over 257 q − count with none) / 1028. Unlike times, the
 # counts do not drift with the machine's speed; they compare two builds exactly.
 #
@@ -10,12 +10,13 @@ bin=${1:-build/bench}/bench/count_poses
 [ -x "$bin" ] || { echo "instructions: no $bin (build it with: cmake --build --preset bench)" >&2; exit 2; }
 command -v valgrind >/dev/null || { echo "instructions: valgrind is not installed (apt install valgrind)" >&2; exit 2; }
 count() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$@" 2>&1 >/dev/null | awk '/refs:/ { gsub(",", "", $NF); print $NF }'; }
-printf '%-16s %12s %12s\n' terrain 'rest pose' 'full'
+printf '%-16s %12s %12s %12s\n' terrain 'rest pose' 'full' 'map point'
 while read -r name example from to; do
   base=$(count "$example" "$from" "$to" 0 full)
   rest=$(count "$example" "$from" "$to" 4 rest)
   full=$(count "$example" "$from" "$to" 4 full)
-  printf '%-16s %12d %12d\n' "$name" $(( (rest - base) / 1028 )) $(( (full - base) / 1028 ))
+  map=$(count "$example" "$from" "$to" 4 map)
+  printf '%-16s %12d %12d %12d\n' "$name" $(( (rest - base) / 1028 )) $(( (full - base) / 1028 )) $(( (map - base) / 1028 ))
 done <<'LIST'
 slope slope_unequal_legs.yaml -0.2 0.2
 zigzag zigzag_ridge.yaml 0.0 0.25

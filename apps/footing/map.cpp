@@ -67,6 +67,9 @@ Action add_map(CLI::App& app) {
     run.progress = [&](long done, long all) { progress(done, all); };
     const auto make = [] { return std::make_unique<PoseContext>(); };
     if (ext == ".svg") {
+      // The heat map reads μ* alone.
+      AnalysisOptions mu_star_only = analysis_for_map();
+      mu_star_only.statics.parts = {.mu_star = true, .lambda_interval = false, .support = false, .leg_loads = false, .critical_tilt = false};
       HeatMap hm{"μ* over q and " + key, "q (m)", key, "μ*", {}, {}, {}};
       for (long k = 0; k < qr.count; ++k) hm.x.push_back(qr.at(k));
       for (long r = 0; r < vr.count; ++r) hm.y.push_back(vr.at(r));
@@ -75,7 +78,7 @@ Action add_map(CLI::App& app) {
           0, total, run, make,
           [&](long i, ItemContext& ctx, std::string&) {
             const long r = i / qr.count, k = i % qr.count;
-            const Analysis a = analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k));
+            const Analysis a = analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), mu_star_only);
             if (a.statics && a.statics->mu_star_factor) hm.v[r][k] = *a.statics->mu_star_factor;
           },
           [](const std::string&) {});
@@ -84,13 +87,15 @@ Action add_map(CLI::App& app) {
       return kOk;
     }
     const bool json = ext == ".json";
+    const AnalysisOptions needs = analysis_for_map();
     // Shard 1 carries the header (the .npy header counts the whole grid) or the opening bracket.
     if (shard.index == 1) file.write(json ? "[\n" : ext == ".npy" ? map_npy_header(key, total) : map_csv_header(key));
     run_ordered(
         shard.begin(total), shard.end(total), run, make,
         [&](long i, ItemContext& ctx, std::string& text) {
           const long r = i / qr.count, k = i % qr.count;
-          const MapPoint p = map_point(vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k)));
+          const MapPoint p =
+              map_point(vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), needs));
           if (json) {
             if (i > 0) text += ",\n";
             text += to_json(p).dump();

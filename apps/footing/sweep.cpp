@@ -56,6 +56,8 @@ Action add_sweep(CLI::App& app) {
     for (std::size_t k = 0; format == Format::npy && k < columns.index.size(); ++k)
       if (std::count(columns.index.begin(), columns.index.begin() + static_cast<std::ptrdiff_t>(k), columns.index[k]) > 0)
         throw InputError("--columns " + o->columns, 0, "--columns", "names a column twice; a .npy file's fields must differ");
+    // JSON holds the whole analysis; CSV and .npy only what their columns read.
+    const AnalysisOptions needs = format == Format::json ? AnalysisOptions{} : analysis_for_columns(columns);
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
@@ -71,7 +73,7 @@ Action add_sweep(CLI::App& app) {
     run_ordered(
         begin, end, run, [] { return std::make_unique<PoseContext>(); },
         [&](long i, ItemContext& ctx, std::string& text) {
-          const Analysis a = analyze(model, static_cast<PoseContext&>(ctx).ws, range.at(i));
+          const Analysis a = analyze(model, static_cast<PoseContext&>(ctx).ws, range.at(i), needs);
           switch (format) {
             case Format::json:
               if (i > 0) text += ",\n";

@@ -58,10 +58,15 @@ FIELDS = (("pitch", "pitch", GEOMETRY), ("com_x", "com_x", GEOMETRY), ("com_y", 
           ("lambda_lo", "lambda_lo", FORCE), ("lambda_hi", "lambda_hi", FORCE))
 
 
-def run_footing(footing, scenario, lo, hi, count, out):
+# The columns the references compute (and those that say where the hand model holds): footing
+# asked for these alone computes only what they need, as a user who wants them would ask.
+COMPARED_COLUMNS = ["q", "status", "contact_B_feature", "body_contact"] + [c for _, c, _ in FIELDS]
+
+
+def run_footing(footing, scenario, lo, hi, count, out, columns=None):
     """Wall-clock seconds of one `footing sweep` run (process start to exit, `out` written)."""
     cmd = [footing, "sweep", scenario, "--q", f"{lo!r}:{hi!r}:{count}", "--threads", "1",
-           "--quiet", "--out", out]
+           "--quiet", "--out", out] + (["--columns", ",".join(columns)] if columns else [])
     t0 = time.perf_counter()
     done = subprocess.run(cmd, capture_output=True, text=True)
     dt = time.perf_counter() - t0
@@ -134,12 +139,23 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     tolerances = {c: (TOLERANCE[kind] * weight, TOLERANCE[kind]) if kind == FORCE
                   else (TOLERANCE[kind], 0.0) for _, c, kind in FIELDS}
     npy_path, csv_path = os.path.join(tmp, "sweep.npy"), os.path.join(tmp, "sweep.csv")
+    some_path = os.path.join(tmp, "compared.npy")
 
     # The first footing run gives the rows and q; then the timed runs, interleaved (footing to
-    # .npy and to CSV, its 1-pose start-up, NumPy, SciPy) so that each repetition sees the
-    # machine in the same state.
+    # .npy, to .npy with the compared columns only, and to CSV, its 1-pose start-up, NumPy, SciPy)
+    # so that each repetition sees the machine in the same state.
     t_footing = [run_footing(footing, path, lo, hi, poses, npy_path)]
     f = read_footing(npy_path)
+    # The compared columns alone are the full rows' cells, bit for bit.
+    t_some = [run_footing(footing, path, lo, hi, poses, some_path, COMPARED_COLUMNS)]
+    some = read_footing(some_path)
+    for column in COMPARED_COLUMNS:
+        a, b = f[column], some[column]
+        same = np.array_equal(a, b, equal_nan=True) if a.dtype.kind == "f" else np.array_equal(a, b)
+        if not same:
+            print(f"compare: {case}: footing's column {column} differs when asked for alone",
+                  file=sys.stderr)
+            failed = True
     for column, delta in perturb.items():
         f[column] = f[column] + delta
     valid = (f["status"] == "ok") & (f["contact_B_feature"] == "B_tip") & ~f["body_contact"]
@@ -156,6 +172,7 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     for k in range(repeats):
         if k > 0:
             t_footing.append(run_footing(footing, path, lo, hi, poses, npy_path))
+            t_some.append(run_footing(footing, path, lo, hi, poses, some_path, COMPARED_COLUMNS))
         if not check_only:
             t_csv.append(run_footing(footing, path, lo, hi, poses, csv_path))
             t_start.append(run_footing(footing, path, lo, lo, 1, os.path.join(tmp, "one.npy")))
@@ -194,7 +211,7 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
         return 3 if failed else 0
 
     med_f, med_start = statistics.median(t_footing), statistics.median(t_start)
-    med_csv = statistics.median(t_csv)
+    med_csv, med_some = statistics.median(t_csv), statistics.median(t_some)
     med_n, med_s = statistics.median(t_numpy), statistics.median(t_scipy)
     r_f, r_f_net = rate(poses, med_f), rate(poses, med_f - med_start)
     r_n, r_s = rate(len(rows), med_n), rate(len(pick), med_s)
@@ -202,15 +219,18 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     print(f"   {'':38} {'poses':>8} {'seconds':>9} {'poses/s':>11} {'footing/it':>11}")
     table = (("footing sweep CLI to .npy, wall clock", poses, med_f, r_f),
              ("  less process start (1-pose run)", poses, med_f - med_start, r_f_net),
+             ("footing, the compared columns only", poses, med_some, rate(poses, med_some)),
              ("footing sweep CLI to CSV", poses, med_csv, rate(poses, med_csv)),
              ("NumPy vectorised", len(rows), med_n, r_n),
              ("SciPy per pose", len(pick), med_s, r_s))
     for label, n, sec, r in table:
         print(f"   {label:38} {n:8d} {sec:9.3f} {fmt_rate(r):>11} {r_f / r:11.3g}")
-    r_csv = rate(poses, med_csv)
+    r_csv, r_some = rate(poses, med_csv), rate(poses, med_some)
     print(f"   footing/NumPy = {r_f / r_n:.3g}, footing/SciPy = {r_f / r_s:.3g} "
-          f"(poses per second, footing timed with its .npy write and process start; with CSV "
-          f"{r_csv / r_n:.3g} and {r_csv / r_s:.3g})")
+          f"(poses per second, footing timed with its .npy write of every column and process "
+          f"start; with CSV {r_csv / r_n:.3g} and {r_csv / r_s:.3g})")
+    print(f"   the compared columns only (what the references compute, {len(COMPARED_COLUMNS)} "
+          f"columns to .npy): footing/NumPy = {r_some / r_n:.3g}, footing/SciPy = {r_some / r_s:.3g}")
 
     return 3 if failed else 0
 

@@ -16,7 +16,14 @@ struct Analysis {
   std::optional<double> dV, d2V;              ///< V′ = m·g·y_G′ (N), V″ = m·g·y_G″ (N/m)
 };
 
-/// Runs the pipeline at q with the robot's static friction (or `options.mu`).
-Analysis analyze(const Model& model, Workspace& ws, double q, const StaticsOptions& options = {});
+/// What to run beyond the rest pose (default: everything). A sweep or map that writes fewer
+/// values asks for fewer; what is left out stays absent in the Analysis.
+struct AnalysisOptions {
+  bool derivatives = true;  ///< stage pose_derivatives, and V′, V″
+  StaticsOptions statics;   ///< the friction used, and which parts of the statics stage
+};
+
+/// Runs the pipeline at q with the robot's static friction (or `options.statics.mu`).
+Analysis analyze(const Model& model, Workspace& ws, double q, const AnalysisOptions& options = {});
 
 }  // namespace footing

@@ -42,6 +42,11 @@ struct SweepColumns {
 /// and the columns there are.
 SweepColumns parse_sweep_columns(const std::string& names);
 
+/// What the analysis must compute for these columns (empty: every column): the parts no chosen
+/// column reads are left out, so a sweep of a few columns costs less. The chosen cells are the
+/// same as a full analysis's.
+AnalysisOptions analysis_for_columns(const SweepColumns& columns);
+
 /// Sweep rows as CSV: the header line, and one line per analysis appended to `out`. Numbers are
 /// written to round-trip exactly; a missing value is an empty cell.
 std::string csv_header(const SweepColumns& columns = {});
@@ -66,6 +71,8 @@ struct MapPoint {
   bool feasible = false;
 };
 MapPoint map_point(double value, const Analysis& analysis);
+/// What map_point reads: the analysis without pose derivatives, leg loads and critical tilt.
+AnalysisOptions analysis_for_map();
 /// Map rows as CSV (header: the key, q, status, mu_star, feasible, margin, vertical_mu_required;
 /// an empty cell where a value is not finite), as JSON objects, and as .npy records (the CSV's
 /// columns, numbers as doubles, status as bytes, feasible as a boolean).

@@ -207,11 +207,24 @@ std::optional<Foot> leg_of(Feature feature);
 // ---------------------------------------------------------------------------------------------
 // The stage
 
+/// The parts of the statics stage a caller wants beyond the line of equilibria and the vertical
+/// solution, which are always computed. A part left out leaves its fields of Statics absent (null,
+/// `feasible` false); one another needs is computed with it (leg loads read the μ* solution, the
+/// critical tilt reads feasibility).
+struct StaticsParts {
+  bool mu_star = true;          ///< μ*, λ at μ*, the forces there (item 2)
+  bool lambda_interval = true;  ///< the λ interval and feasibility at the configured μ (item 3)
+  bool support = true;          ///< the support interval and its margin (item 4)
+  bool leg_loads = true;        ///< the legs' loads at μ* (item 5)
+  bool critical_tilt = true;    ///< the critical tilt (item 7)
+};
+
 /// Options of the statics stage.
 struct StaticsOptions {
   /// Friction coefficients [for contacts[0], for contacts[1]], ≥ 0; default the robot's static
   /// coefficients of foot A and foot B.
   std::optional<std::array<double, 2>> mu;
+  StaticsParts parts;  ///< default: every part
 };
 
 /// Everything the statics stage reports for one pose. Filled by stage `statics`.

@@ -2,16 +2,16 @@
 
 namespace footing {
 
-Analysis analyze(const Model& model, Workspace& ws, double q, const StaticsOptions& options) {
+Analysis analyze(const Model& model, Workspace& ws, double q, const AnalysisOptions& options) {
   Analysis a;
   a.pose = rest_pose(model, ws, q);
   if (a.pose.status != PoseStatus::ok) return a;
-  a.derivatives = pose_derivatives(model, ws, a.pose);
+  if (options.derivatives) a.derivatives = pose_derivatives(model, ws, a.pose);
   if (a.derivatives) {
     a.dV = model.weight() * a.derivatives->dcom.y();
     a.d2V = model.weight() * a.derivatives->d2com.y();
   }
-  a.statics = statics(model, a.pose, options);
+  a.statics = statics(model, a.pose, options.statics);
   return a;
 }
 

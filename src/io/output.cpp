@@ -269,24 +269,30 @@ namespace {
 constexpr std::string_view kNpyDouble = std::endian::native == std::endian::little ? "<f8" : ">f8";
 
 // The sweep's columns, in file order: each a number (NaN: missing), a word of at most `width`
-// bytes, or a flag. CSV and .npy write the same cells from this one table.
+// bytes, or a flag, and the part of the analysis that fills it. CSV and .npy write the same cells
+// from this one table.
 enum class Kind : unsigned char { number, word, flag };
+enum class Part : unsigned char { pose, mu_star, lambda_interval, support, derivatives, critical_tilt };
 struct ColumnSpec {
   std::string_view name;
   Kind kind;
-  int width;  // bytes of a word's field in a .npy record
+  int width = 0;  // bytes of a word's field in a .npy record
+  Part part = Part::pose;  // the pose, or the statics' line of equilibria and vertical solution
 };
 constexpr Kind N = Kind::number, W = Kind::word, F = Kind::flag;
+constexpr Part kMu = Part::mu_star, kInterval = Part::lambda_interval, kSupport = Part::support,
+               kDerivatives = Part::derivatives, kTilt = Part::critical_tilt;
 constexpr std::array<ColumnSpec, 34> kColumns = {{
-    {"q", N, 0}, {"status", W, 7}, {"pitch", N, 0}, {"com_x", N, 0}, {"com_y", N, 0},
-    {"foot_A_x", N, 0}, {"foot_A_y", N, 0}, {"contact_B_feature", W, 5}, {"contact_B_x", N, 0},
-    {"contact_B_y", N, 0}, {"body_contact", F, 0}, {"seed_case", W, 9}, {"vertical_N_A", N, 0},
-    {"vertical_f_A", N, 0}, {"vertical_N_B", N, 0}, {"vertical_f_B", N, 0},
-    {"vertical_mu_required", N, 0}, {"mu_star_A", N, 0}, {"mu_star_B", N, 0},
-    {"lambda_at_mu_star", N, 0}, {"mu_star_N_A", N, 0}, {"mu_star_f_A", N, 0},
-    {"mu_star_N_B", N, 0}, {"mu_star_f_B", N, 0}, {"feasible", F, 0}, {"lambda_lo", N, 0},
-    {"lambda_hi", N, 0}, {"support_lo", N, 0}, {"support_hi", N, 0}, {"margin", N, 0},
-    {"dV", N, 0}, {"d2V", N, 0}, {"tilt_down", N, 0}, {"tilt_up", N, 0}}};
+    {"q", N}, {"status", W, 7}, {"pitch", N}, {"com_x", N}, {"com_y", N},
+    {"foot_A_x", N}, {"foot_A_y", N}, {"contact_B_feature", W, 5}, {"contact_B_x", N},
+    {"contact_B_y", N}, {"body_contact", F}, {"seed_case", W, 9}, {"vertical_N_A", N},
+    {"vertical_f_A", N}, {"vertical_N_B", N}, {"vertical_f_B", N},
+    {"vertical_mu_required", N}, {"mu_star_A", N, 0, kMu}, {"mu_star_B", N, 0, kMu},
+    {"lambda_at_mu_star", N, 0, kMu}, {"mu_star_N_A", N, 0, kMu}, {"mu_star_f_A", N, 0, kMu},
+    {"mu_star_N_B", N, 0, kMu}, {"mu_star_f_B", N, 0, kMu}, {"feasible", F, 0, kInterval},
+    {"lambda_lo", N, 0, kInterval}, {"lambda_hi", N, 0, kInterval}, {"support_lo", N, 0, kSupport},
+    {"support_hi", N, 0, kSupport}, {"margin", N, 0, kSupport}, {"dV", N, 0, kDerivatives},
+    {"d2V", N, 0, kDerivatives}, {"tilt_down", N, 0, kTilt}, {"tilt_up", N, 0, kTilt}}};
 constexpr std::size_t kColumnCount = kColumns.size();
 
 // One analysis's cells, by column. A missing cell: NaN, an empty word, flag −1.
@@ -460,6 +466,22 @@ SweepColumns parse_sweep_columns(const std::string& names) {
   return c;
 }
 
+AnalysisOptions analysis_for_columns(const SweepColumns& columns) {
+  AnalysisOptions o;
+  o.derivatives = false;
+  StaticsParts& p = o.statics.parts;
+  p = {false, false, false, false, false};  // no sweep column holds a leg load
+  for (int k : chosen(columns)) switch (kColumns[static_cast<std::size_t>(k)].part) {
+      case Part::pose: break;
+      case Part::mu_star: p.mu_star = true; break;
+      case Part::lambda_interval: p.lambda_interval = true; break;
+      case Part::support: p.support = true; break;
+      case Part::derivatives: o.derivatives = true; break;
+      case Part::critical_tilt: p.critical_tilt = true; break;
+    }
+  return o;
+}
+
 std::string csv_header(const SweepColumns& columns) { return names_of(columns) + '\n'; }
 
 void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& columns) {
@@ -546,6 +568,13 @@ void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& 
     std::memcpy(p, full + kFieldOffset[k], n);
     p += n;
   }
+}
+
+AnalysisOptions analysis_for_map() {
+  AnalysisOptions o;
+  o.derivatives = false;
+  o.statics.parts = {.mu_star = true, .lambda_interval = true, .support = true, .leg_loads = false, .critical_tilt = false};
+  return o;
 }
 
 MapPoint map_point(double value, const Analysis& a) {

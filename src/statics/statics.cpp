@@ -75,40 +75,54 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
       s.vertical_mu_required = std::max(*s.vertical_contact_mu[0], *s.vertical_contact_mu[1]);
   }
 
+  // Leg loads read the μ* solution and the critical tilt reads feasibility: each asks for its
+  // input too.
+  const StaticsParts& want = options.parts;
+  const bool want_mu_star = want.mu_star || want.leg_loads;
+  const bool want_interval = want.lambda_interval || want.critical_tilt;
+
   // μ* and the λ interval read the same cone constraints: built once.
   const bool has_line =
       line.kind == ParticularKind::vertical || line.kind == ParticularKind::min_norm;
   const auto cs =
-      has_line ? statics_detail::lambda_constraints(pb, line, statics_detail::mu_star_base(pb))
-               : statics_detail::LambdaConstraints{};
-  const MuStar ms = has_line ? statics_detail::mu_star(line, cs) : mu_star(pb, line);
-  s.mu_star_factor = ms.factor;
-  s.mu_star = ms.mu;
-  s.mu_star_attained = ms.attained;
-  s.lambda_at_mu_star = ms.lambda;
-  s.mu_star_forces = ms.forces;
+      has_line && (want_mu_star || want_interval)
+          ? statics_detail::lambda_constraints(pb, line, statics_detail::mu_star_base(pb))
+          : statics_detail::LambdaConstraints{};
+  if (want_mu_star) {
+    const MuStar ms = has_line ? statics_detail::mu_star(line, cs) : mu_star(pb, line);
+    s.mu_star_factor = ms.factor;
+    s.mu_star = ms.mu;
+    s.mu_star_attained = ms.attained;
+    s.lambda_at_mu_star = ms.lambda;
+    s.mu_star_forces = ms.forces;
+  }
 
-  const LambdaInterval li =
-      has_line ? statics_detail::lambda_interval(cs, statics_detail::configured_factor(pb))
-               : LambdaInterval{};
-  s.interval_empty = li.empty;
-  s.lambda_lo = li.lo;
-  s.lambda_hi = li.hi;
-  s.feasible = line.kind == ParticularKind::coincident ? in_equilibrium(pb, line) : !li.empty;
+  if (want_interval) {
+    const LambdaInterval li =
+        has_line ? statics_detail::lambda_interval(cs, statics_detail::configured_factor(pb))
+                 : LambdaInterval{};
+    s.interval_empty = li.empty;
+    s.lambda_lo = li.lo;
+    s.lambda_hi = li.hi;
+    s.feasible = line.kind == ParticularKind::coincident ? in_equilibrium(pb, line) : !li.empty;
+  }
 
-  const std::array<ContactCone, 2> cones = statics_detail::cones_of(pb);
-  const SupportInterval si = statics_detail::support_interval(pb, cones);
-  if (!si.empty) s.support_interval = si;
-  s.margin = support_margin(si, pb.com_W.dot(si.axis_W));
+  const bool want_cones = want.support || (want.critical_tilt && s.feasible);
+  const std::array<ContactCone, 2> cones = want_cones ? statics_detail::cones_of(pb) : std::array<ContactCone, 2>{};
+  if (want.support) {
+    const SupportInterval si = statics_detail::support_interval(pb, cones);
+    if (!si.empty) s.support_interval = si;
+    s.margin = support_margin(si, pb.com_W.dot(si.axis_W));
+  }
 
-  if (ms.forces) {
+  if (want.leg_loads && s.mu_star_forces) {
     std::array<LegLoad, 2> legs{};
     // The body's x axis, along the spine from hip A to hip B: unit(pitch) without trigonometry.
     const Vec2 x_b = (pose.hips_W[kFootB] - pose.hips_W[kFootA]).normalized();
     for (int i = 0; i < 2; ++i) {
       const auto leg = leg_of(pose.contacts[i].feature);
       if (!leg) continue;  // the spine carries its force itself
-      const LegLoad l = statics_detail::leg_load((*ms.forces)[i], pose.contacts[i].point_W,
+      const LegLoad l = statics_detail::leg_load((*s.mu_star_forces)[i], pose.contacts[i].point_W,
                                                  pose.hips_W[*leg], x_b);
       legs[*leg].axial += l.axial, legs[*leg].lateral += l.lateral,
           legs[*leg].hip_moment += l.hip_moment;
@@ -116,7 +130,7 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
     s.legs = legs;
   }
 
-  if (s.feasible) {
+  if (want.critical_tilt && s.feasible) {
     const CriticalTilt tilt = statics_detail::critical_tilt(pb, cones);
     // At the edge of equilibrium the two exact tests may disagree by rounding: no room either way.
     s.critical_tilt_down = tilt.in_equilibrium ? tilt.down : std::optional<double>(0.0);

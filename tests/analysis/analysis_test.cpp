@@ -1,5 +1,6 @@
 // The pipeline pose → pose_derivatives → statics: V′ and V″ along q against MODEL.md §7 and
 // against the rest pose itself, and equilibrium of every reported solution on every example.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "footing/analysis.hpp"
 #include "footing/scenario.hpp"
@@ -200,3 +203,105 @@ TEST(Workspace, NoAllocationPerPose) {
 }
 
 }  // namespace
+
+// Each part asked for alone gives exactly the full analysis's values for it, and leaves every
+// other part absent: a part's inputs are computed with it, and nothing left out is computed.
+TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
+  using Check = void (*)(const Analysis& full, const Analysis& part, bool asked, const std::string& where);
+  const auto same = [](const auto& a, const auto& b) { return a.has_value() == b.has_value() && (!a || *a == *b); };
+  struct Case {
+    const char* name;
+    AnalysisOptions options;
+    Check check;
+  };
+  AnalysisOptions none;
+  none.derivatives = false;
+  none.statics.parts = {false, false, false, false, false};
+  const auto with = [&](auto set) {
+    AnalysisOptions o = none;
+    set(o);
+    return o;
+  };
+  // The fields of a part: equal to the full analysis's when asked for, absent when not.
+  const Check derivatives = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    EXPECT_EQ(p.dV.has_value(), asked && f.dV.has_value()) << where;
+    if (asked && f.dV) { EXPECT_EQ(*p.dV, *f.dV) << where; }
+    if (asked && f.d2V) { EXPECT_EQ(*p.d2V, *f.d2V) << where; }
+  };
+  const Check mu_star = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    const Statics &fs = *f.statics, &ps = *p.statics;
+    EXPECT_EQ(ps.mu_star_factor.has_value(), asked && fs.mu_star_factor.has_value()) << where;
+    if (!asked) return;
+    EXPECT_EQ(ps.mu_star_factor, fs.mu_star_factor) << where;
+    EXPECT_EQ(ps.lambda_at_mu_star, fs.lambda_at_mu_star) << where;
+    EXPECT_EQ(ps.mu_star_forces.has_value(), fs.mu_star_forces.has_value()) << where;
+    if (fs.mu_star_forces) { EXPECT_TRUE((*ps.mu_star_forces)[0] == (*fs.mu_star_forces)[0] && (*ps.mu_star_forces)[1] == (*fs.mu_star_forces)[1]) << where; }
+  };
+  const Check interval = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    const Statics &fs = *f.statics, &ps = *p.statics;
+    EXPECT_EQ(ps.feasible, asked && fs.feasible) << where;
+    EXPECT_EQ(ps.lambda_lo.has_value(), asked && fs.lambda_lo.has_value()) << where;
+    if (!asked) return;
+    EXPECT_EQ(ps.interval_empty, fs.interval_empty) << where;
+    EXPECT_EQ(ps.lambda_lo, fs.lambda_lo) << where;
+    EXPECT_EQ(ps.lambda_hi, fs.lambda_hi) << where;
+  };
+  const Check support = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    const Statics &fs = *f.statics, &ps = *p.statics;
+    EXPECT_EQ(ps.margin.has_value(), asked && fs.margin.has_value()) << where;
+    EXPECT_EQ(ps.support_interval.has_value(), asked && fs.support_interval.has_value()) << where;
+    if (!asked) return;
+    EXPECT_EQ(ps.margin, fs.margin) << where;
+    if (fs.support_interval) { EXPECT_TRUE(ps.support_interval->lo == fs.support_interval->lo && ps.support_interval->hi == fs.support_interval->hi) << where; }
+  };
+  const Check legs = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    const Statics &fs = *f.statics, &ps = *p.statics;
+    EXPECT_EQ(ps.legs.has_value(), asked && fs.legs.has_value()) << where;
+    if (!asked || !fs.legs) return;
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_TRUE((*ps.legs)[i].axial == (*fs.legs)[i].axial && (*ps.legs)[i].lateral == (*fs.legs)[i].lateral &&
+                  (*ps.legs)[i].hip_moment == (*fs.legs)[i].hip_moment) << where;
+    }
+  };
+  const Check tilt = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
+    const Statics &fs = *f.statics, &ps = *p.statics;
+    EXPECT_EQ(ps.critical_tilt_down.has_value(), asked && fs.critical_tilt_down.has_value()) << where;
+    if (!asked) return;
+    EXPECT_EQ(ps.critical_tilt_down, fs.critical_tilt_down) << where;
+    EXPECT_EQ(ps.critical_tilt_up, fs.critical_tilt_up) << where;
+  };
+  const std::vector<Case> cases = {
+      {"derivatives", with([](AnalysisOptions& o) { o.derivatives = true; }), derivatives},
+      {"mu_star", with([](AnalysisOptions& o) { o.statics.parts.mu_star = true; }), mu_star},
+      {"lambda_interval", with([](AnalysisOptions& o) { o.statics.parts.lambda_interval = true; }), interval},
+      {"support", with([](AnalysisOptions& o) { o.statics.parts.support = true; }), support},
+      {"leg_loads", with([](AnalysisOptions& o) { o.statics.parts.leg_loads = true; }), legs},
+      {"critical_tilt", with([](AnalysisOptions& o) { o.statics.parts.critical_tilt = true; }), tilt},
+  };
+  int compared = 0, with_tilt = 0;
+  for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
+    Workspace ws;
+    for (int i = 0; i <= 30; ++i) {
+      const double q = sc.q - 0.15 + 0.01 * i;
+      const Analysis full = analyze(m, ws, q);
+      if (!full.statics) continue;
+      with_tilt += full.statics->critical_tilt_down.has_value();
+      for (const Case& c : cases) {
+        const Analysis part = analyze(m, ws, q, c.options);
+        const std::string where = fmt::format("{} q = {} asking for {}", path.filename().string(), q, c.name);
+        ASSERT_TRUE(part.statics) << where;
+        // The pose and the vertical solution are always there.
+        EXPECT_EQ(part.pose.pitch, full.pose.pitch) << where;
+        EXPECT_TRUE(same(part.statics->vertical_mu_required, full.statics->vertical_mu_required)) << where;
+        // The part asked for (legs also bring μ*, the tilt also feasibility), and none other.
+        for (const Case& other : cases) {
+          const bool implied = (c.check == legs && other.check == mu_star) || (c.check == tilt && other.check == interval);
+          other.check(full, part, other.check == c.check || implied, where);
+        }
+        ++compared;
+      }
+    }
+  });
+  EXPECT_GT(compared, 1500);
+  EXPECT_GT(with_tilt, 100);
+}

@@ -495,7 +495,7 @@ TEST(StaticsModel, PerFootFrictionScalesBothCoefficients) {
   EXPECT_NEAR((*st.mu_star)[1], k * mu[1], kClosedFormTol);
   EXPECT_NEAR(*st.lambda_at_mu_star, R_A * (k * mu[0] * c - sn), kClosedFormTol * mg);
   // Options override the robot's coefficients; equal ones make μ* a plain coefficient again.
-  const Statics eq = statics(model, pose, StaticsOptions{std::array<double, 2>{0.5, 0.5}});
+  const Statics eq = statics(model, pose, StaticsOptions{.mu = std::array<double, 2>{0.5, 0.5}, .parts = {}});
   EXPECT_FALSE(eq.per_foot);
   EXPECT_NEAR(*eq.mu_star_factor, std::tan(s.theta), kClosedFormTol);
 }
@@ -878,7 +878,7 @@ TEST(StaticsModel, RejectsMisuse) {
   pose = placed_pose(model.robot, {0, 0}, 0.0);
   pose.contacts = {tip_contact(Feature::A_tip, pose.feet_W[0], Vec2::UnitY()),
                    tip_contact(Feature::B_tip, pose.feet_W[1], Vec2::UnitY())};
-  EXPECT_THROW((void)statics(model, pose, StaticsOptions{std::array<double, 2>{-0.1, 0.5}}),
+  EXPECT_THROW((void)statics(model, pose, StaticsOptions{.mu = std::array<double, 2>{-0.1, 0.5}, .parts = {}}),
                std::invalid_argument);
   EXPECT_NO_THROW((void)statics(model, pose));
 }

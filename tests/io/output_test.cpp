@@ -1,0 +1,102 @@
+// The sweep's and the map's outputs: what their columns need of the analysis. A sweep of a few
+// columns, or a map, computes only the parts its cells read; the cells must be the ones a full
+// analysis writes.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "footing/output.hpp"
+#include "footing/scenario.hpp"
+
+namespace {
+
+using namespace footing;
+
+std::vector<std::string> every_column() {
+  std::string header = csv_header();
+  header.pop_back();  // the newline
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = header.find(',', start)) != std::string::npos; start = comma + 1)
+    names.push_back(header.substr(start, comma - start));
+  names.push_back(header.substr(start));
+  return names;
+}
+
+// Calls f(name, model, q) at 21 places of foot A around each example's own q.
+template <class F>
+void over_examples(const F& f) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+    const Scenario sc = load_scenario(entry.path());
+    const Model m = compile(sc.model);
+    for (int i = 0; i <= 20; ++i) f(entry.path().filename().string(), m, sc.q - 0.1 + 0.01 * i);
+  }
+}
+
+TEST(SweepColumns, EachColumnAloneIsWrittenAsTheFullAnalysisWritesIt) {
+  const std::vector<std::string> names = every_column();
+  ASSERT_EQ(names.size(), 34u);
+  int rows = 0;
+  over_examples([&](const std::string& example, const Model& m, double q) {
+    Workspace ws;
+    const Analysis full = analyze(m, ws, q);
+    for (const std::string& name : names) {
+      const SweepColumns one = parse_sweep_columns(name);
+      std::string expected, got;
+      append_csv_row(full, expected, one);
+      append_csv_row(analyze(m, ws, q, analysis_for_columns(one)), got, one);
+      EXPECT_EQ(got, expected) << example << " q = " << q << " column " << name;
+    }
+    // Every column at once, as CSV and as .npy records.
+    std::string expected, got;
+    append_csv_row(full, expected);
+    append_npy_record(full, expected);
+    const Analysis all = analyze(m, ws, q, analysis_for_columns({}));
+    append_csv_row(all, got);
+    append_npy_record(all, got);
+    EXPECT_EQ(got, expected) << example << " q = " << q;
+    rows += full.pose.status == PoseStatus::ok;
+  });
+  EXPECT_GT(rows, 250);
+}
+
+TEST(SweepColumns, OnlyThePartsTheColumnsReadAreComputed) {
+  const auto needs = [](const char* names) { return analysis_for_columns(parse_sweep_columns(names)); };
+  const auto parts = [](const AnalysisOptions& o) {
+    const StaticsParts& p = o.statics.parts;
+    return fmt::format("{}{}{}{}{}{}", o.derivatives ? 'D' : '-', p.mu_star ? 'M' : '-', p.lambda_interval ? 'I' : '-',
+                       p.support ? 'S' : '-', p.leg_loads ? 'L' : '-', p.critical_tilt ? 'T' : '-');
+  };
+  // The pose and the vertical solution need no part; each other column its own.
+  EXPECT_EQ(parts(needs("q,status,pitch,contact_B_feature,vertical_N_A,vertical_mu_required")), "------");
+  EXPECT_EQ(parts(needs("mu_star_A")), "-M----");
+  EXPECT_EQ(parts(needs("mu_star_f_B")), "-M----");
+  EXPECT_EQ(parts(needs("feasible")), "--I---");
+  EXPECT_EQ(parts(needs("lambda_hi")), "--I---");
+  EXPECT_EQ(parts(needs("margin")), "---S--");
+  EXPECT_EQ(parts(needs("support_lo")), "---S--");
+  EXPECT_EQ(parts(needs("d2V")), "D-----");
+  EXPECT_EQ(parts(needs("tilt_up")), "-----T");
+  EXPECT_EQ(parts(needs("q,dV,mu_star_B,lambda_lo")), "DMI---");
+  // Every column: everything but the leg loads, which no column holds.
+  EXPECT_EQ(parts(analysis_for_columns({})), "DMIS-T");
+  EXPECT_EQ(parts(analysis_for_map()), "-MIS--");
+}
+
+TEST(MapPoint, TheMapsAnalysisGivesTheFullAnalysisPoint) {
+  int points = 0;
+  over_examples([&](const std::string& example, const Model& m, double q) {
+    Workspace ws;
+    std::string expected, got;
+    append_map_csv_row(map_point(0.5, analyze(m, ws, q)), expected);
+    append_map_csv_row(map_point(0.5, analyze(m, ws, q, analysis_for_map())), got);
+    EXPECT_EQ(got, expected) << example << " q = " << q;
+    ++points;
+  });
+  EXPECT_GT(points, 300);
+}
+
+}  // namespace
