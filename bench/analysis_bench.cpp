@@ -42,17 +42,20 @@ void full_analysis(benchmark::State& state, const char* example, double q_from, 
 
 void map_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
   const footing::AnalysisOptions needs = footing::analysis_for_map();
-  over_q(state, example, q_from, q_to, [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
+  over_q(state, example, q_from, q_to,
+         [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
 }
 
 struct Context : footing::ItemContext {
   footing::Workspace ws;
 };
 
-// A 20 000-pose sweep through the ordered runner, formatting each row as CSV; items per second.
+// A 20 000-pose sweep through the ordered runner, each pose analysed as a full CSV sweep's (every
+// column's parts), its pitch written as text; items per second.
 void sweep_threads(benchmark::State& state) {
   const footing::Model model = model_of("zigzag_ridge.yaml");
   const footing::Range range{0.0, 0.25, 20000};
+  const footing::AnalysisOptions every_column = footing::analysis_for_columns({});
   footing::RunOptions opt;
   opt.threads = static_cast<int>(state.range(0));
   std::size_t bytes = 0;
@@ -60,7 +63,7 @@ void sweep_threads(benchmark::State& state) {
     footing::run_ordered(
         0, range.count, opt, [] { return std::make_unique<Context>(); },
         [&](long i, footing::ItemContext& ctx, std::string& out) {
-          const auto a = footing::analyze(model, static_cast<Context&>(ctx).ws, range.at(i));
+          const auto a = footing::analyze(model, static_cast<Context&>(ctx).ws, range.at(i), every_column);
           out += std::to_string(a.pose.pitch);
           out += '\n';
         },

@@ -67,9 +67,7 @@ Action add_map(CLI::App& app) {
     run.progress = [&](long done, long all) { progress(done, all); };
     const auto make = [] { return std::make_unique<PoseContext>(); };
     if (ext == ".svg") {
-      // The heat map reads μ* alone.
-      AnalysisOptions mu_star_only = analysis_for_map();
-      mu_star_only.statics.parts = {.mu_star = true, .lambda_interval = false, .support = false, .leg_loads = false, .critical_tilt = false};
+      const AnalysisOptions mu_star_only = analysis_for_mu_star();
       HeatMap hm{"μ* over q and " + key, "q (m)", key, "μ*", {}, {}, {}};
       for (long k = 0; k < qr.count; ++k) hm.x.push_back(qr.at(k));
       for (long r = 0; r < vr.count; ++r) hm.y.push_back(vr.at(r));

@@ -2,7 +2,8 @@
 """footing sweep against the two Python references on the same sweep: agreement and poses/second.
 
 For each case (a scenario and a q range) it runs `footing sweep --threads 1` over COUNT poses,
-writing NumPy's .npy (and, timed apart, CSV), the vectorised NumPy reference on the same q (read
+writing NumPy's .npy (and, timed apart, only the compared columns to .npy, whose cells must be
+the full run's bit for bit, and CSV), the vectorised NumPy reference on the same q (read
 back from footing's .npy file, so the doubles are the same) and the per-pose SciPy reference on an evenly spaced subset of them. It keeps the rows where
 the hand model holds (status ok, contact_B_feature B_tip, body_contact false: it says how many
 it drops), checks that every reference value agrees with footing's to the tolerance of its field,
@@ -14,7 +15,8 @@ and prints poses per second of each and the ratios.
 --check-only also perturbs each compared footing value, one row at a time, by ten times its
 tolerance and requires the comparison to catch every one. --perturb COLUMN=DELTA adds DELTA to a
 footing column before comparing (the comparison must then fail). Exit status: 0 when everything
-agrees, 3 when something disagrees, 2 for bad input.
+agrees, 3 when something disagrees (a reference, or footing's compared columns asked for alone),
+2 for bad input.
 """
 
 import argparse
@@ -151,7 +153,9 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
     some = read_footing(some_path)
     for column in COMPARED_COLUMNS:
         a, b = f[column], some[column]
-        same = np.array_equal(a, b, equal_nan=True) if a.dtype.kind == "f" else np.array_equal(a, b)
+        # Doubles compared as their bits: -0.0 is not 0.0 here, nor one NaN another.
+        same = (np.array_equal(a.view(np.uint64), b.view(np.uint64)) if a.dtype.kind == "f"
+                else np.array_equal(a, b))
         if not same:
             print(f"compare: {case}: footing's column {column} differs when asked for alone",
                   file=sys.stderr)

@@ -17,7 +17,8 @@ struct Analysis {
 };
 
 /// What to run beyond the rest pose (default: everything). A sweep or map that writes fewer
-/// values asks for fewer; what is left out stays absent in the Analysis.
+/// values asks for fewer; what is left out stays at its default in the Analysis (see
+/// StaticsParts), so to_json, to_table and the diagrams take full analyses only.
 struct AnalysisOptions {
   bool derivatives = true;  ///< stage pose_derivatives, and V′, V″
   StaticsOptions statics;   ///< the friction used, and which parts of the statics stage

@@ -73,6 +73,8 @@ struct MapPoint {
 MapPoint map_point(double value, const Analysis& analysis);
 /// What map_point reads: the analysis without pose derivatives, leg loads and critical tilt.
 AnalysisOptions analysis_for_map();
+/// What friction_needed_json and a heat map of μ* read: μ* and the vertical solution alone.
+AnalysisOptions analysis_for_mu_star();
 /// Map rows as CSV (header: the key, q, status, mu_star, feasible, margin, vertical_mu_required;
 /// an empty cell where a value is not finite), as JSON objects, and as .npy records (the CSV's
 /// columns, numbers as doubles, status as bytes, feasible as a boolean).

@@ -208,9 +208,10 @@ std::optional<Foot> leg_of(Feature feature);
 // The stage
 
 /// The parts of the statics stage a caller wants beyond the line of equilibria and the vertical
-/// solution, which are always computed. A part left out leaves its fields of Statics absent (null,
-/// `feasible` false); one another needs is computed with it (leg loads read the μ* solution, the
-/// critical tilt reads feasibility).
+/// solution, which are always computed. A part left out leaves its fields of Statics at their
+/// defaults (null, `feasible` and `mu_star_attained` false, `interval_empty` true), which read as
+/// answers: only a caller that knows what it asked for reads a partial result. One another needs
+/// is computed with it (leg loads read the μ* solution, the critical tilt reads feasibility).
 struct StaticsParts {
   bool mu_star = true;          ///< μ*, λ at μ*, the forces there (item 2)
   bool lambda_interval = true;  ///< the λ interval and feasibility at the configured μ (item 3)

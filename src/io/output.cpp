@@ -470,7 +470,8 @@ AnalysisOptions analysis_for_columns(const SweepColumns& columns) {
   AnalysisOptions o;
   o.derivatives = false;
   StaticsParts& p = o.statics.parts;
-  p = {false, false, false, false, false};  // no sweep column holds a leg load
+  // No sweep column holds a leg load.
+  p = {.mu_star = false, .lambda_interval = false, .support = false, .leg_loads = false, .critical_tilt = false};
   for (int k : chosen(columns)) switch (kColumns[static_cast<std::size_t>(k)].part) {
       case Part::pose: break;
       case Part::mu_star: p.mu_star = true; break;
@@ -571,9 +572,16 @@ void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& 
 }
 
 AnalysisOptions analysis_for_map() {
+  AnalysisOptions o = analysis_for_mu_star();
+  o.statics.parts.lambda_interval = o.statics.parts.support = true;
+  return o;
+}
+
+AnalysisOptions analysis_for_mu_star() {
   AnalysisOptions o;
   o.derivatives = false;
-  o.statics.parts = {.mu_star = true, .lambda_interval = true, .support = true, .leg_loads = false, .critical_tilt = false};
+  o.statics.parts = {.mu_star = true, .lambda_interval = false, .support = false, .leg_loads = false,
+                     .critical_tilt = false};
   return o;
 }
 

@@ -111,10 +111,11 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
       const double from = number(s, "from", 0, -1e6, 1e6), to = number(s, "to", 0, -1e6, 1e6);
       const long count = static_cast<long>(number(s, "count", 200, 1, static_cast<double>(lim.max_sweep)));
       json rows = json::array();
+      const AnalysisOptions needs = analysis_for_mu_star();
       for (long i = 0; i < count; ++i) {
         const double q =
             count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
-        const auto [mu_star, mu_required] = friction_needed_json(analyze(model, ws, q));
+        const auto [mu_star, mu_required] = friction_needed_json(analyze(model, ws, q, needs));
         rows.push_back({q, json(mu_star), json(mu_required)});
       }
       out["sweep"] = std::move(rows);

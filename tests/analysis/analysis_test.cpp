@@ -204,81 +204,91 @@ TEST(Workspace, NoAllocationPerPose) {
 
 }  // namespace
 
+namespace {
+
 // Each part asked for alone gives exactly the full analysis's values for it, and leaves every
 // other part absent: a part's inputs are computed with it, and nothing left out is computed.
-TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
-  using Check = void (*)(const Analysis& full, const Analysis& part, bool asked, const std::string& where);
-  const auto same = [](const auto& a, const auto& b) { return a.has_value() == b.has_value() && (!a || *a == *b); };
-  struct Case {
-    const char* name;
-    AnalysisOptions options;
-    Check check;
-  };
+struct PartCheck {
+  const char* name;
+  AnalysisOptions options;
+  bool (*same)(const Analysis& full, const Analysis& part);  // the part's fields, bit for bit
+  bool (*absent)(const Analysis& part);                      // none of them computed
+};
+
+bool same_vectors(const std::optional<std::array<Vec2, 2>>& a, const std::optional<std::array<Vec2, 2>>& b) {
+  return a.has_value() == b.has_value() && (!a || ((*a)[0] == (*b)[0] && (*a)[1] == (*b)[1]));
+}
+
+std::vector<PartCheck> part_checks() {
   AnalysisOptions none;
   none.derivatives = false;
-  none.statics.parts = {false, false, false, false, false};
-  const auto with = [&](auto set) {
-    AnalysisOptions o = none;
-    set(o);
-    return o;
+  none.statics.parts = {.mu_star = false, .lambda_interval = false, .support = false, .leg_loads = false,
+                        .critical_tilt = false};
+  std::vector<PartCheck> checks(6, PartCheck{"", none, nullptr, nullptr});
+  checks[0].name = "derivatives";
+  checks[0].options.derivatives = true;
+  checks[0].same = [](const Analysis& f, const Analysis& p) {
+    return f.derivatives.has_value() == p.derivatives.has_value() && f.dV == p.dV && f.d2V == p.d2V;
   };
-  // The fields of a part: equal to the full analysis's when asked for, absent when not.
-  const Check derivatives = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    EXPECT_EQ(p.dV.has_value(), asked && f.dV.has_value()) << where;
-    if (asked && f.dV) { EXPECT_EQ(*p.dV, *f.dV) << where; }
-    if (asked && f.d2V) { EXPECT_EQ(*p.d2V, *f.d2V) << where; }
+  checks[0].absent = [](const Analysis& p) { return !p.derivatives && !p.dV && !p.d2V; };
+  checks[1].name = "mu_star";
+  checks[1].options.statics.parts.mu_star = true;
+  checks[1].same = [](const Analysis& f, const Analysis& p) {
+    const Statics &a = *f.statics, &b = *p.statics;
+    return a.mu_star_factor == b.mu_star_factor && a.mu_star == b.mu_star && a.mu_star_attained == b.mu_star_attained &&
+           a.lambda_at_mu_star == b.lambda_at_mu_star && same_vectors(a.mu_star_forces, b.mu_star_forces);
   };
-  const Check mu_star = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    const Statics &fs = *f.statics, &ps = *p.statics;
-    EXPECT_EQ(ps.mu_star_factor.has_value(), asked && fs.mu_star_factor.has_value()) << where;
-    if (!asked) return;
-    EXPECT_EQ(ps.mu_star_factor, fs.mu_star_factor) << where;
-    EXPECT_EQ(ps.lambda_at_mu_star, fs.lambda_at_mu_star) << where;
-    EXPECT_EQ(ps.mu_star_forces.has_value(), fs.mu_star_forces.has_value()) << where;
-    if (fs.mu_star_forces) { EXPECT_TRUE((*ps.mu_star_forces)[0] == (*fs.mu_star_forces)[0] && (*ps.mu_star_forces)[1] == (*fs.mu_star_forces)[1]) << where; }
+  checks[1].absent = [](const Analysis& p) {
+    const Statics& b = *p.statics;
+    return !b.mu_star_factor && !b.mu_star && !b.mu_star_attained && !b.lambda_at_mu_star && !b.mu_star_forces;
   };
-  const Check interval = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    const Statics &fs = *f.statics, &ps = *p.statics;
-    EXPECT_EQ(ps.feasible, asked && fs.feasible) << where;
-    EXPECT_EQ(ps.lambda_lo.has_value(), asked && fs.lambda_lo.has_value()) << where;
-    if (!asked) return;
-    EXPECT_EQ(ps.interval_empty, fs.interval_empty) << where;
-    EXPECT_EQ(ps.lambda_lo, fs.lambda_lo) << where;
-    EXPECT_EQ(ps.lambda_hi, fs.lambda_hi) << where;
+  checks[2].name = "lambda_interval";
+  checks[2].options.statics.parts.lambda_interval = true;
+  checks[2].same = [](const Analysis& f, const Analysis& p) {
+    const Statics &a = *f.statics, &b = *p.statics;
+    return a.feasible == b.feasible && a.interval_empty == b.interval_empty && a.lambda_lo == b.lambda_lo &&
+           a.lambda_hi == b.lambda_hi;
   };
-  const Check support = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    const Statics &fs = *f.statics, &ps = *p.statics;
-    EXPECT_EQ(ps.margin.has_value(), asked && fs.margin.has_value()) << where;
-    EXPECT_EQ(ps.support_interval.has_value(), asked && fs.support_interval.has_value()) << where;
-    if (!asked) return;
-    EXPECT_EQ(ps.margin, fs.margin) << where;
-    if (fs.support_interval) { EXPECT_TRUE(ps.support_interval->lo == fs.support_interval->lo && ps.support_interval->hi == fs.support_interval->hi) << where; }
+  checks[2].absent = [](const Analysis& p) {
+    const Statics& b = *p.statics;
+    return !b.feasible && b.interval_empty && !b.lambda_lo && !b.lambda_hi;
   };
-  const Check legs = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    const Statics &fs = *f.statics, &ps = *p.statics;
-    EXPECT_EQ(ps.legs.has_value(), asked && fs.legs.has_value()) << where;
-    if (!asked || !fs.legs) return;
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_TRUE((*ps.legs)[i].axial == (*fs.legs)[i].axial && (*ps.legs)[i].lateral == (*fs.legs)[i].lateral &&
-                  (*ps.legs)[i].hip_moment == (*fs.legs)[i].hip_moment) << where;
-    }
+  checks[3].name = "support";
+  checks[3].options.statics.parts.support = true;
+  checks[3].same = [](const Analysis& f, const Analysis& p) {
+    const auto &a = f.statics->support_interval, &b = p.statics->support_interval;
+    return f.statics->margin == p.statics->margin && a.has_value() == b.has_value() &&
+           (!a || (a->lo == b->lo && a->hi == b->hi && a->axis_W == b->axis_W));
   };
-  const Check tilt = [](const Analysis& f, const Analysis& p, bool asked, const std::string& where) {
-    const Statics &fs = *f.statics, &ps = *p.statics;
-    EXPECT_EQ(ps.critical_tilt_down.has_value(), asked && fs.critical_tilt_down.has_value()) << where;
-    if (!asked) return;
-    EXPECT_EQ(ps.critical_tilt_down, fs.critical_tilt_down) << where;
-    EXPECT_EQ(ps.critical_tilt_up, fs.critical_tilt_up) << where;
+  checks[3].absent = [](const Analysis& p) { return !p.statics->margin && !p.statics->support_interval; };
+  checks[4].name = "leg_loads";
+  checks[4].options.statics.parts.leg_loads = true;
+  checks[4].same = [](const Analysis& f, const Analysis& p) {
+    const auto &a = f.statics->legs, &b = p.statics->legs;
+    if (a.has_value() != b.has_value()) return false;
+    for (std::size_t i = 0; a && i < 2; ++i)
+      if ((*a)[i].axial != (*b)[i].axial || (*a)[i].lateral != (*b)[i].lateral || (*a)[i].hip_moment != (*b)[i].hip_moment)
+        return false;
+    return true;
   };
-  const std::vector<Case> cases = {
-      {"derivatives", with([](AnalysisOptions& o) { o.derivatives = true; }), derivatives},
-      {"mu_star", with([](AnalysisOptions& o) { o.statics.parts.mu_star = true; }), mu_star},
-      {"lambda_interval", with([](AnalysisOptions& o) { o.statics.parts.lambda_interval = true; }), interval},
-      {"support", with([](AnalysisOptions& o) { o.statics.parts.support = true; }), support},
-      {"leg_loads", with([](AnalysisOptions& o) { o.statics.parts.leg_loads = true; }), legs},
-      {"critical_tilt", with([](AnalysisOptions& o) { o.statics.parts.critical_tilt = true; }), tilt},
+  checks[4].absent = [](const Analysis& p) { return !p.statics->legs; };
+  checks[5].name = "critical_tilt";
+  checks[5].options.statics.parts.critical_tilt = true;
+  checks[5].same = [](const Analysis& f, const Analysis& p) {
+    return f.statics->critical_tilt_down == p.statics->critical_tilt_down &&
+           f.statics->critical_tilt_up == p.statics->critical_tilt_up;
   };
-  int compared = 0, with_tilt = 0;
+  checks[5].absent = [](const Analysis& p) { return !p.statics->critical_tilt_down && !p.statics->critical_tilt_up; };
+  return checks;
+}
+
+TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
+  const std::vector<PartCheck> checks = part_checks();
+  // Leg loads read the μ* solution, the critical tilt feasibility: each brings the other along.
+  const auto implied = [](const std::string& asked, const std::string& other) {
+    return (asked == "leg_loads" && other == "mu_star") || (asked == "critical_tilt" && other == "lambda_interval");
+  };
+  int compared = 0, with_tilt = 0, with_legs = 0, with_derivatives = 0;
   for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
     for (int i = 0; i <= 30; ++i) {
@@ -286,17 +296,21 @@ TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
       const Analysis full = analyze(m, ws, q);
       if (!full.statics) continue;
       with_tilt += full.statics->critical_tilt_down.has_value();
-      for (const Case& c : cases) {
+      with_legs += full.statics->legs.has_value();
+      with_derivatives += full.dV.has_value();
+      for (const PartCheck& c : checks) {
         const Analysis part = analyze(m, ws, q, c.options);
         const std::string where = fmt::format("{} q = {} asking for {}", path.filename().string(), q, c.name);
         ASSERT_TRUE(part.statics) << where;
         // The pose and the vertical solution are always there.
         EXPECT_EQ(part.pose.pitch, full.pose.pitch) << where;
-        EXPECT_TRUE(same(part.statics->vertical_mu_required, full.statics->vertical_mu_required)) << where;
-        // The part asked for (legs also bring μ*, the tilt also feasibility), and none other.
-        for (const Case& other : cases) {
-          const bool implied = (c.check == legs && other.check == mu_star) || (c.check == tilt && other.check == interval);
-          other.check(full, part, other.check == c.check || implied, where);
+        EXPECT_EQ(part.statics->vertical_mu_required, full.statics->vertical_mu_required) << where;
+        EXPECT_TRUE(same_vectors(part.statics->particular, full.statics->particular)) << where;
+        for (const PartCheck& other : checks) {
+          if (other.name == std::string(c.name) || implied(c.name, other.name))
+            EXPECT_TRUE(other.same(full, part)) << where << ": " << other.name << " differs";
+          else
+            EXPECT_TRUE(other.absent(part)) << where << ": " << other.name << " computed";
         }
         ++compared;
       }
@@ -304,4 +318,8 @@ TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
   });
   EXPECT_GT(compared, 1500);
   EXPECT_GT(with_tilt, 100);
+  EXPECT_GT(with_legs, 100);
+  EXPECT_GT(with_derivatives, 100);
 }
+
+}  // namespace

@@ -1,14 +1,16 @@
 // The sweep's and the map's outputs: what their columns need of the analysis. A sweep of a few
 // columns, or a map, computes only the parts its cells read; the cells must be the ones a full
 // analysis writes.
+#include "footing/output.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "footing/output.hpp"
 #include "footing/scenario.hpp"
 
 namespace {
@@ -29,26 +31,35 @@ std::vector<std::string> every_column() {
 // Calls f(name, model, q) at 21 places of foot A around each example's own q.
 template <class F>
 void over_examples(const F& f) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
     const Scenario sc = load_scenario(entry.path());
     const Model m = compile(sc.model);
     for (int i = 0; i <= 20; ++i) f(entry.path().filename().string(), m, sc.q - 0.1 + 0.01 * i);
   }
 }
 
+// Each column asked for alone, as CSV and as a .npy record (where +inf and NaN differ), is the
+// full analysis's cell. Each column has a value somewhere, so a column left without its part
+// cannot pass as always empty.
 TEST(SweepColumns, EachColumnAloneIsWrittenAsTheFullAnalysisWritesIt) {
   const std::vector<std::string> names = every_column();
   ASSERT_EQ(names.size(), 34u);
+  std::vector<int> with_value(names.size(), 0);
   int rows = 0;
   over_examples([&](const std::string& example, const Model& m, double q) {
     Workspace ws;
     const Analysis full = analyze(m, ws, q);
-    for (const std::string& name : names) {
-      const SweepColumns one = parse_sweep_columns(name);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const SweepColumns one = parse_sweep_columns(names[k]);
       std::string expected, got;
       append_csv_row(full, expected, one);
-      append_csv_row(analyze(m, ws, q, analysis_for_columns(one)), got, one);
-      EXPECT_EQ(got, expected) << example << " q = " << q << " column " << name;
+      with_value[k] += expected != "\n";
+      const Analysis part = analyze(m, ws, q, analysis_for_columns(one));
+      append_csv_row(part, got, one);
+      append_npy_record(full, expected, one);
+      append_npy_record(part, got, one);
+      EXPECT_EQ(got, expected) << example << " q = " << q << " column " << names[k];
     }
     // Every column at once, as CSV and as .npy records.
     std::string expected, got;
@@ -61,17 +72,23 @@ TEST(SweepColumns, EachColumnAloneIsWrittenAsTheFullAnalysisWritesIt) {
     rows += full.pose.status == PoseStatus::ok;
   });
   EXPECT_GT(rows, 250);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    EXPECT_GT(with_value[k], 0) << names[k] << " is never written";
 }
 
 TEST(SweepColumns, OnlyThePartsTheColumnsReadAreComputed) {
-  const auto needs = [](const char* names) { return analysis_for_columns(parse_sweep_columns(names)); };
+  const auto needs = [](const char* names) {
+    return analysis_for_columns(parse_sweep_columns(names));
+  };
   const auto parts = [](const AnalysisOptions& o) {
     const StaticsParts& p = o.statics.parts;
-    return fmt::format("{}{}{}{}{}{}", o.derivatives ? 'D' : '-', p.mu_star ? 'M' : '-', p.lambda_interval ? 'I' : '-',
-                       p.support ? 'S' : '-', p.leg_loads ? 'L' : '-', p.critical_tilt ? 'T' : '-');
+    return fmt::format("{}{}{}{}{}{}", o.derivatives ? 'D' : '-', p.mu_star ? 'M' : '-',
+                       p.lambda_interval ? 'I' : '-', p.support ? 'S' : '-',
+                       p.leg_loads ? 'L' : '-', p.critical_tilt ? 'T' : '-');
   };
   // The pose and the vertical solution need no part; each other column its own.
-  EXPECT_EQ(parts(needs("q,status,pitch,contact_B_feature,vertical_N_A,vertical_mu_required")), "------");
+  EXPECT_EQ(parts(needs("q,status,pitch,contact_B_feature,vertical_N_A,vertical_mu_required")),
+            "------");
   EXPECT_EQ(parts(needs("mu_star_A")), "-M----");
   EXPECT_EQ(parts(needs("mu_star_f_B")), "-M----");
   EXPECT_EQ(parts(needs("feasible")), "--I---");
@@ -83,20 +100,30 @@ TEST(SweepColumns, OnlyThePartsTheColumnsReadAreComputed) {
   EXPECT_EQ(parts(needs("q,dV,mu_star_B,lambda_lo")), "DMI---");
   // Every column: everything but the leg loads, which no column holds.
   EXPECT_EQ(parts(analysis_for_columns({})), "DMIS-T");
-  EXPECT_EQ(parts(analysis_for_map()), "-MIS--");
 }
 
+// A map point, and the μ* a heat map or the viewer's friction plot reads, from their reduced
+// analyses: the full analysis's, as CSV and as .npy records.
 TEST(MapPoint, TheMapsAnalysisGivesTheFullAnalysisPoint) {
   int points = 0;
   over_examples([&](const std::string& example, const Model& m, double q) {
     Workspace ws;
+    const Analysis full = analyze(m, ws, q);
+    const MapPoint f = map_point(0.5, full),
+                   p = map_point(0.5, analyze(m, ws, q, analysis_for_map()));
     std::string expected, got;
-    append_map_csv_row(map_point(0.5, analyze(m, ws, q)), expected);
-    append_map_csv_row(map_point(0.5, analyze(m, ws, q, analysis_for_map())), got);
+    append_map_csv_row(f, expected);
+    append_map_npy_record(f, expected);
+    append_map_csv_row(p, got);
+    append_map_npy_record(p, got);
     EXPECT_EQ(got, expected) << example << " q = " << q;
-    ++points;
+    const auto [mu_full, required_full] = friction_needed_json(full);
+    const auto [mu, required] = friction_needed_json(analyze(m, ws, q, analysis_for_mu_star()));
+    EXPECT_EQ(mu, mu_full) << example << " q = " << q;
+    EXPECT_EQ(required, required_full) << example << " q = " << q;
+    points += !std::isnan(f.mu_star);
   });
-  EXPECT_GT(points, 300);
+  EXPECT_GT(points, 250);
 }
 
 }  // namespace
