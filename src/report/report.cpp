@@ -133,9 +133,12 @@ struct SweepSeries {
 SweepSeries sweep(const Model& m, double lo, double hi) {
   SweepSeries s;
   Workspace ws;
+  // The plots read μ*, its forces, the vertical solution and the margin.
+  AnalysisOptions needs = analysis_for_mu_star();
+  needs.statics.parts.support = true;
   for (int i = 0; i < kSweepPoints; ++i) {
     const double q = lo + (hi - lo) * i / (kSweepPoints - 1);
-    const Analysis a = analyze(m, ws, q);
+    const Analysis a = analyze(m, ws, q, needs);
     s.q.push_back(q);
     const bool ok = a.pose.status == PoseStatus::ok;
     s.pitch.push_back(ok ? a.pose.pitch * kDeg : kNaN);
