@@ -13,6 +13,7 @@
 
 #include "footing/analysis.hpp"
 #include "footing/scenario.hpp"
+#include "support/examples.hpp"
 #include "support/tolerances.hpp"
 
 namespace {
@@ -51,14 +52,7 @@ Model symmetric(double theta, double legs, double d) {
   return compile(s);
 }
 
-// Calls f(path, scenario, model) for every example scenario.
-template <class F>
-void for_each_example(const F& f) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
-    const Scenario sc = load_scenario(entry.path());
-    f(entry.path(), sc, compile(sc.model));
-  }
-}
+using test::for_each_example;
 
 // V″ = ∓4·mg·t²·(t/2 ∓ e/L)/L (MODEL.md §7) with e the height of G above the feet's line.
 TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
@@ -284,7 +278,7 @@ std::vector<PartCheck> part_checks() {
 
 TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
   const std::vector<PartCheck> checks = part_checks();
-  // Leg loads read the μ* solution, the critical tilt feasibility: each brings the other along.
+  // Leg loads read the μ* solution, the critical tilt feasibility: asking for either brings its input.
   const auto implied = [](const std::string& asked, const std::string& other) {
     return (asked == "leg_loads" && other == "mu_star") || (asked == "critical_tilt" && other == "lambda_interval");
   };
