@@ -4,10 +4,10 @@
 # Works as root, or as a user with sudo.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
-  chromium fonts-dejavu-core libcpp-httplib-dev
+  chromium fonts-dejavu-core
   python3-numpy python3-scipy python3-yaml
 )
 # Node runs the browser test (tests/server/browser/). A node that brings its own npm is kept: Debian's

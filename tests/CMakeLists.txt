@@ -10,7 +10,7 @@ foreach(dir ${FOOTING_TEST_MODULES})
     if(sources)
       add_executable(${module}_test ${sources})
       target_link_libraries(${module}_test PRIVATE footing footing_test_support GTest::gtest_main
-                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
+                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
       # Internal modules (numeric) are tested through their own headers.
       target_include_directories(${module}_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
       target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})

@@ -37,6 +37,11 @@ struct ApiResponse {
 ApiResponse handle_request(const std::string& method, const std::string& path, const std::string& body,
                            const ViewerBase& base, const ApiLimits& limits = {});
 
+/// The answers to a request the server cannot read: a body over the limit (413), and anything
+/// else that is not HTTP it understands (400).
+ApiResponse request_too_large(const ApiLimits& limits);
+ApiResponse bad_request();
+
 /// Serves until stopped: binds host:port (port 0: any free one), calls `on_listening(port)` once
 /// bound, returns false if it could not bind. `stop` (if set) receives a function that stops it.
 bool serve(const std::string& host, int port, const ViewerBase& base, const std::function<void(int)>& on_listening,

@@ -147,12 +147,18 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
 
 }  // namespace
 
+ApiResponse request_too_large(const ApiLimits& lim) {
+  return error(413, "body", fmt::format("the request is larger than {} bytes", lim.max_body));
+}
+
+ApiResponse bad_request() { return error(400, "request", "bad request"); }
+
 ApiResponse handle_request(const std::string& method, const std::string& path, const std::string& body,
                            const ViewerBase& base, const ApiLimits& lim) {
   if (method == "GET" && (path == "/" || path == "/index.html")) return {200, "text/html; charset=utf-8", kViewerPage};
   if (path.rfind("/api/", 0) != 0) return error(404, "path", "not found: " + path);
   if (method != "POST") return error(405, "method", "the API takes POST with a JSON body");
-  if (body.size() > lim.max_body) return error(413, "body", fmt::format("the request is larger than {} bytes", lim.max_body));
+  if (body.size() > lim.max_body) return request_too_large(lim);
   json j;
   try {
     j = body.empty() ? json::object() : json::parse(body);

@@ -2,7 +2,6 @@
 // nothing but the page, it survives hostile requests, and the page works in a real browser.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <httplib.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -10,12 +9,18 @@
 
 #include <fmt/format.h>
 
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <regex>
 #include <thread>
@@ -163,6 +168,59 @@ class LiveServer {
   int port_ = 0;
 };
 
+namespace net = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+
+struct Reply {
+  int status;
+  std::string content_type, body;
+};
+
+// HTTP/1.1 requests to the port over one connection, in turn: each reply, or nothing from the
+// first that got none within 5 s in all.
+std::vector<Reply> exchange(int port, const std::vector<http::request<http::string_body>>& requests) {
+  net::io_context io;
+  beast::tcp_stream stream(io);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> res;
+  std::vector<Reply> replies;
+  std::function<void(std::size_t)> next = [&](std::size_t i) {
+    if (i == requests.size()) return;
+    http::async_write(stream, requests[i], [&, i](beast::error_code ec, std::size_t) {
+      if (ec) return;
+      res = {};
+      http::async_read(stream, buffer, res, [&, i](beast::error_code read_ec, std::size_t) {
+        if (read_ec) return;
+        replies.push_back({static_cast<int>(res.result_int()), std::string(res[http::field::content_type]), res.body()});
+        next(i + 1);
+      });
+    });
+  };
+  stream.expires_after(std::chrono::seconds(5));
+  stream.async_connect({net::ip::address_v4::loopback(), static_cast<std::uint16_t>(port)},
+                       [&](beast::error_code ec) { if (!ec) next(0); });
+  io.run();
+  return replies;
+}
+
+http::request<http::string_body> make_request(http::verb verb, const std::string& target, const std::string& body = "") {
+  http::request<http::string_body> req{verb, target, 11};
+  req.set(http::field::host, "127.0.0.1");
+  if (verb == http::verb::post) {
+    req.set(http::field::content_type, "application/json");
+    req.body() = body;
+  }
+  req.prepare_payload();
+  return req;
+}
+
+std::optional<Reply> ask(int port, http::verb verb, const std::string& target, const std::string& body = "") {
+  const auto replies = exchange(port, {make_request(verb, target, body)});
+  if (replies.empty()) return std::nullopt;
+  return replies[0];
+}
+
 // Raw bytes to the port: whatever the server makes of them, it must not fall over.
 void send_raw(int port, const std::string& bytes) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -184,8 +242,6 @@ void send_raw(int port, const std::string& bytes) {
 
 TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
   LiveServer server;
-  httplib::Client client("127.0.0.1", server.port());
-  client.set_read_timeout(5, 0);
   std::mt19937 rng(7);
   const std::vector<std::string> paths = {"/", "/api/pose", "/api/draw", "/api/sweep", "/api/simulate", "/api/animate",
                                           "/api/view", "/api/scenario",
@@ -204,7 +260,7 @@ TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
       body.clear();
       for (int k = 0, n = static_cast<int>(rng() % 200); k < n; ++k) body += static_cast<char>(rng() % 256);
     }
-    const auto res = rng() % 2 ? client.Post(path.c_str(), body, "application/json") : client.Get(path.c_str());
+    const auto res = rng() % 2 ? ask(server.port(), http::verb::post, path, body) : ask(server.port(), http::verb::get, path);
     if (res) {
       ++answered;
       EXPECT_NE(res->status, 500) << path << " " << body;
@@ -221,10 +277,70 @@ TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
     send_raw(server.port(), bytes);
   }
   EXPECT_GT(answered, 1400);
-  const auto after = client.Post("/api/pose", R"({"q": 0.02})", "application/json");
+  const auto after = ask(server.port(), http::verb::post, "/api/pose", R"({"q": 0.02})");
   ASSERT_TRUE(after);
   EXPECT_EQ(after->status, 200);
   EXPECT_EQ(json::parse(after->body)["status"], "ok");
+}
+
+TEST(Server, AnswersOverTheWireAsTheApiDoes) {
+  LiveServer server;
+  const int port = server.port();
+  // The page, its query (the page's own) ignored; the API's answer is handle_request's.
+  const auto page = ask(port, http::verb::get, "/?selftest=1");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_EQ(page->content_type, "text/html; charset=utf-8");
+  EXPECT_EQ(page->body, footing::handle_request("GET", "/", "", kBase).body);
+  const std::string body = R"({"q": 0.03})";
+  const auto pose = ask(port, http::verb::post, "/api/pose", body);
+  ASSERT_TRUE(pose);
+  EXPECT_EQ(pose->status, 200);
+  EXPECT_EQ(pose->content_type, "application/json; charset=utf-8");
+  EXPECT_EQ(pose->body, footing::handle_request("POST", "/api/pose", body, kBase).body);
+  // Statuses and messages are the API's too.
+  for (const auto& [verb, target] : {std::pair{http::verb::get, "/api/pose"}, std::pair{http::verb::post, "/nothing"},
+                                     std::pair{http::verb::put, "/api/pose"}, std::pair{http::verb::delete_, "/"}}) {
+    const auto r = ask(port, verb, target);
+    ASSERT_TRUE(r) << target;
+    const auto expected = footing::handle_request(std::string(http::to_string(verb)), target, "", kBase);
+    EXPECT_EQ(r->status, expected.status) << target;
+    EXPECT_EQ(r->body, expected.body) << target;
+  }
+  // A body over the limit is refused before it is read, with the API's message.
+  const footing::ApiLimits limits;
+  const auto big = ask(port, http::verb::post, "/api/pose", std::string(limits.max_body + 1, ' '));
+  if (big) {  // the server may close before the whole body is sent: then there is no reply to read
+    EXPECT_EQ(big->status, 413);
+    EXPECT_EQ(big->body, footing::request_too_large(limits).body);
+  }
+  int code = 0;
+  const std::string raw = capture(fmt::format("printf 'POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n' | "
+                                              "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
+                                  &code);
+  EXPECT_NE(raw.find("HTTP/1.1 413"), std::string::npos) << raw;
+  EXPECT_NE(raw.find(footing::request_too_large(limits).body), std::string::npos) << raw;
+  // What is not HTTP gets the JSON of a bad request.
+  const std::string junk = capture(fmt::format("printf 'NOT HTTP\r\n\r\n' | "
+                                               "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
+                                   &code);
+  EXPECT_NE(junk.find("HTTP/1.1 400"), std::string::npos) << junk;
+  EXPECT_NE(junk.find(footing::bad_request().body), std::string::npos) << junk;
+  // One connection answers request after request while the client keeps it alive.
+  const auto replies = exchange(port, {make_request(http::verb::post, "/api/pose", body),
+                                       make_request(http::verb::get, "/"),
+                                       make_request(http::verb::post, "/api/pose", R"({"q": 0.05})")});
+  ASSERT_EQ(replies.size(), 3u);
+  EXPECT_EQ(replies[0].body, pose->body);
+  EXPECT_EQ(replies[1].body, page->body);
+  EXPECT_EQ(replies[2].body, footing::handle_request("POST", "/api/pose", R"({"q": 0.05})", kBase).body);
+}
+
+TEST(Server, SaysSoWhenItCannotListen) {
+  LiveServer server;
+  // The port is taken, and the host is not an address of this machine.
+  EXPECT_FALSE(footing::serve("127.0.0.1", server.port(), kBase, {}));
+  EXPECT_FALSE(footing::serve("192.0.2.1", 0, kBase, {}));
 }
 
 TEST(Viewer, SlidersMoveThePoseInARealBrowser) {
