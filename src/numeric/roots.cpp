@@ -20,7 +20,9 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi) {
   return std::abs(g(a)) <= std::abs(g(b)) ? a : b;
 }
 
-bool opposite(double u, double v) { return (u < 0 && v > 0) || (u > 0 && v < 0); }
+using detail::CellBounds;
+using detail::kBoundSlack;
+using detail::opposite;
 
 // Where f″ is given and changes sign over [x0, x1], the extremum of f′ inside: there f′ is
 // monotone on either side.
@@ -68,88 +70,6 @@ void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlo
   monotone_slope_cell_roots(f, x0, x1, s0, s1, out, floor);
 }
 
-// Relative slack on the certified bounds, so that rounding in f never drops a cell holding a root.
-constexpr double kBoundSlack = 1e-9;
-
-// Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
-// method from x (f there is fx), Halley's where f″ is given (one step fewer or two from a cell's
-// centre), kept inside the shrinking bracket by bisection.
-double newton_in_bracket(const Function& f, double a, double b, double fa, double x, ValueSlope fx) {
-  const bool negative_at_a = fa < 0;
-  for (int i = 0; i < 200; ++i) {
-    if (fx.f == 0.0) return x;
-    if ((fx.f < 0) == negative_at_a) a = x;
-    else b = x;
-    const double step = fx.d2f == fx.d2f ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f)
-                                          : fx.f / fx.df;
-    double next = x - step;
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - x) <= 4e-16 * std::max(1.0, std::abs(x)) || !(b > a)) return next;
-    x = next;
-    fx = f(x);
-  }
-  return x;
-}
-
-// Bounds over a cell of half-width w about c, from the global bounds and, where f″(c) is
-// known, from Taylor's theorem with |f‴| ≤ m3: the tighter of the two, widened against rounding.
-struct CellBounds {
-  double value;  ///< |f(x) − f(c) − f′(c)(x − c)| ≤ value
-  double slope;  ///< |f′(x) − f′(c)| ≤ slope
-  CellBounds(const Certificate& cert, const ValueSlope& fc, double w) {
-    value = 0.5 * cert.m2 * w * w;
-    slope = cert.m2 * w;
-    if (fc.d2f == fc.d2f) {  // given (not NaN)
-      const double d2 = std::abs(fc.d2f);
-      value = std::min(value, (0.5 * d2 + cert.m3 * w / 6) * w * w);
-      slope = std::min(slope, (d2 + 0.5 * cert.m3 * w) * w);
-    }
-    value *= 1 + kBoundSlack;
-    slope *= 1 + kBoundSlack;
-  }
-};
-
-// Whether a guard is certainly positive over the cell of half-width w about c.
-bool guard_positive(const Certificate& cert, const ValueSlope& fc, double w) {
-  for (int i = 0; i < 2; ++i) {
-    double reach = cert.guard_slope[i] * w;
-    if (fc.dguard[i] == fc.dguard[i])
-      reach = std::min(reach, (std::abs(fc.dguard[i]) + 0.5 * cert.guard_m2[i] * w) * w);
-    if (fc.guard[i] > reach * (1 + kBoundSlack)) return true;
-  }
-  return false;
-}
-
-struct Isolator {
-  const Function& f;
-  const Certificate& cert;
-  double min_width;
-  double floor;  // f's rounding level: 1e-14 of its values at the ends of the whole search
-  std::vector<double>& out;
-
-  void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
-    const double w = 0.5 * (b - a), c = a + w;
-    const ValueSlope fc = f(c);
-    if (guard_positive(cert, fc, w)) return;  // no wanted root here
-    const CellBounds cb(cert, fc, w);
-    const double slope = std::abs(fc.df);
-    if (std::abs(fc.f) > slope * w * (1 + kBoundSlack) + cb.value) return;
-    if (slope > cb.slope) {
-      // f′ keeps its sign: at most one root, bracketed by the ends (a root at b belongs to the
-      // next cell, or to the caller at the last end).
-      if (fa.f == 0.0) out.push_back(a);
-      else if (opposite(fa.f, fb.f)) out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc));
-      return;
-    }
-    if (b - a <= min_width) {
-      cell_roots(f, a, b, fa, fb, out, floor);
-      return;
-    }
-    this->cell(a, fa, c, fc);
-    this->cell(c, fc, b, fb);
-  }
-};
-
 struct Dipper {
   const Function& f;
   const Certificate& cert;
@@ -171,14 +91,12 @@ struct Dipper {
 
 }  // namespace
 
-void isolate_roots(const Function& f, double a, double b, const Certificate& cert,
-                   double min_width, std::vector<double>& out) {
-  if (!(b > a)) return;
-  const std::size_t first = out.size();
-  const ValueSlope fa = f(a), fb = f(b);
-  const double floor = 1e-14 * std::max(std::abs(fa.f), std::abs(fb.f));
-  Isolator{f, cert, min_width, floor, out}.cell(a, fa, b, fb);
-  if (fb.f == 0.0) out.push_back(b);
+void detail::undecided_cell_roots(const Function& f, double a, double b, const ValueSlope& fa,
+                                  const ValueSlope& fb, std::vector<double>& out, double floor) {
+  cell_roots(f, a, b, fa, fb, out, floor);
+}
+
+void detail::sort_unique(std::vector<double>& out, std::size_t first) {
   const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
   std::sort(begin, out.end());
   out.erase(std::unique(begin, out.end()), out.end());
