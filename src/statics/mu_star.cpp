@@ -24,11 +24,29 @@ namespace {
 /// rounding (a link tangent to both contact faces to within 1e-12 rad), and mean no μ*.
 constexpr double kMaxResolvedMu = 1e12;
 
+/// The factor at which a contact of coefficient `coefficient` turns self-locking: the largest
+/// whose product with the coefficient does not exceed `lock`, the test LambdaConstraints::active
+/// makes. At it the contact still constrains (its cone is exactly the half-plane), as in exact
+/// arithmetic, and at every factor above it does not. lock / coefficient alone can round to
+/// either side of that edge, and μ* can sit on it.
+double lock_factor(double lock, double coefficient) {
+  double k = lock / coefficient;
+  if (!std::isfinite(k)) return k;
+  while (k * coefficient > lock) k = std::nextafter(k, 0.0);
+  while (std::nextafter(k, kInf) * coefficient <= lock) k = std::nextafter(k, kInf);
+  return k;
+}
+
 /// The test point of the stretch (left, right) between consecutive events: any interior point
 /// decides it; one within a unit of `left` keeps the constraints well apart. The stretch past the
-/// last event is tested no further than the largest resolved factor.
+/// last event is tested no further than the largest resolved factor. Two events one unit in the
+/// last place apart (one event computed two ways) have no point between them: then the right one
+/// is tested, so that what changes at the left one (a vertex turning self-locking) shows.
 double test_point(double left, double right, double k_max) {
-  if (right < kInf) return left + std::min(0.5 * (right - left), 1 + left);
+  if (right < kInf) {
+    const double t = left + std::min(0.5 * (right - left), 1 + left);
+    return t > left ? t : right;
+  }
   return std::min(2 * left + 1, k_max);
 }
 
@@ -96,7 +114,7 @@ MuStar coincident_mu_star(const StaticsProblem& pb, MuStar out) {
   Candidates cand;
   cand.k_max = kMaxResolvedMu / std::max(base[0], base[1]);
   for (int i = 0; i < 2; ++i)
-    if (base[i] > 0) cand.add(self_locking_mu(pb.contacts[i]) / base[i]);
+    if (base[i] > 0) cand.add(lock_factor(self_locking_mu(pb.contacts[i]), base[i]));
   for (int j = 0; j < 4; ++j) {
     // Edge j turns parallel to w; edges j and l turn parallel (the hull changes its edges).
     if (const double c1 = cross(e1[j], w); c1 != 0) cand.add(-cross(e0[j], w) / c1);
@@ -192,7 +210,7 @@ Candidates events(const LambdaConstraints& cs) {
   Candidates cand;
   cand.k_max = kMaxResolvedMu / std::max(base[0], base[1]);
   for (int i = 0; i < 2; ++i)
-    if (base[i] > 0) cand.add(cs.lock[i] / base[i]);
+    if (base[i] > 0) cand.add(lock_factor(cs.lock[i], base[i]));
   for (int j = 0; j < cs.n; ++j) {
     const auto& c = cs.c[j];
     if (c.a1 != 0) cand.add(-c.a0 / c.a1);

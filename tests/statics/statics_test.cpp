@@ -839,6 +839,32 @@ TEST(StaticsDegenerate, SelfLockingVertexCarriesAnything) {
   EXPECT_FALSE(lp_feasible(tp, scaled({1, 1}, *ms.factor * (1 - kProbe)), tp.W));
 }
 
+TEST(StaticsDegenerate, AtTheSelfLockingFactorAVertexHoldsOnlyItsHalfPlane) {
+  // The V above, its faces at ±(90° − a) for a from 5° to 15°: A turns self-locking at μ_A = tan a,
+  // just as its cone's edges turn parallel to the line of equilibria, so several events of μ*'s
+  // scan are one, computed to rounding. At μ* itself A's cone is exactly the upper half-plane,
+  // which cannot pull down: μ* is not attained, whichever way those events round. With equal
+  // coefficients the factor is μ; with B's coefficient 1.5 times A's, the factor scales them.
+  const double mg = 9.81;
+  int n = 0;
+  for (const double ratio : {1.0, 1.5}) {
+    for (double a = 5 * kDeg; a <= 15 * kDeg; a += 0.0137 * kDeg, ++n) {
+      TestProblem tp;
+      tp.c[0] = {{0, 0}, {unit(a), unit(kPi - a)}, 0.3};
+      tp.c[1] = single({0.5, 0}, kPi / 2, 0.3 * ratio, Feature::B_tip);
+      tp.G = {0.8, 0.2};
+      tp.W = {0, -mg};
+      const StaticsProblem pb = to_problem(tp);
+      const MuStar ms = mu_star(pb, force_line(pb));
+      ASSERT_TRUE(ms.factor) << a / kDeg;
+      EXPECT_NEAR(ms.mu->at(0), std::tan(a), kClosedFormTol) << a / kDeg << " ratio " << ratio;
+      EXPECT_FALSE(ms.attained) << a / kDeg << " ratio " << ratio;
+      EXPECT_FALSE(ms.forces) << a / kDeg << " ratio " << ratio;
+    }
+  }
+  EXPECT_GT(n, 1400);
+}
+
 TEST(StaticsLegs, FeaturesSayWhichLegCarriesTheForce) {
   Model model = make_model(0.3, 0.1, 0.1, 0.0, 1.0, {0.5, 0.5});
   Pose pose = placed_pose(model.robot, {0, 0}, 0.0);
