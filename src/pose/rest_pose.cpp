@@ -530,8 +530,13 @@ bool Solver::free_at_remembered(double pitch) {
 }
 
 bool Solver::free_at(double pitch) const {
-  for (const Segment& s : placed_segments(rel_, p_A_, Rotation(pitch)))
-    if (piece::enters_solid(t_, ws_.pieces, s, kTouchTol)) return false;
+  // Whether a segment is inside does not depend on the others, so the order is free: leg B
+  // first, then leg A, then the spine. Below the rest pitch, where most tests find the robot not
+  // free, tip B is usually what went in, and the test stops at the first segment inside. (Trying
+  // first the segment found inside last cost more than it saved.)
+  const auto segs = placed_segments(rel_, p_A_, Rotation(pitch));
+  for (int k : {2, 0, 1})
+    if (piece::enters_solid(t_, ws_.pieces, segs[k], kTouchTol)) return false;
   return true;
 }
 
