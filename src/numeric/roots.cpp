@@ -70,24 +70,6 @@ void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlo
   monotone_slope_cell_roots(f, x0, x1, s0, s1, out, floor);
 }
 
-struct Dipper {
-  const Function& f;
-  const Certificate& cert;
-  double threshold, min_width;
-
-  bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
-    const double w = 0.5 * (b - a), c = a + w;
-    const ValueSlope fc = f(c);
-    if (fc.f < threshold) return true;
-    const CellBounds cb(cert, fc, w);
-    const double slope = std::abs(fc.df);
-    if (fc.f - slope * w * (1 + kBoundSlack) - cb.value >= threshold) return false;
-    // f′ keeps its sign: the least value is at an end, and the ends were tested.
-    if (slope > cb.slope) return false;
-    if (b - a <= min_width) return false;
-    return this->cell(a, fa, c, fc) || this->cell(c, fc, b, fb);
-  }
-};
 
 }  // namespace
 
@@ -102,14 +84,6 @@ void detail::sort_unique(std::vector<double>& out, std::size_t first) {
   out.erase(std::unique(begin, out.end()), out.end());
 }
 
-bool dips_below(const Function& f, double a, double b, const Certificate& cert, double threshold,
-                double min_width) {
-  if (!(b >= a)) return false;
-  const ValueSlope fa = f(a), fb = f(b);
-  if (fa.f < threshold || fb.f < threshold) return true;
-  if (b == a) return false;
-  return Dipper{f, cert, threshold, min_width}.cell(a, fa, b, fb);
-}
 
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out) {
   if (!(b > a)) return;

@@ -189,11 +189,42 @@ void isolate_roots(const F& f, double a, double b, const Certificate& cert, doub
   detail::sort_unique(out, first);
 }
 
+namespace detail {
+
+template <class F>
+struct Dipper {
+  const F& f;
+  const Certificate& cert;
+  double threshold, min_width;
+
+  bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
+    const double w = 0.5 * (b - a), c = a + w;
+    const ValueSlope fc = f(c);
+    if (fc.f < threshold) return true;
+    const CellBounds cb(cert, fc, w);
+    const double slope = std::abs(fc.df);
+    if (fc.f - slope * w * (1 + kBoundSlack) - cb.value >= threshold) return false;
+    // f′ keeps its sign: the least value is at an end, and the ends were tested.
+    if (slope > cb.slope) return false;
+    if (b - a <= min_width) return false;
+    return this->cell(a, fa, c, fc) || this->cell(c, fc, b, fb);
+  }
+};
+
+}  // namespace detail
+
 /// Whether f < threshold somewhere in [a, b], certified by `cert` over [a, b] (f at a and b
 /// included). A cell narrower than `min_width` that still straddles the threshold counts as not
-/// below it: there f stays within (|f′| + m2·w)·w of the threshold.
-bool dips_below(const Function& f, double a, double b, const Certificate& cert, double threshold,
-                double min_width);
+/// below it: there f stays within (|f′| + m2·w)·w of the threshold. f is any callable
+/// x ↦ ValueSlope, inlined into the search.
+template <class F>
+bool dips_below(const F& f, double a, double b, const Certificate& cert, double threshold, double min_width) {
+  if (!(b >= a)) return false;
+  const ValueSlope fa = f(a), fb = f(b);
+  if (fa.f < threshold || fb.f < threshold) return true;
+  if (b == a) return false;
+  return detail::Dipper<F>{f, cert, threshold, min_width}.cell(a, fa, b, fb);
+}
 
 /// Location of the minimum of f on [a, b], f sampled every `step` then refined where f′
 /// changes sign. Returns the x of the least value.
