@@ -701,13 +701,31 @@ Solver::Walk Solver::walk(bool close_witness) {
   std::size_t k = 0;
   bool at_event = false;  // the walk stands on pitches[k] (else on interval k)
   while (true) {
-    if (free_at_remembered(!at_event ? middle(k) : pitches[k])) {
+    if (!at_event) {
+      if (free_at_remembered(middle(k))) {
+        found = true;
+        break;
+      }
+      if (k == n) break;
+      at_event = true;
+      continue;
+    }
+    // At event k, below an interval that is not free. Where the interval below it is free, the
+    // event is too (the free set is closed): test that interval first, and the event only when
+    // it is not, as a free pitch alone (foot A in a corner). The walk then stands on that free
+    // interval.
+    if (free_at_remembered(middle(k + 1))) {
+      found = true;
+      ++k;
+      at_event = false;
+      break;
+    }
+    if (free_at_remembered(pitches[k])) {
       found = true;
       break;
     }
-    if (!at_event && k == n) break;
-    if (at_event) ++k;
-    at_event = !at_event;
+    // On to the next event, below the interval just found not free; none below the bottom one.
+    if (++k == n) break;
   }
   if (!found) {
     w.reason = NoPoseReason::body_inside;

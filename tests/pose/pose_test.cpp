@@ -1049,6 +1049,24 @@ TEST(RestPoseNoPose, BodyInsideAtEveryPitch) {
   EXPECT_EQ(b.reason, NoPoseReason::body_inside);
 }
 
+TEST(RestPoseNoPose, BodyInsideThroughEveryEventOfTheWalk) {
+  // Foot A in the corner where a disc meets the ground on its right, leg A (0.08) shorter than the
+  // disc's diameter: leaning back, leg A or the spine is in the disc; leaning forward, tip B or
+  // leg B is in the ground or the next disc. The walk tests its way past every event down to the
+  // window's bottom; the brute force agrees that no pitch is free.
+  const CylindersSpec discs{0.05, 0.05, {}};
+  const RobotSpec rb = robot(0.3, 0.08, 0.12);
+  const Model m = make_model(discs, rb);
+  Workspace ws;
+  for (const double q : {-0.1, 0.05, 0.2}) {
+    const Pose p = rest_pose(m, ws, q);
+    EXPECT_EQ(p.status, PoseStatus::no_pose) << q;
+    EXPECT_EQ(p.reason, NoPoseReason::body_inside) << q << ": " << describe(p);
+    const Brute b = brute_rest(reference(discs), rb, Vec2(q, 0), 0.5 * (p.window_lo + p.window_hi));
+    EXPECT_EQ(b.reason, NoPoseReason::body_inside) << q;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The body touches (the seed's Assumption 0.1 broken): flagged.
 
