@@ -20,8 +20,6 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi) {
   return std::abs(g(a)) <= std::abs(g(b)) ? a : b;
 }
 
-using detail::CellBounds;
-using detail::kBoundSlack;
 using detail::opposite;
 
 // Where f″ is given and changes sign over [x0, x1], the extremum of f′ inside: there f′ is
