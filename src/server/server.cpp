@@ -54,11 +54,13 @@ class Session : public std::enable_shared_from_this<Session> {
     // The API's paths carry no query or fragment (the page reads its own `?selftest`).
     const std::string_view target(req.target().data(), req.target().size());
     const std::string path(target.substr(0, target.find_first_of("?#")));
-    write(handle_request(std::string(req.method_string()), path, req.body(), base_, limits_), req.version(),
-          req.keep_alive());
+    // HEAD is GET without the body: the same status and headers, the body's length included.
+    const bool head = req.method() == http::verb::head;
+    write(handle_request(head ? "GET" : std::string(req.method_string()), path, req.body(), base_, limits_),
+          req.version(), req.keep_alive(), head);
   }
 
-  void write(const ApiResponse& r, unsigned version, bool keep_alive) {
+  void write(const ApiResponse& r, unsigned version, bool keep_alive, bool head = false) {
     response_ = {static_cast<http::status>(r.status), version};
     // The answers are UTF-8; a browser is told so rather than left to guess.
     response_.set(http::field::content_type, r.content_type.find(';') == std::string::npos
@@ -70,10 +72,13 @@ class Session : public std::enable_shared_from_this<Session> {
     response_.body() = r.body;
     response_.prepare_payload();
     stream_.expires_after(kIdle);
-    http::async_write(stream_, response_, [self = shared_from_this(), keep_alive](beast::error_code ec, std::size_t) {
+    const auto then = [self = shared_from_this(), keep_alive](beast::error_code ec, std::size_t) {
       if (ec || !keep_alive) return self->close();
       self->read();
-    });
+    };
+    serializer_.emplace(response_);
+    if (head) http::async_write_header(stream_, *serializer_, then);
+    else http::async_write(stream_, *serializer_, then);
   }
 
   void close() {
@@ -85,6 +90,7 @@ class Session : public std::enable_shared_from_this<Session> {
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   http::response<http::string_body> response_;
+  std::optional<http::response_serializer<http::string_body>> serializer_;  // writes response_
   const ViewerBase& base_;
   const ApiLimits& limits_;
 };

@@ -326,6 +326,14 @@ TEST(Server, AnswersOverTheWireAsTheApiDoes) {
                                    &code);
   EXPECT_NE(junk.find("HTTP/1.1 400"), std::string::npos) << junk;
   EXPECT_NE(junk.find(footing::bad_request().body), std::string::npos) << junk;
+  // HEAD is GET without the body: the page's status, type and length, and nothing after the head.
+  const std::string head = capture(fmt::format("printf 'HEAD /?selftest=1 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n' | "
+                                               "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
+                                   &code);
+  EXPECT_EQ(head.rfind("HTTP/1.1 200 OK\r\n", 0), 0u) << head;
+  EXPECT_NE(head.find(fmt::format("Content-Length: {}\r\n", page->body.size())), std::string::npos) << head;
+  EXPECT_NE(head.find("Content-Type: text/html; charset=utf-8\r\n"), std::string::npos) << head;
+  EXPECT_EQ(head.find("\r\n\r\n"), head.size() - 4) << head;
   // One connection answers request after request while the client keeps it alive.
   const auto replies = exchange(port, {make_request(http::verb::post, "/api/pose", body),
                                        make_request(http::verb::get, "/"),
