@@ -55,6 +55,13 @@ class Robot {
     std::array<double, 3> angle;  ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
     /// The least and greatest distance from tip A of the points of leg A, the spine and leg B.
     std::array<std::pair<double, double>, 3> reach;
+    /// The polar angles of the points of leg A, the spine and leg B: within the turn
+    /// (cos_half, sin_half), under a quarter, of the unit direction mid.
+    struct Directions {
+      Vec2 mid;
+      double cos_half, sin_half;
+    };
+    std::array<Directions, 3> directions;
   };
   const FromTipA& from_tip_A() const { return from_tip_A_; }
 

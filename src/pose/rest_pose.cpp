@@ -29,7 +29,6 @@ constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
 constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
-constexpr double kOutsideCos = 1e-9;   // a turn whose cosine is below −this is more than π/2, certainly
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
 // Body-frame points relative to tip A (the pivot).
@@ -85,14 +84,6 @@ int priority(Feature f) {
 
 Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
 
-// Whether direction d is within π/2 of `ahead` (a unit vector) or too close to tell: events
-// certainly more than π/2 away are outside the pitch window, and the margin leaves the borderline
-// ones to the exact test. Ahead of the pivot it needs no square root.
-bool maybe_in_window(const Vec2& ahead, const Vec2& d) {
-  const double along = ahead.dot(d);
-  return along > 0 || -along - 1e-9 * d.norm() < 0;
-}
-
 // The x extent of the points at distances [r0, r1] from c, at polar angles from φ0 to φ1
 // (counter-clockwise, φ1 − φ0 < 2π), with heights in [y0, y1]: a compact region whose extremes in
 // x are among its corners and its arcs' leftmost and rightmost points. Empty when lo > hi.
@@ -132,6 +123,40 @@ std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1
   return {lo - slack, hi + slack};
 }
 
+// The directions within a turn (cosine c, sine s) of the unit vector mid, widened against rounding:
+// those a robot point or segment can take over a range of pitches, every one when `all`. Tests
+// that spare the search of terrain no event in the range can come from. No square root but the
+// disc's.
+struct Cone {
+  Vec2 mid = Vec2::UnitX();
+  double c = -1, s = 0;
+  bool all = true;
+
+  // The directions of a body sector (unit mid, turn (bc, bs)) over the pitches within the turn
+  // (rc, rs) of the rotation `to_mid`.
+  static Cone swept(const Rotation& to_mid, double rc, double rs, const Vec2& body_mid, double bc, double bs) {
+    Cone k;
+    k.mid = to_mid(body_mid);
+    k.s = rs * bc + rc * bs;
+    k.c = rc * bc - rs * bs - 1e-9;
+    k.all = k.s < 0;  // over a half-turn
+    return k;
+  }
+  // Whether direction u (any length) may be in the cone.
+  bool contains(const Vec2& u) const {
+    if (all) return true;
+    const double along = mid.dot(u), bound = c * c * u.squaredNorm();
+    return c >= 0 ? along >= 0 && along * along >= bound : along >= 0 || along * along <= bound;
+  }
+  // Whether some point of the disc of radius r about D (from the pivot, |D| = delta) may be.
+  bool meets_disc(const Vec2& D, double delta, double r) const {
+    if (all || delta <= r) return true;
+    const double sp = r / delta, cp = std::sqrt(1 - sp * sp);
+    Cone wide{mid, c * cp - s * sp, s * cp + c * sp, false};
+    return wide.s < 0 || wide.contains(D);
+  }
+};
+
 class Solver {
  public:
   Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
@@ -147,6 +172,8 @@ class Solver {
     double pitch = 0, below = 0;
   };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
+  void set_range(double lo, double hi);
+  bool maybe_in_range(const Vec2& u) const;
   void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
@@ -155,7 +182,7 @@ class Solver {
                          double r_max, int piece_i, const Inner& inner);
   void pivot_face_events();
   bool rest_on_one_line(Pose& pose, double reach);
-  Walk walk(bool close_witness);
+  Walk walk();
   bool free_at(double pitch) const;
   bool free_at_remembered(double pitch);
   void assemble(Pose& pose, double pitch) const;
@@ -170,6 +197,14 @@ class Solver {
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
   Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
+  // The range's pitches within the window: within the turn range_half_ of range_mid_, widened by
+  // kRangeTol (the whole window when range_window_: within π/2 of θ_A).
+  Rotation range_mid_{0.0}, range_half_{0.0};
+  bool range_window_ = true;
+  // The directions of each segment's points over the range, made where vertices or arcs need them.
+  std::array<Cone, 3> segment_cone_;
+  bool has_arcs_ = false;
+  Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
   // the tests of the intervals those did not split, at the same pitches.
   // Left uninitialised: only the first n_tested_ are read, and a pose need not clear them.
@@ -229,44 +264,79 @@ bool Solver::place_foot_a(double q, Pose& pose) {
   return false;
 }
 
+void Solver::set_range(double lo, double hi) {
+  range_lo_ = lo;
+  range_hi_ = hi;
+  const double p_lo = std::max(lo_, lo), p_hi = std::min(hi_, hi), half = 0.5 * (p_hi - p_lo) + kRangeTol;
+  range_window_ = half >= kPi / 2;
+  if (range_window_) {  // no trigonometry
+    range_mid_ = to_window_;
+  } else {
+    range_mid_ = Rotation(0.5 * (p_lo + p_hi));
+    range_half_ = Rotation(half);
+  }
+  if (ws_.vertices.empty() && !has_arcs_) return;
+  const double rc = range_window_ ? 0.0 : range_half_.c, rs = range_window_ ? 1.0 : range_half_.s;
+  for (int k = 0; k < 3; ++k) {
+    const auto& d = m_.robot.from_tip_A().directions[k];
+    segment_cone_[k] = Cone::swept(range_mid_, rc, rs, d.mid, d.cos_half, d.sin_half);
+  }
+}
+
+// The directions of the robot point whose body direction is p_unit, over the range.
+Cone Solver::point_cone(const Vec2& p_unit) const {
+  return Cone::swept(range_mid_, range_window_ ? 0.0 : range_half_.c, range_window_ ? 1.0 : range_half_.s, p_unit, 1.0, 0.0);
+}
+
+// Whether the pitch whose direction is u (any length) may be in the range: those certainly
+// outside it need no arctangent, and the margin leaves the borderline ones to add's exact test.
+// No square root.
+bool Solver::maybe_in_range(const Vec2& u) const {
+  const double along = range_mid_.c * u.x() + range_mid_.s * u.y();
+  if (range_window_) return along > 0 || along * along < 1e-18 * u.squaredNorm();
+  const double c = range_half_.c - 1e-9;
+  return along > 0 && (c <= 0 || along * along >= c * c * u.squaredNorm());
+}
+
 void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
   const double b = wrap_near(pitch_raw, theta_A_);
   if (!(b > lo_ && b < hi_ && b > range_lo_ && b <= range_hi_)) return;
   ws_.events.push_back({b, f, point, vertex, piece});
 }
 
-// A robot point (hip or tip B) reaching a piece: its circle about the pivot meets the piece.
-// Searching a circle on an analytic piece is dear, and only the events above the rest pitch
-// matter: the hips' there are `deferred` to the search down from the top (solve), in the pitch
-// range (range_lo_, range_hi_]; the first pass does the rest.
+// A robot point (hip or tip B) reaching a piece: its circle about the pivot meets the piece. Only
+// the events above the rest pitch matter: tip B's, which most often hold the rest pose, are the
+// first pass; the hips' are `deferred` to the search down from the top (solve), in the pitch
+// range (range_lo_, range_hi_].
 void Solver::point_events(bool deferred) {
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
-  const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
-  // The directions a point's pitches give it: its own turned by θ_A, ± π/2, in the first pass (a
-  // half-plane, no trigonometry); turned by the range's middle pitch, ± half the range, deferred.
-  std::optional<Rotation> to_middle, half_turn;
-  if (deferred) to_middle.emplace(0.5 * (p_lo + p_hi)), half_turn.emplace(0.5 * (p_hi - p_lo));
-  const auto directions = [&](const Vec2& p_unit, const Vec2& ahead) {
-    if (!deferred) return piece::Directions::facing(ahead, 2e-9);
-    return piece::Directions::around((*to_middle)(p_unit), *half_turn, 2e-9);
-  };
   for (const auto& [p, f] : points) {
     const bool hip = f != Feature::B_tip;
-    if (deferred && !hip) continue;
+    if (deferred != hip) continue;
     const double rho = p.norm();
-    // The pitch, the angle from p to x − p_A, is in the window θ_A ± π/2 only where x − p_A
-    // points within π/2 of p turned by θ_A: a dot product spares the arctangent of the others.
-    const Vec2 ahead = to_window_(p) / rho;
-    const auto wanted = directions(p / rho, ahead);
+    // The directions the range's pitches give the point: its own turned by the middle pitch,
+    // ± half the range (within π/2 of it over the whole window, a half-plane).
+    const Vec2 ahead = range_mid_(p) / rho;
+    const auto wanted = range_window_ ? piece::Directions::facing(ahead, 2e-9)
+                                      : piece::Directions::around(ahead, range_half_, 2e-9);
+    std::optional<Cone> cone;  // for arcs
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
-      const bool smooth = ws_.pieces[i].kind == PieceKind::smooth;
-      if (deferred != (hip && smooth)) continue;
+      const Piece& pc = ws_.pieces[i];
+      if (pc.kind == PieceKind::arc) {
+        if (!cone) cone = point_cone(p / rho);
+        const Vec2 D = pc.centre - p_A_;
+        if (!cone->meets_disc(D, D.norm(), pc.radius)) continue;
+      }
       hits.clear();
-      piece::circle_intersections(t_, ws_.pieces[i], p_A_, rho, hits, wanted);
-      for (const Vec2& x : hits)
-        if (maybe_in_window(ahead, x - p_A_)) add(angle_between(p, x - p_A_), f, x, -1, i);
+      piece::circle_intersections(t_, pc, p_A_, rho, hits, wanted);
+      // The pitch is the angle from p to x − p_A: its direction, a dot and a cross product,
+      // spares the arctangent of those outside the range.
+      for (const Vec2& x : hits) {
+        const Vec2 d = x - p_A_;
+        if (maybe_in_range({p.dot(d), cross(p, d)})) add(angle_between(p, d), f, x, -1, i);
+      }
     }
   }
 }
@@ -275,7 +345,6 @@ void Solver::point_events(bool deferred) {
 // from the pivot.
 void Solver::vertex_events() {
   const auto segs = relative_segments(rel_);
-  const Rotation& to_window = to_window_;
   // The squared distances from the pivot of each segment's points, widened: a vertex outside
   // them meets no point of the segment, which spares its quadratic.
   std::array<std::pair<double, double>, 3> reach2;
@@ -292,16 +361,15 @@ void Solver::vertex_events() {
     const double rho = d.norm();
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
-      if (rho2 < reach2[k].first || rho2 > reach2[k].second) continue;
+      if (rho2 < reach2[k].first || rho2 > reach2[k].second || !segment_cone_[k].contains(d)) continue;
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
       std::array<double, 2> roots;
       const int n = numeric::quadratic_roots(e.squaredNorm(), 2 * e.dot(q0), q0.squaredNorm() - rho * rho, roots);
       for (int j = 0; j < n; ++j) {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
-        // In the window only where the segment point, turned by θ_A, is within π/2 of d.
-        if (maybe_in_window(to_window(q0 + s * e), d))
-          add(angle_between(q0 + s * e, d), feature_on_segment(k, s), v, vi, -1);
+        const Vec2 w = q0 + s * e;
+        if (maybe_in_range({w.dot(d), cross(w, d)})) add(angle_between(w, d), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
@@ -336,7 +404,8 @@ void Solver::tangency_events(PieceKind kind) {
         const double delta = D.norm();
         if (delta == 0) continue;
         // The arc's points lie within r of its centre: none at the segment's distances.
-        if (delta - pc.radius > r_max * (1 + kReachMargin) || delta + pc.radius < r_min * (1 - kReachMargin))
+        if (delta - pc.radius > r_max * (1 + kReachMargin) || delta + pc.radius < r_min * (1 - kReachMargin) ||
+            !segment_cone_[k].meets_disc(D, delta, pc.radius))
           continue;
         const Vec2 u = D / delta;
         for (double sigma : {1.0, -1.0}) {
@@ -349,8 +418,7 @@ void Solver::tangency_events(PieceKind kind) {
             if (!(touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() && touch.x() <= pc.p1.x()))
               continue;
             const Rotation rot = Rotation::between(ne, n);
-            // Pitches certainly more than π/2 from θ_A are outside the window: no arctangent.
-            if (rot.c * to_window_.c + rot.s * to_window_.s < -kOutsideCos) continue;
+            if (!maybe_in_range({rot.c, rot.s})) continue;
             if (inner(touch, rot)) add(rot.angle(), feature_on_segment(k, 0.5), touch, -1, i);
           }
         }
@@ -639,34 +707,38 @@ Pose Solver::solve(double q) {
   pose.window_hi = hi_;
 
   ws_.events.clear();
-  range_lo_ = lo_;
-  range_hi_ = hi_;
   if (rest_on_one_line(pose, reach + margin)) return pose;
   ws_.events.clear();
+  has_arcs_ = std::any_of(ws_.pieces.begin(), ws_.pieces.end(), [](const Piece& pc) { return pc.kind == PieceKind::arc; });
+  set_range(lo_, hi_);
+  // Only the events above the rest pitch, and the interval under it, decide the rest pose. Tip
+  // B's events and the pivot's faces are found over the whole window; the others (the hips', the
+  // terrain vertices', the tangencies) only down to a pitch `want`, first just under tip B's
+  // highest event, where tip B most often holds the rest pose. The walk over what is found gives
+  // the pitch found not free under the rest pitch; while that is below what was searched, the
+  // search goes on down to it and the walk again. The walk then rests on every event above that
+  // pitch, so its answer is the full search's, without the events under it (most of them, and
+  // on analytic pieces the dearest).
   point_events(false);
-  vertex_events();
-  tangency_events(PieceKind::arc);
   pivot_face_events();
-  const bool smooth = std::any_of(ws_.pieces.begin(), ws_.pieces.end(),
-                                  [](const Piece& pc) { return pc.kind == PieceKind::smooth; });
-  Walk w = walk(smooth);
-  // Tangencies with an analytic piece, and the hips' circles on it, cost the most to search, and
-  // only the events above the rest pitch can change it: search them down to the pitch found not
-  // free below the rest pitch, walk again with what they add, and repeat while the walk moves
-  // below what was searched. The walk then rests on every event above that pitch, so its answer
-  // is the full search's.
-  double searched = hi_ + kRangeTol;  // analytic tangencies above this are in the events
-  while (smooth) {
-    const double want = w.reason == NoPoseReason::none ? w.below - kRangeTol : lo_;
-    if (want >= searched) break;
+  double want = lo_;
+  for (const auto& ev : ws_.events)
+    if (ev.feature == Feature::B_tip) want = std::max(want, ev.pitch - kWitnessGap - kRangeTol);
+  double searched = hi_ + kRangeTol;  // every event above this is in the events
+  Walk w;
+  while (true) {
     const std::size_t before = ws_.events.size();
-    range_lo_ = want;
-    range_hi_ = searched;
+    set_range(want, searched);
     point_events(true);
+    vertex_events();
+    tangency_events(PieceKind::arc);
     tangency_events(PieceKind::smooth);
+    const bool walked = searched <= hi_;
     searched = want;
-    if (ws_.events.size() == before) break;
-    w = walk(true);
+    if (walked && ws_.events.size() == before) break;  // the last walk stands
+    w = walk();
+    want = w.reason == NoPoseReason::none ? w.below - kRangeTol : lo_;
+    if (want >= searched) break;
   }
   if (w.reason != NoPoseReason::none) {
     pose.reason = w.reason;
@@ -678,9 +750,9 @@ Pose Solver::solve(double q) {
   return pose;
 }
 
-// With `close_witness`, the interval under the rest pitch is tested close to it, not at its
-// middle: events still to be searched below the rest pitch then have a short range to cover.
-Solver::Walk Solver::walk(bool close_witness) {
+// The interval under the rest pitch is tested close to it, not at its middle: the events still to
+// be searched below the rest pitch then have a short range to cover.
+Solver::Walk Solver::walk() {
   // Distinct event pitches, highest first; intervals between them are free or not as a whole.
   auto& pitches = ws_.samples;
   pitches.clear();
@@ -742,10 +814,9 @@ Solver::Walk Solver::walk(bool close_witness) {
       continue;
     }
     // At an event k ≤ n − 1: the interval below it, k + 1, exists. Any of its pitches decides it;
-    // with events still to be searched below the rest pitch, one close under the event keeps
-    // that search short.
+    // one close under the event keeps short the search for the events still below.
     const double bottom = k + 1 == n ? lo_ : pitches[k + 1];
-    w.below = close_witness ? pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom)) : middle(k + 1);
+    w.below = pitches[k] - std::min(kWitnessGap, 0.5 * (pitches[k] - bottom));
     if (free_at_remembered(w.below)) {
       ++k;
       at_event = false;

@@ -78,8 +78,14 @@ Robot compile(const RobotSpec& s) {
   f.hip_A = r.hip_B(kFootA) - a, f.hip_B = r.hip_B(kFootB) - a, f.tip_B = r.tip_B(kFootB) - a, f.com = r.com_B() - a;
   f.angle = {angle_of(f.hip_A), angle_of(f.hip_B), angle_of(f.tip_B)};
   const std::array<Segment, 3> segments = {Segment{Vec2::Zero(), f.hip_A}, Segment{f.hip_A, f.hip_B}, Segment{f.hip_B, f.tip_B}};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     f.reach[k] = {distance(segments[k], Vec2::Zero()), std::max(segments[k].a.norm(), segments[k].b.norm())};
+    // A segment off the pivot spans under a half-turn of polar angles, between its ends'; leg A
+    // runs from the pivot, all of it at hip A's angle.
+    const Vec2 u = (k == 0 ? segments[k].b : segments[k].a).normalized(), v = segments[k].b.normalized();
+    const Vec2 mid = (u + v).normalized();
+    f.directions[k] = {mid, u.dot(mid), std::abs(cross(u, mid))};
+  }
   return r;
 }
 
