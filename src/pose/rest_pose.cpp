@@ -172,7 +172,7 @@ class Solver {
     double pitch = 0, below = 0;
   };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
-  void set_range(double lo, double hi);
+  void set_range(double lo, double hi, const Vec2* lo_direction = nullptr);
   bool maybe_in_range(const Vec2& u) const;
   void point_events(bool deferred);
   void vertex_events();
@@ -264,13 +264,23 @@ bool Solver::place_foot_a(double q, Pose& pose) {
   return false;
 }
 
-void Solver::set_range(double lo, double hi) {
+// `lo_direction`, where given, is the unit vector of pitch lo, and the range reaches the top of
+// the window: the range's middle and half-width then need no trigonometry.
+void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
   range_lo_ = lo;
   range_hi_ = hi;
   const double p_lo = std::max(lo_, lo), p_hi = std::min(hi_, hi), half = 0.5 * (p_hi - p_lo) + kRangeTol;
   range_window_ = half >= kPi / 2;
+  const Vec2 sum = lo_direction ? Vec2(*lo_direction + Vec2(-to_window_.s, to_window_.c)) : Vec2::Zero();
+  if (lo_direction && !range_window_ && sum.squaredNorm() < 1e-6) range_window_ = true;  // the window, nearly
   if (range_window_) {  // no trigonometry
     range_mid_ = to_window_;
+  } else if (lo_direction) {
+    // The middle direction bisects the ends'; the half-width, widened by kRangeTol as above.
+    const Vec2 mid = sum.normalized(), &u = *lo_direction;
+    const double c = u.dot(mid), s = cross(u, mid);
+    range_mid_ = Rotation::between(Vec2::UnitX(), mid);
+    range_half_ = Rotation::between(Vec2::UnitX(), Vec2(c - s * kRangeTol, s + c * kRangeTol));
   } else {
     range_mid_ = Rotation(0.5 * (p_lo + p_hi));
     range_half_ = Rotation(half);
@@ -722,13 +732,23 @@ Pose Solver::solve(double q) {
   point_events(false);
   pivot_face_events();
   double want = lo_;
+  const detail::PitchEvent* top_B = nullptr;
   for (const auto& ev : ws_.events)
-    if (ev.feature == Feature::B_tip) want = std::max(want, ev.pitch - kWitnessGap - kRangeTol);
+    if (ev.feature == Feature::B_tip && ev.pitch - kWitnessGap - kRangeTol > want)
+      want = ev.pitch - kWitnessGap - kRangeTol, top_B = &ev;
+  // The pitch `want` as a direction: the event's (from its point) turned down by kWitnessGap +
+  // kRangeTol (cosine and sine to double precision by their series' first two terms).
+  Vec2 want_direction = Vec2::UnitX();
+  if (top_B) {
+    constexpr double g = kWitnessGap + kRangeTol;
+    const Vec2 d = top_B->point_W - p_A_, e = Vec2(rel_.B.dot(d), cross(rel_.B, d)).normalized();
+    want_direction = Rotation::between(Vec2::UnitX(), e)(Vec2(1 - g * g / 2, -(g - g * g * g / 6)));
+  }
   double searched = hi_ + kRangeTol;  // every event above this is in the events
   Walk w;
   while (true) {
     const std::size_t before = ws_.events.size();
-    set_range(want, searched);
+    set_range(want, searched, top_B && searched > hi_ ? &want_direction : nullptr);
     point_events(true);
     vertex_events();
     tangency_events(PieceKind::arc);
