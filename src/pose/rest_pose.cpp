@@ -204,6 +204,7 @@ class Solver {
   // The directions of each segment's points over the range, made where vertices or arcs need them.
   std::array<Cone, 3> segment_cone_;
   bool has_arcs_ = false;
+  double top_ = kInf;  // no piece within reach rises above this
   Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
   // the tests of the intervals those did not split, at the same pitches.
@@ -612,9 +613,11 @@ bool Solver::free_at(double pitch) const {
   // first, then leg A, then the spine. Below the rest pitch, where most tests find the robot not
   // free, tip B is usually what went in, and the test stops at the first segment inside. (Trying
   // first the segment found inside last cost more than it saved.)
+  // A segment wholly above every piece within reach (the spine, most often) is not inside.
   const auto segs = placed_segments(rel_, p_A_, Rotation(pitch));
   for (int k : {2, 0, 1})
-    if (piece::enters_solid(t_, ws_.pieces, segs[k], kTouchTol)) return false;
+    if (std::min(segs[k].a.y(), segs[k].b.y()) <= top_ && piece::enters_solid(t_, ws_.pieces, segs[k], kTouchTol))
+      return false;
   return true;
 }
 
@@ -719,7 +722,14 @@ Pose Solver::solve(double q) {
   ws_.events.clear();
   if (rest_on_one_line(pose, reach + margin)) return pose;
   ws_.events.clear();
-  has_arcs_ = std::any_of(ws_.pieces.begin(), ws_.pieces.end(), [](const Piece& pc) { return pc.kind == PieceKind::arc; });
+  has_arcs_ = false;
+  top_ = -kInf;
+  for (const Piece& pc : ws_.pieces) {
+    has_arcs_ = has_arcs_ || pc.kind == PieceKind::arc;
+    top_ = std::max({top_, pc.p0.y(), pc.p1.y(), pc.kind == PieceKind::arc    ? pc.centre.y() + pc.radius
+                                                  : pc.kind == PieceKind::smooth ? t_.smooth_bounds().h_hi
+                                                                                 : -kInf});
+  }
   set_range(lo_, hi_);
   // Only the events above the rest pitch, and the interval under it, decide the rest pose. Tip
   // B's events and the pivot's faces are found over the whole window; the others (the hips', the
