@@ -109,19 +109,29 @@ inline bool guard_positive(const Certificate& cert, const ValueSlope& fc, double
 
 // Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
 // method from x (f there is fx), Halley's where f″ is given (one step fewer or two from a cell's
-// centre), kept inside the shrinking bracket by bisection.
+// centre), kept inside the shrinking bracket by bisection. Halley's step leaves an error of about
+// K·e³ from an error e, which the step measures, with K = |f‴/(6f′) − (f″/(2f′))²| ≤
+// m3/(6|f′|) + (f″/(2f′))² (|f‴| ≤ m3): once that is a tenth of double precision at x, the
+// step's result is the root, and f is not evaluated there again to find its next step negligible.
 template <class F>
-double newton_in_bracket(const F& f, double a, double b, double fa, double x, ValueSlope fx) {
+double newton_in_bracket(const F& f, double a, double b, double fa, double x, ValueSlope fx, double m3) {
   const bool negative_at_a = fa < 0;
   for (int i = 0; i < 200; ++i) {
     if (fx.f == 0.0) return x;
     if ((fx.f < 0) == negative_at_a) a = x;
     else b = x;
-    const double step = fx.d2f == fx.d2f ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f)
-                                          : fx.f / fx.df;
+    const bool halley = fx.d2f == fx.d2f;
+    const double step = halley ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f) : fx.f / fx.df;
     double next = x - step;
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - x) <= 4e-16 * std::max(1.0, std::abs(x)) || !(b > a)) return next;
+    const double scale = std::max(1.0, std::abs(x));
+    if (!(next > a && next < b)) {
+      next = 0.5 * (a + b);
+    } else if (halley && std::abs(step) <= 1e-4 * scale) {
+      const double half_curvature = 0.5 * fx.d2f / fx.df;
+      const double e = std::abs(step), k = m3 / (6 * std::abs(fx.df)) + half_curvature * half_curvature;
+      if (k * e * e * e <= 1e-17 * scale) return next;
+    }
+    if (std::abs(next - x) <= 4e-16 * scale || !(b > a)) return next;
     x = next;
     fx = f(x);
   }
@@ -157,7 +167,7 @@ struct Isolator {
       // f′ keeps its sign: at most one root, bracketed by the ends (a root at b belongs to the
       // next cell, or to the caller at the last end).
       if (fa.f == 0.0) out.push_back(a);
-      else if (opposite(fa.f, fb.f)) out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc));
+      else if (opposite(fa.f, fb.f)) out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc, cert.m3));
       return;
     }
     if (b - a <= min_width) {

@@ -1,6 +1,7 @@
 // Certified root isolation (src/numeric/roots.*): every root of functions whose roots are known in
 // closed form, simple and double, with the global bound alone and with Taylor's local bound; the
-// guard; and the certified dip test. The local bound must cost fewer evaluations, never a root.
+// guard; and the certified dip test. The local bound must cost fewer evaluations, never a root, and
+// Halley's steps stop once their error bound says the root is found.
 #include "numeric/roots.hpp"
 
 #include <gtest/gtest.h>
@@ -69,6 +70,22 @@ TEST(IsolateRoots, TaylorsLocalBoundCostsFewerEvaluations) {
   ASSERT_EQ(r_global.size(), sine_roots(k, c, a, b).size());
   ASSERT_EQ(r_local.size(), r_global.size());
   EXPECT_LT(local.calls, global.calls);
+}
+
+TEST(IsolateRoots, HalleyStopsWhenItsErrorBoundIsBelowRounding) {
+  // One root in a cell: f at its ends and centre, then Halley's steps. From the centre the first
+  // step leaves an error near (|f‴/(6f′)| + (f″/(2f′))²)·e³, the second one far below rounding:
+  // the bound says so, and f is not evaluated again to find a negligible third step.
+  for (double k : {1.0, 7.3, 60.0})
+    for (double c : {0.0, 0.3, -0.77, 0.5}) {
+      const double root = std::asin(c) / k;
+      const Counted f{k, c, true};
+      std::vector<double> got;
+      isolate_roots(f, root - 0.3 / k, root + 0.2 / k, {k * k, k * k * k}, 1e-9, got);
+      ASSERT_EQ(got.size(), 1u) << "k = " << k << ", c = " << c;
+      EXPECT_NEAR(got[0], root, 4e-16 * std::max(std::abs(root), 1 / k)) << "k = " << k << ", c = " << c;
+      EXPECT_LE(f.calls, 5) << "k = " << k << ", c = " << c;
+    }
 }
 
 TEST(IsolateRoots, FindsADoubleRoot) {

@@ -1252,6 +1252,42 @@ TEST(RestPoseRegression, LegATangentNearThePivotOnASinusoid) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Accuracy to rounding: tip B's contact on the seed's sinusoid against the contact equation solved
+// here in extended precision (long double, 64-bit significand), by Newton's method from the
+// solver's pitch. The pitch is a few units in the last place of 1 rad from it.
+
+TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
+  constexpr double kPitchRounding = 4e-16;  // rad
+  const SinusoidSpec s{0.02, 0.4, 0.0, 0.01};
+  const double Ls = 0.30, L1 = 0.10, L2 = 0.12;
+  const Model m = make_model(s, robot(Ls, L1, L2));
+  Workspace ws;
+  using Ld = long double;
+  const Ld a = s.amplitude, w = 2 * std::numbers::pi_v<Ld> / s.period, c = s.offset;
+  const auto h = [&](Ld x) { return a * std::sin(w * x) + c; };
+  const auto dh = [&](Ld x) { return a * w * std::cos(w * x); };
+  const Ld bx = Ls, by = L1 - L2;  // tip B from tip A in the body frame: the legs square to the spine
+  int checked = 0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double q = 0.4 * i / 1000;
+    const Pose p = rest_pose(m, ws, q);
+    if (p.status != PoseStatus::ok || p.contacts[1].feature != Feature::B_tip) continue;
+    // y_B(β) − h(x_B(β)) = 0, B = A + R(β)·b.
+    const Ld xa = q, ya = h(xa);
+    Ld beta = p.pitch;
+    for (int k = 0; k < 6; ++k) {
+      const Ld cb = std::cos(beta), sb = std::sin(beta), xb = xa + cb * bx - sb * by;
+      const Ld f = ya + sb * bx + cb * by - h(xb);
+      const Ld df = cb * bx - sb * by + dh(xb) * (sb * bx + cb * by);
+      beta -= f / df;
+    }
+    EXPECT_LE(static_cast<double>(std::abs(static_cast<Ld>(p.pitch) - beta)), kPitchRounding) << "q = " << q;
+    ++checked;
+  }
+  EXPECT_GT(checked, 900);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Property tests over random terrains, robots and q. Counts scale with FOOTING_PROPERTY_SCALE
 // (default 1: a few thousand poses in all, under a minute in Release).
 
