@@ -27,7 +27,7 @@ constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex
 constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
-constexpr double kRangeTol = 1e-9;     // pitch ranges searched for analytic tangencies overlap by this, rad
+constexpr double kRangeTol = 1e-9;     // pitch ranges searched for deferred events overlap by this, rad
 constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 
@@ -166,7 +166,7 @@ class Solver {
  private:
   bool place_foot_a(double q, Pose& pose);
   // The outcome of walking down the events: the rest pitch, and the pitch below it that was
-  // found not free (the bottom interval's midpoint).
+  // found not free (just under the rest pitch).
   struct Walk {
     NoPoseReason reason = NoPoseReason::none;
     double pitch = 0, below = 0;
@@ -742,14 +742,15 @@ Pose Solver::solve(double q) {
   point_events(false);
   pivot_face_events();
   double want = lo_;
-  const detail::PitchEvent* top_B = nullptr;
+  const detail::PitchEvent* top_B = nullptr;  // read before the events grow
   for (const auto& ev : ws_.events)
     if (ev.feature == Feature::B_tip && ev.pitch - kWitnessGap - kRangeTol > want)
       want = ev.pitch - kWitnessGap - kRangeTol, top_B = &ev;
   // The pitch `want` as a direction: the event's (from its point) turned down by kWitnessGap +
   // kRangeTol (cosine and sine to double precision by their series' first two terms).
+  const bool from_B = top_B != nullptr;
   Vec2 want_direction = Vec2::UnitX();
-  if (top_B) {
+  if (from_B) {
     constexpr double g = kWitnessGap + kRangeTol;
     const Vec2 d = top_B->point_W - p_A_, e = Vec2(rel_.B.dot(d), cross(rel_.B, d)).normalized();
     want_direction = Rotation::between(Vec2::UnitX(), e)(Vec2(1 - g * g / 2, -(g - g * g * g / 6)));
@@ -758,7 +759,7 @@ Pose Solver::solve(double q) {
   Walk w;
   while (true) {
     const std::size_t before = ws_.events.size();
-    set_range(want, searched, top_B && searched > hi_ ? &want_direction : nullptr);
+    set_range(want, searched, from_B && searched > hi_ ? &want_direction : nullptr);
     point_events(true);
     vertex_events();
     tangency_events(PieceKind::arc);
