@@ -173,7 +173,6 @@ class Solver {
   };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
   void set_range(double lo, double hi, const Vec2* lo_direction = nullptr);
-  bool maybe_in_range(const Vec2& u) const;
   void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
@@ -198,9 +197,9 @@ class Solver {
   Rotation to_window_{0.0};  // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   // The range's pitches within the window: within the turn range_half_ of range_mid_, widened by
-  // kRangeTol (the whole window when range_window_: within π/2 of θ_A).
+  // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
   Rotation range_mid_{0.0}, range_half_{0.0};
-  bool range_window_ = true;
+  Cone range_cone_;
   // The directions of each segment's points over the range, made where vertices or arcs need them.
   std::array<Cone, 3> segment_cone_;
   bool has_arcs_ = false;
@@ -271,11 +270,11 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
   range_lo_ = lo;
   range_hi_ = hi;
   const double p_lo = std::max(lo_, lo), p_hi = std::min(hi_, hi), half = 0.5 * (p_hi - p_lo) + kRangeTol;
-  range_window_ = half >= kPi / 2;
   const Vec2 sum = lo_direction ? Vec2(*lo_direction + Vec2(-to_window_.s, to_window_.c)) : Vec2::Zero();
-  if (lo_direction && !range_window_ && sum.squaredNorm() < 1e-6) range_window_ = true;  // the window, nearly
-  if (range_window_) {  // no trigonometry
+  // The whole window, or nearly (ends almost opposite): no trigonometry.
+  if (half >= kPi / 2 || (lo_direction && sum.squaredNorm() < 1e-6)) {
     range_mid_ = to_window_;
+    range_half_ = Rotation::between(Vec2::UnitX(), Vec2::UnitY());
   } else if (lo_direction) {
     // The middle direction bisects the ends'; the half-width, widened by kRangeTol as above.
     const Vec2 mid = sum.normalized(), &u = *lo_direction;
@@ -286,27 +285,17 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_mid_ = Rotation(0.5 * (p_lo + p_hi));
     range_half_ = Rotation(half);
   }
+  range_cone_ = point_cone(Vec2::UnitX());
   if (ws_.vertices.empty() && !has_arcs_) return;
-  const double rc = range_window_ ? 0.0 : range_half_.c, rs = range_window_ ? 1.0 : range_half_.s;
   for (int k = 0; k < 3; ++k) {
     const auto& d = m_.robot.from_tip_A().directions[k];
-    segment_cone_[k] = Cone::swept(range_mid_, rc, rs, d.mid, d.cos_half, d.sin_half);
+    segment_cone_[k] = Cone::swept(range_mid_, range_half_.c, range_half_.s, d.mid, d.cos_half, d.sin_half);
   }
 }
 
 // The directions of the robot point whose body direction is p_unit, over the range.
 Cone Solver::point_cone(const Vec2& p_unit) const {
-  return Cone::swept(range_mid_, range_window_ ? 0.0 : range_half_.c, range_window_ ? 1.0 : range_half_.s, p_unit, 1.0, 0.0);
-}
-
-// Whether the pitch whose direction is u (any length) may be in the range: those certainly
-// outside it need no arctangent, and the margin leaves the borderline ones to add's exact test.
-// No square root.
-bool Solver::maybe_in_range(const Vec2& u) const {
-  const double along = range_mid_.c * u.x() + range_mid_.s * u.y();
-  if (range_window_) return along > 0 || along * along < 1e-18 * u.squaredNorm();
-  const double c = range_half_.c - 1e-9;
-  return along > 0 && (c <= 0 || along * along >= c * c * u.squaredNorm());
+  return Cone::swept(range_mid_, range_half_.c, range_half_.s, p_unit, 1.0, 0.0);
 }
 
 void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
@@ -330,8 +319,7 @@ void Solver::point_events(bool deferred) {
     // The directions the range's pitches give the point: its own turned by the middle pitch,
     // ± half the range (within π/2 of it over the whole window, a half-plane).
     const Vec2 ahead = range_mid_(p) / rho;
-    const auto wanted = range_window_ ? piece::Directions::facing(ahead, 2e-9)
-                                      : piece::Directions::around(ahead, range_half_, 2e-9);
+    const auto wanted = piece::Directions::around(ahead, range_half_, 2e-9);
     std::optional<Cone> cone;  // for arcs
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
       const Piece& pc = ws_.pieces[i];
@@ -346,7 +334,7 @@ void Solver::point_events(bool deferred) {
       // spares the arctangent of those outside the range.
       for (const Vec2& x : hits) {
         const Vec2 d = x - p_A_;
-        if (maybe_in_range({p.dot(d), cross(p, d)})) add(angle_between(p, d), f, x, -1, i);
+        if (range_cone_.contains({p.dot(d), cross(p, d)})) add(angle_between(p, d), f, x, -1, i);
       }
     }
   }
@@ -380,7 +368,7 @@ void Solver::vertex_events() {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
         const Vec2 w = q0 + s * e;
-        if (maybe_in_range({w.dot(d), cross(w, d)})) add(angle_between(w, d), feature_on_segment(k, s), v, vi, -1);
+        if (range_cone_.contains({w.dot(d), cross(w, d)})) add(angle_between(w, d), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
@@ -429,7 +417,7 @@ void Solver::tangency_events(PieceKind kind) {
             if (!(touch.y() >= pc.centre.y() && touch.x() >= pc.p0.x() && touch.x() <= pc.p1.x()))
               continue;
             const Rotation rot = Rotation::between(ne, n);
-            if (!maybe_in_range({rot.c, rot.s})) continue;
+            if (!range_cone_.contains({rot.c, rot.s})) continue;
             if (inner(touch, rot)) add(rot.angle(), feature_on_segment(k, 0.5), touch, -1, i);
           }
         }

@@ -20,10 +20,6 @@ struct Directions {
   static Directions around(const Vec2& mid, const Rotation& half_turn, double slack) {
     return {half_turn.inverse(mid), half_turn(mid), slack, false};
   }
-  /// The directions within π/2 of unit vector `mid`, and `slack` beyond: a half-plane.
-  static Directions facing(const Vec2& mid, double slack) {
-    return {Vec2(mid.y(), -mid.x()), Vec2(-mid.y(), mid.x()), slack, false};
-  }
   bool contains(const Vec2& v) const {
     const double tol = slack * v.norm();
     return every || (cross(from, v) >= -tol && cross(v, to) >= -tol);
