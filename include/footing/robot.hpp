@@ -62,6 +62,9 @@ class Robot {
       double cos_half, sin_half;
     };
     std::array<Directions, 3> directions;
+    /// Each segment's polar angle as a line, from its first point to its second: leg A up from
+    /// tip A, the spine towards the nose, leg B down to its tip.
+    std::array<double, 3> line_angle;
   };
   const FromTipA& from_tip_A() const { return from_tip_A_; }
 

@@ -96,9 +96,10 @@ struct Jet {
 /// Bounds that hold everywhere on an analytic graph: h in [h_lo, h_hi], |h′| ≤ d1, |h″| ≤ d2,
 /// |h‴| ≤ d3, |h⁗| ≤ d4. They certify root isolation: a function of the terrain whose second
 /// derivative is bounded on an interval has no root there once its value outweighs its slope and
-/// curvature.
+/// curvature. slope_angle = atan d1, the steepest tangent's angle, read by every pose's search.
 struct JetBounds {
   double h_lo = 0, h_hi = 0, d1 = 0, d2 = 0, d3 = 0, d4 = 0;
+  double slope_angle = 0;
 };
 
 /// A point where the terrain's tangent jumps. t_in, t_out: unit tangents arriving and leaving

@@ -84,45 +84,6 @@ int priority(Feature f) {
 
 Vec2 tangent_of_normal(const Vec2& n) { return {n.y(), -n.x()}; }
 
-// The x extent of the points at distances [r0, r1] from c, at polar angles from φ0 to φ1
-// (counter-clockwise, φ1 − φ0 < 2π), with heights in [y0, y1]: a compact region whose extremes in
-// x are among its corners and its arcs' leftmost and rightmost points. Empty when lo > hi.
-std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, double phi0,
-                                             double phi1, double y0, double y1) {
-  const Vec2 u0 = unit(phi0), u1 = unit(phi1);
-  const bool wide = phi1 - phi0 >= kPi;
-  const auto in_angles = [&](const Vec2& v) {
-    const double tol = 1e-12 * v.norm();
-    return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol) : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
-  };
-  const auto in_band = [&](double y) { return y >= y0 && y <= y1; };
-  double lo = kInf, hi = -kInf;
-  const auto take = [&](double x) { lo = std::min(lo, x), hi = std::max(hi, x); };
-  for (double r : {r0, r1}) {
-    if (r <= 0) continue;
-    for (double side : {1.0, -1.0})
-      if (in_band(c.y()) && in_angles(Vec2(side * r, 0.0))) take(c.x() + side * r);
-    for (double y : {y0, y1}) {
-      const double dy = y - c.y();
-      if (std::abs(dy) > r) continue;
-      const double dx = std::sqrt(r * r - dy * dy);
-      for (double side : {1.0, -1.0})
-        if (in_angles(Vec2(side * dx, dy))) take(c.x() + side * dx);
-    }
-  }
-  for (const Vec2& u : {u0, u1}) {
-    for (double r : {r0, r1})
-      if (in_band(c.y() + r * u.y())) take(c.x() + r * u.x());
-    if (u.y() == 0) continue;
-    for (double y : {y0, y1}) {
-      const double r = (y - c.y()) / u.y();
-      if (r >= r0 && r <= r1) take(c.x() + r * u.x());
-    }
-  }
-  const double slack = 1e-9 * (1 + r1 + std::abs(c.x()));
-  return {lo - slack, hi + slack};
-}
-
 // The directions within a turn (cosine c, sine s) of the unit vector mid, widened against rounding:
 // those a robot point or segment can take over a range of pitches, every one when `all`. Tests
 // that spare the search of terrain no event in the range can come from. No square root but the
@@ -155,7 +116,51 @@ struct Cone {
     Cone wide{mid, c * cp - s * sp, s * cp + c * sp, false};
     return wide.s < 0 || wide.contains(D);
   }
+  // The unit directions of its clockwise and counter-clockwise edges (not `all`).
+  std::pair<Vec2, Vec2> edges() const {
+    return {Vec2(c * mid.x() + s * mid.y(), c * mid.y() - s * mid.x()).normalized(),
+            Vec2(c * mid.x() - s * mid.y(), c * mid.y() + s * mid.x()).normalized()};
+  }
 };
+
+// The x extent of the points at distances [r0, r1] from c, at polar angles in the cone, with
+// heights in [y0, y1]: a compact region whose extremes in x are among its corners and its arcs'
+// leftmost and rightmost points. Empty when lo > hi.
+std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, const Cone& cone, double y0,
+                                             double y1) {
+  const auto [u0, u1] = cone.edges();
+  const bool wide = cone.c < 0;  // over a half-turn between the edges
+  const auto in_angles = [&](const Vec2& v) {
+    const double tol = 1e-12 * v.norm();
+    return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol) : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
+  };
+  const auto in_band = [&](double y) { return y >= y0 && y <= y1; };
+  double lo = kInf, hi = -kInf;
+  const auto take = [&](double x) { lo = std::min(lo, x), hi = std::max(hi, x); };
+  for (double r : {r0, r1}) {
+    if (r <= 0) continue;
+    for (double side : {1.0, -1.0})
+      if (in_band(c.y()) && in_angles(Vec2(side * r, 0.0))) take(c.x() + side * r);
+    for (double y : {y0, y1}) {
+      const double dy = y - c.y();
+      if (std::abs(dy) > r) continue;
+      const double dx = std::sqrt(r * r - dy * dy);
+      for (double side : {1.0, -1.0})
+        if (in_angles(Vec2(side * dx, dy))) take(c.x() + side * dx);
+    }
+  }
+  for (const Vec2& u : {u0, u1}) {
+    for (double r : {r0, r1})
+      if (in_band(c.y() + r * u.y())) take(c.x() + r * u.x());
+    if (u.y() == 0) continue;
+    for (double y : {y0, y1}) {
+      const double r = (y - c.y()) / u.y();
+      if (r >= r0 && r <= r1) take(c.x() + r * u.x());
+    }
+  }
+  const double slack = 1e-9 * (1 + r1 + std::abs(c.x()));
+  return {lo - slack, hi + slack};
+}
 
 class Solver {
  public:
@@ -177,8 +182,8 @@ class Solver {
   void vertex_events();
   void tangency_events(PieceKind kind);
   template <class Inner>
-  void smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, double r_min,
-                         double r_max, int piece_i, const Inner& inner);
+  void smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
+                         const Inner& inner);
   void pivot_face_events();
   bool rest_on_one_line(Pose& pose, double reach);
   Walk walk();
@@ -200,9 +205,10 @@ class Solver {
   // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
   Rotation range_mid_{0.0}, range_half_{0.0};
   Cone range_cone_;
-  // The directions of each segment's points over the range, made where vertices or arcs need them.
+  // The directions of each segment's points over the range, made where vertices, arcs or
+  // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
-  bool has_arcs_ = false;
+  bool has_arcs_ = false, has_smooth_ = false;
   double top_ = kInf;  // no piece within reach rises above this
   Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
@@ -286,7 +292,7 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_half_ = Rotation(half);
   }
   range_cone_ = point_cone(Vec2::UnitX());
-  if (ws_.vertices.empty() && !has_arcs_) return;
+  if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
     const auto& d = m_.robot.from_tip_A().directions[k];
     segment_cone_[k] = Cone::swept(range_mid_, range_half_.c, range_half_.s, d.mid, d.cos_half, d.sin_half);
@@ -422,7 +428,7 @@ void Solver::tangency_events(PieceKind kind) {
           }
         }
       } else if (pc.kind == PieceKind::smooth) {
-        smooth_tangencies(k, segs[k], c_s, angle_of(e), r_min, r_max, i, inner);
+        smooth_tangencies(k, e, c_s, r_min, r_max, i, inner);
       }
     }
   }
@@ -438,14 +444,16 @@ void Solver::tangency_events(PieceKind kind) {
 // (|h′| ≤ D, D ≥ 1) certify the search. Only pitches in (range_lo_, range_hi_] are wanted: the
 // pitch is atan h′ plus a constant, so that bounds h′, a second guard.
 template <class Inner>
-void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi_e, double r_min,
-                               double r_max, int piece_i, const Inner& inner) {
+void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
+                               const Inner& inner) {
   const Piece& pc = ws_.pieces[piece_i];
+  const auto& from_A = m_.robot.from_tip_A();
+  const double phi_e = from_A.line_angle[k];
   const JetBounds jb = t_.smooth_bounds();
   const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
   // The pitches side σ can give, centre + atan h′ (|h′| ≤ d1), against the range wanted: the
   // cheapest test first.
-  const double half = std::atan(jb.d1);
+  const double half = jb.slope_angle;
   const auto centre_of = [&](double sign) { return wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_); };
   const auto reaches = [&](double sign) {
     const double centre = centre_of(sign);
@@ -454,12 +462,9 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   if (!reaches(1.0) && (c_s == 0.0 || !reaches(-1.0))) return;
   const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
   double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
-  // At a pitch in (p_lo, p_hi] the segment's points lie at polar angles about the pivot of their
-  // body-frame angles (a range under π: a segment off the pivot) plus the pitch.
-  if (p_hi - p_lo < kPi) {
-    const double a_a = seg.a.norm() > 0 ? angle_of(seg.a) : angle_of(seg.b), d = wrap_near(angle_of(seg.b) - a_a, 0.0);
-    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, p_lo + a_a + std::min(0.0, d) - kRangeTol,
-                                                 p_hi + a_a + std::max(0.0, d) + kRangeTol, jb.h_lo, jb.h_hi);
+  // At a pitch in the range the segment's points lie in its cone of directions about the pivot.
+  if (!segment_cone_[k].all) {
+    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, segment_cone_[k], jb.h_lo, jb.h_hi);
     x_lo = std::max(x_lo, e_lo);
     x_hi = std::min(x_hi, e_hi);
     if (!(x_lo < x_hi)) return;
@@ -486,12 +491,19 @@ void Solver::smooth_tangencies(int k, const Segment& seg, double c_s, double phi
   }
   const double d_lo = std::max(d_min, gap);
   const double min_width = t_.sample_step() / 1024.0;
+  const auto pitch_edges = range_cone_.edges();
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
     if (!reaches(sign)) continue;
-    const double centre = centre_of(sign);
-    const double a_lo = p_lo - centre - kRangeTol, a_hi = p_hi - centre + kRangeTol;
-    const double u_lo = a_lo <= -kPi / 2 ? -kInf : std::tan(a_lo), u_hi = a_hi >= kPi / 2 ? kInf : std::tan(a_hi);
+    // The slopes the range's pitches give the tangent, tan(pitch − centre), from the directions
+    // of its ends turned by the segment's (turned a half-turn more on side −1): ±∞ where an end
+    // is a quarter turn or more from the centre.
+    const auto slope = [&](const Vec2& end, double unbounded) {
+      const Vec2 v = sign * Vec2(end.x() * e.x() - end.y() * e.y(), end.x() * e.y() + end.y() * e.x());
+      return v.x() > 0 ? v.y() / v.x() : unbounded;
+    };
+    const double u_lo = range_cone_.all ? -kInf : slope(pitch_edges.first, -kInf);
+    const double u_hi = range_cone_.all ? kInf : slope(pitch_edges.second, kInf);
     // Where h″ > 0 the tangent line runs inside the solid on both sides of X: the robot is not
     // free there at that pitch or near it, so the event changes nothing. Guard: h″ ≤ 0.
     const auto chi = [&](double x) {
@@ -710,10 +722,11 @@ Pose Solver::solve(double q) {
   ws_.events.clear();
   if (rest_on_one_line(pose, reach + margin)) return pose;
   ws_.events.clear();
-  has_arcs_ = false;
+  has_arcs_ = has_smooth_ = false;
   top_ = -kInf;
   for (const Piece& pc : ws_.pieces) {
     has_arcs_ = has_arcs_ || pc.kind == PieceKind::arc;
+    has_smooth_ = has_smooth_ || pc.kind == PieceKind::smooth;
     top_ = std::max({top_, pc.p0.y(), pc.p1.y(), pc.kind == PieceKind::arc    ? pc.centre.y() + pc.radius
                                                   : pc.kind == PieceKind::smooth ? t_.smooth_bounds().h_hi
                                                                                  : -kInf});

@@ -85,6 +85,8 @@ Robot compile(const RobotSpec& s) {
     const Vec2 u = (k == 0 ? segments[k].b : segments[k].a).normalized(), v = segments[k].b.normalized();
     const Vec2 mid = (u + v).normalized();
     f.directions[k] = {mid, u.dot(mid), std::abs(cross(u, mid))};
+    const Vec2 along = segments[k].b - segments[k].a;
+    f.line_angle[k] = angle_of(along / along.norm());
   }
   return r;
 }

@@ -105,7 +105,8 @@ class Sinusoid : public Analytic<SinusoidSpec> {
  public:
   explicit Sinusoid(SinusoidSpec s) : Analytic(s), omega_(2 * kPi / s.period) {
     const double a = std::abs(spec_.amplitude), w = omega_;
-    bounds_ = {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w};
+    bounds_ = {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w,
+               std::atan(a * w)};
   }
   TerrainKind kind() const override { return TerrainKind::sinusoid; }
   Jet smooth_jet(double x) const override {
@@ -153,6 +154,7 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
       bounds_.d3 += c * k * k * k;
       bounds_.d4 += c * k * k * k * k;
     }
+    bounds_.slope_angle = std::atan(bounds_.d1);
     groups_.assign((series_.a.size() - 1 + 3) / 4, Group{});
     for (std::size_t n = 1; n < series_.a.size(); ++n) {
       const double k = series_.omega * static_cast<double>(n);
