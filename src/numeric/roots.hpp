@@ -107,6 +107,17 @@ inline bool guard_positive(const Certificate& cert, const ValueSlope& fc, double
   return false;
 }
 
+// Whether f certainly has no root within w of x: its value fx there outweighs what its slope and
+// the bounds allow it to change.
+inline bool clear_of_roots(const Certificate& cert, const ValueSlope& fx, double w) {
+  return std::abs(fx.f) > std::abs(fx.df) * w * (1 + kBoundSlack) + CellBounds(cert, fx, w).value;
+}
+
+// Whether f stays at or above `threshold` within w of x.
+inline bool stays_above(const Certificate& cert, const ValueSlope& fx, double w, double threshold) {
+  return fx.f - std::abs(fx.df) * w * (1 + kBoundSlack) - CellBounds(cert, fx, w).value >= threshold;
+}
+
 // Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
 // method from x (f there is fx), Halley's where f″ is given (one step fewer or two from a cell's
 // centre), kept inside the shrinking bracket by bisection. Halley's step leaves an error of about
@@ -158,6 +169,12 @@ struct Isolator {
 
   void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
     const double w = 0.5 * (b - a), c = a + w;
+    // Each end decides the half of the cell nearer it as the centre would decide the whole: where
+    // both halves hold no wanted root, f is not evaluated at the centre (most cells a split
+    // leaves are decided so).
+    if ((clear_of_roots(cert, fa, w) || guard_positive(cert, fa, w)) &&
+        (clear_of_roots(cert, fb, w) || guard_positive(cert, fb, w)))
+      return;
     const ValueSlope fc = f(c);
     if (guard_positive(cert, fc, w)) return;  // no wanted root here
     const CellBounds cb(cert, fc, w);
@@ -209,6 +226,8 @@ struct Dipper {
 
   bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
     const double w = 0.5 * (b - a), c = a + w;
+    // As in Isolator: the ends, each over its half, may decide the cell without its centre.
+    if (stays_above(cert, fa, w, threshold) && stays_above(cert, fb, w, threshold)) return false;
     const ValueSlope fc = f(c);
     if (fc.f < threshold) return true;
     const CellBounds cb(cert, fc, w);

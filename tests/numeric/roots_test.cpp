@@ -72,6 +72,35 @@ TEST(IsolateRoots, TaylorsLocalBoundCostsFewerEvaluations) {
   EXPECT_LT(local.calls, global.calls);
 }
 
+// The evaluations of a search that decides every cell by its centre alone, for a function with no
+// root in [a, b] (|f″| ≤ m2, |f‴| ≤ m3): the centre, then both halves unless the centre's value
+// outweighs what f can change over the cell, or f′ cannot vanish there (f monotone: its ends,
+// of one sign, decide it). The ends of [a, b] are not counted.
+long centre_only_evaluations(const Counted& f, double a, double b, double m2, double m3) {
+  const double w = 0.5 * (b - a), c = a + w;
+  const ValueSlope v = f(c);
+  const double d2 = std::abs(v.d2f);
+  const double value = std::min(0.5 * m2 * w * w, (0.5 * d2 + m3 * w / 6) * w * w);
+  const double slope = std::min(m2 * w, (d2 + 0.5 * m3 * w) * w);
+  if (std::abs(v.f) > std::abs(v.df) * w + value || std::abs(v.df) > slope) return 1;
+  return 1 + centre_only_evaluations(f, a, c, m2, m3) + centre_only_evaluations(f, c, b, m2, m3);
+}
+
+TEST(IsolateRoots, EachEndDecidesTheHalfNearerIt) {
+  // sin(kx) − c with c just above 1: no root, and cells must be small near every crest. A cell's
+  // ends decide its halves as its centre decides it whole: a search that lets them evaluates f at
+  // fewer centres (about 0.85–0.9× here), and never at more.
+  for (double k : {50.0, 200.0})
+    for (double c : {1.001, 1.0001}) {
+      const Counted f{k, c, true}, reference{k, c, true};
+      std::vector<double> got;
+      isolate_roots(f, 0.0, 1.0, {k * k, k * k * k}, 1e-9, got);
+      EXPECT_TRUE(got.empty()) << "k = " << k << ", c = " << c;
+      const long centres = centre_only_evaluations(reference, 0.0, 1.0, k * k, k * k * k);
+      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres)) << "k = " << k << ", c = " << c << ": " << centres << " centres";
+    }
+}
+
 TEST(IsolateRoots, HalleyStopsWhenItsErrorBoundIsBelowRounding) {
   // One root in a cell: f at its ends and centre, then Halley's steps. From the centre the first
   // step leaves an error near (|f‴/(6f′)| + (f″/(2f′))²)·e³, the second one far below rounding:
@@ -127,6 +156,19 @@ TEST(IsolateRoots, KeepsEveryRootWhereTheGuardIsNotPositive) {
     // Only roots: |sin x| within a few ulps of x.
     for (double x : got) EXPECT_LE(std::abs(std::sin(x)), 4e-16 * x) << x;
   }
+}
+
+TEST(DipsBelow, EachEndDecidesTheHalfNearerIt) {
+  // sin(kx) − c stays above −1 − c − δ by δ at every trough: no dip, and cells must be small near
+  // every trough. f − threshold is sin(kx) + 1 + δ, the reference's function.
+  for (double k : {50.0, 200.0})
+    for (double delta : {1e-3, 1e-4}) {
+      const double c = 0.3;
+      const Counted f{k, c, true}, reference{k, -1 - delta, true};
+      EXPECT_FALSE(dips_below(f, 0.0, 1.0, {k * k, k * k * k}, -1 - c - delta, 1e-9)) << "k = " << k;
+      const long centres = centre_only_evaluations(reference, 0.0, 1.0, k * k, k * k * k);
+      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres)) << "k = " << k << ", delta = " << delta << ": " << centres << " centres";
+    }
 }
 
 TEST(DipsBelow, DecidesAMinimumJustAboveOrBelowTheThreshold) {
