@@ -79,6 +79,9 @@ struct PitchEvent {
 struct Workspace {
   std::vector<Piece> pieces;
   std::vector<Vertex> vertices;
+  /// The pieces a pose fetches, before they replace `pieces`: the next pose of a sweep most often
+  /// fetches the same ones, whose vertices are then those already found.
+  std::vector<Piece> fetched;
   std::vector<detail::PitchEvent> events;
   std::vector<double> samples;
   std::vector<Vec2> points;

@@ -63,6 +63,18 @@ std::array<Segment, 3> placed_segments(const Relative& rel, const Vec2& p_A, con
   return {Segment{p_A, h1}, Segment{h1, h2}, Segment{h2, p_A + rot(rel.B)}};
 }
 
+// Whether two lists hold the same line and arc pieces, in order (false with an analytic piece).
+bool same_lines_and_arcs(const std::vector<Piece>& a, const std::vector<Piece>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Piece &u = a[i], &v = b[i];
+    if (u.kind == PieceKind::smooth || u.kind != v.kind || u.index != v.index || u.p0 != v.p0 || u.p1 != v.p1 ||
+        u.centre != v.centre || u.radius != v.radius)
+      return false;
+  }
+  return true;
+}
+
 // Feature of a point at parameter s along relative segment k (0: leg A, 1: spine, 2: leg B).
 Feature feature_on_segment(int k, double s) {
   if (k == 0) return s >= 1 - kEndTol ? Feature::spine : Feature::A_leg;
@@ -707,9 +719,15 @@ Pose Solver::solve(double q) {
   }
   const double reach = std::max({rel_.H1.norm(), rel_.H2.norm(), rel_.B.norm()});
   const double margin = 1e-6 * (1 + reach);
-  t_.pieces(q - reach - margin, q + reach + margin, ws_.pieces);
-  ws_.vertices.clear();
-  piece::vertices_between(t_, ws_.pieces, ws_.vertices);
+  // The vertices of the pieces within reach: the last pose's where its pieces were the same
+  // lines and arcs, whose vertices depend on nothing else (whatever terrain they came from).
+  t_.pieces(q - reach - margin, q + reach + margin, ws_.fetched);
+  const bool same = ws_.fetched.size() > 1 && same_lines_and_arcs(ws_.fetched, ws_.pieces);
+  std::swap(ws_.fetched, ws_.pieces);
+  if (!same) {
+    ws_.vertices.clear();
+    piece::vertices_between(t_, ws_.pieces, ws_.vertices);
+  }
   if (!place_foot_a(q, pose)) {
     pose.reason = NoPoseReason::outside_terrain;
     return pose;

@@ -1256,6 +1256,50 @@ TEST(RestPoseRegression, LegATangentNearThePivotOnASinusoid) {
 // here in extended precision (long double, 64-bit significand), by Newton's method from the
 // solver's pitch. The pitch is a few units in the last place of 1 rad from it.
 
+// The pose on a shared workspace, against a fresh one's, bit for bit.
+void expect_as_fresh(const Model& m, Workspace& shared, double q, int& poses) {
+  Workspace fresh;
+  const Pose want = rest_pose(m, fresh, q), got = rest_pose(m, shared, q);
+  ASSERT_EQ(got.status, want.status) << "q = " << q;
+  ASSERT_EQ(shared.vertices.size(), fresh.vertices.size()) << "q = " << q;
+  for (std::size_t v = 0; v < fresh.vertices.size(); ++v)
+    EXPECT_EQ(shared.vertices[v].point, fresh.vertices[v].point) << "q = " << q << ", vertex " << v;
+  if (want.status != PoseStatus::ok) return;
+  ++poses;
+  EXPECT_EQ(got.pitch, want.pitch) << "q = " << q;
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_EQ(got.contacts[c].feature, want.contacts[c].feature) << "q = " << q;
+    EXPECT_EQ(got.contacts[c].point_W, want.contacts[c].point_W) << "q = " << q;
+    EXPECT_EQ(got.contacts[c].on_vertex, want.contacts[c].on_vertex) << "q = " << q;
+    EXPECT_EQ(got.contacts[c].normal_W, want.contacts[c].normal_W) << "q = " << q;
+  }
+}
+
+TEST(RestPoseWorkspace, ReusedAcrossPosesAndTerrainsSolvesAsAFreshOne) {
+  // A workspace keeps the last pose's pieces and vertices, and reuses the vertices where the next
+  // pose fetches the same pieces. On one workspace: a sweep along each of four terrains (the
+  // window sliding over their pieces), the terrains in turn at each q, each twice (the same
+  // pieces), two of them after one another with as many pieces, and jumps of about a period (as
+  // many pieces, shifted). Every pose and vertex must be what a fresh workspace gives, bit for bit.
+  const RobotSpec rb = robot(0.3, 0.1, 0.12);
+  const std::vector<Model> models = {make_model(CylindersSpec{0.05, 0.05, {}}, rb),
+                                     make_model(ZigzagSpec{deg(30), 0.1, 0.05}, rb),
+                                     make_model(CylindersSpec{0.05, 0.08, {}}, rb),
+                                     make_model(ZigzagSpec{deg(30), 0.1, 0.0}, rb)};
+  Workspace shared;
+  int poses = 0;
+  for (const Model& m : models)
+    for (int i = 0; i <= 400; ++i) expect_as_fresh(m, shared, -0.2 + 0.001 * i, poses);
+  for (int i = 0; i <= 100; ++i)
+    for (const Model& m : models)
+      for (int twice = 0; twice < 2; ++twice) expect_as_fresh(m, shared, -0.2 + 0.004 * i, poses);
+  // Jumps of about a period: as many pieces, shifted.
+  for (const Model& m : models)
+    for (int i = 0; i <= 100; ++i)
+      for (double jump : {0.0, 0.15, 0.25, 0.4}) expect_as_fresh(m, shared, -0.2 + 0.003 * i + jump, poses);
+  EXPECT_GT(poses, 3000);
+}
+
 TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
   constexpr double kPitchRounding = 4e-16;  // rad
   const SinusoidSpec s{0.02, 0.4, 0.0, 0.01};
