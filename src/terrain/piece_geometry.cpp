@@ -62,8 +62,10 @@ struct Ranges {
   const std::pair<double, double>* end() const { return r.data() + n; }
   void add(double lo, double hi) {
     if (!(hi >= lo)) return;
-    r[n++] = {lo, hi};
-    std::sort(r.begin(), r.begin() + n);
+    // Into its place among the sorted ones (at most three: an insertion, not a sort).
+    int j = n++;
+    for (; j > 0 && std::pair(lo, hi) < r[j - 1]; --j) r[j] = r[j - 1];
+    r[j] = {lo, hi};
     int k = 0;
     for (int i = 1; i < n; ++i) {
       if (r[i].first <= r[k].second) r[k].second = std::max(r[k].second, r[i].second);
