@@ -18,15 +18,16 @@ footing::Model model_of(const char* example) {
       footing::load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + example).model);
 }
 
-// Runs `stage(model, ws, q)` once per iteration, q stepping over [q_from, q_to].
+// Runs `stage(model, ws, q)` once per iteration, q stepping over [q_from, q_to] in `steps` values
+// (257: poses far enough apart that each is solved as if alone).
 template <class Stage>
-void over_q(benchmark::State& state, const char* example, double q_from, double q_to, Stage stage) {
+void over_q(benchmark::State& state, const char* example, double q_from, double q_to, Stage stage,
+            int steps = 257) {
   const footing::Model model = model_of(example);
   footing::Workspace ws;
-  constexpr int kSteps = 257;
   int i = 0;
   for (auto _ : state) {
-    const double q = q_from + (q_to - q_from) * (i % kSteps) / (kSteps - 1);
+    const double q = q_from + (q_to - q_from) * (i % steps) / (steps - 1);
     benchmark::DoNotOptimize(stage(model, ws, q));
     ++i;
   }
@@ -38,6 +39,14 @@ void rest_pose(benchmark::State& state, const char* example, double q_from, doub
 
 void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
   over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); });
+}
+
+// The full analysis along a fine sweep, 100 001 q a period as the Python comparison's: the
+// tangency searches there are shown clear for the next poses (docs/terrain-and-pose.md).
+void full_analysis_fine(benchmark::State& state, const char* example, double q_from, double q_to) {
+  over_q(
+      state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); },
+      100001);
 }
 
 void map_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
@@ -110,6 +119,8 @@ void independent_threads(benchmark::State& state) {
 FOOTING_ON_EVERY_TERRAIN(rest_pose);
 FOOTING_ON_EVERY_TERRAIN(full_analysis);
 FOOTING_ON_EVERY_TERRAIN(map_analysis);
+BENCHMARK_CAPTURE(full_analysis_fine, sinusoid, "sinusoid.yaml", 0.0, 0.4);
+BENCHMARK_CAPTURE(full_analysis_fine, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
 BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(independent_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 

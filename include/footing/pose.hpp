@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -73,6 +75,20 @@ struct PitchEvent {
   int vertex = -1;  ///< index into the workspace's vertices when the terrain touches with a vertex
   int piece = -1;   ///< index into the workspace's pieces otherwise
 };
+
+/// A region one robot segment's tangency search on an analytic terrain, on one side, was shown to
+/// find nothing over, with room for the next poses of a fine sweep (the rest pose's
+/// smooth_tangencies, covers): the pitches mid ± half, the pivots within `margin` of (x_A, y_A)
+/// (and within margin/2 in the tangent's offset), x within `gap` of x_A left out.
+struct TangencyClear {
+  std::shared_ptr<const Terrain> terrain;  ///< null: nothing shown
+  double c_s = 0, r_min = 0, r_max = 0;   ///< the segment's offset and distances from the pivot
+  std::array<double, 4> body{};           ///< its directions in the body: middle, cosine and sine of half
+  double x_A = 0, y_A = 0, margin = 0, gap = 0;
+  double mid_c = 1, mid_s = 0, half_c = 1, half_s = 0;  ///< the pitch range's middle and half-width
+  int wait = 0;      ///< searches to wait after one that could not be shown clear
+  int failures = 0;  ///< such searches in a row
+};
 }  // namespace detail
 
 /// Scratch memory for the pose stages; one per thread, reused from pose to pose.
@@ -85,6 +101,14 @@ struct Workspace {
   std::vector<detail::PitchEvent> events;
   std::vector<double> samples;
   std::vector<Vec2> points;
+  /// Per robot segment and side: a region its tangency search on an analytic terrain was shown
+  /// to find nothing over, with room for the next poses of a fine sweep.
+  std::array<std::array<detail::TangencyClear, 2>, 3> tangency_clear;
+  std::vector<Piece> room_pieces;  ///< the pieces a TangencyClear's region reaches
+  /// The last pose's pivot (foot A's tip), to tell a fine sweep's next pose.
+  Vec2 pivot = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Tangency searches spared, counted: those a TangencyClear answered.
+  long tangency_searches_spared = 0;
 };
 
 /// Stage `rest_pose`: foot A at x = q on the terrain; lowers the nose from the highest free pitch

@@ -255,6 +255,45 @@ bool dips_below(const F& f, double a, double b, const Certificate& cert, double 
   return detail::Dipper<F>{f, cert, threshold, min_width}.cell(a, fa, b, fb);
 }
 
+namespace detail {
+
+// Whether |f| > margin within w of x, or a guard is certainly positive there.
+inline bool clear_by(const Certificate& cert, const ValueSlope& fx, double w, double margin) {
+  return std::abs(fx.f) - std::abs(fx.df) * w * (1 + kBoundSlack) - CellBounds(cert, fx, w).value >
+             margin * (1 + kBoundSlack) ||
+         guard_positive(cert, fx, w);
+}
+
+template <class F>
+struct Clearer {
+  const F& f;
+  const Certificate& cert;
+  double margin, min_width;
+
+  bool cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
+    const double w = 0.5 * (b - a), c = a + w;
+    if (clear_by(cert, fa, w, margin) && clear_by(cert, fb, w, margin)) return true;
+    const ValueSlope fc = f(c);
+    if (clear_by(cert, fc, w, margin)) return true;
+    // Within the margin at a point no guard excludes, or too narrow to decide: give up.
+    if ((std::abs(fc.f) <= margin && !(fc.guard[0] > 0) && !(fc.guard[1] > 0)) || b - a <= min_width) return false;
+    return this->cell(a, fa, c, fc) && this->cell(c, fc, b, fb);
+  }
+};
+
+}  // namespace detail
+
+/// Whether |f| > margin at every x in [a, b] where no guard is certainly positive, certified by
+/// `cert` over [a, b]: then every function within margin of f there has no root but where a
+/// guard is positive. False where that cannot be shown down to cells of `min_width`, and at once
+/// where |f| ≤ margin at a point no guard excludes (it gives up early where f comes near zero).
+template <class F>
+bool clear_of(const F& f, double a, double b, const Certificate& cert, double margin, double min_width) {
+  if (!(b >= a)) return true;
+  const ValueSlope fa = f(a), fb = f(b);
+  return detail::Clearer<F>{f, cert, margin, min_width}.cell(a, fa, b, fb);
+}
+
 /// Location of the minimum of f on [a, b], f sampled every `step` then refined where f′
 /// changes sign. Returns the x of the least value.
 double find_minimum(const Function& f, double a, double b, double step);

@@ -30,6 +30,16 @@ constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terra
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for deferred events overlap by this, rad
 constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
+// A fine sweep's tangency searches on analytic terrain are shown clear with room for the next
+// poses (smooth_tangencies): χ by this much of the segment's reach, m/m; the pitch range widened
+// by this turn, rad; the x region by the margin; a sweep is fine where the pivot moved χ by under
+// 1/16 of the margin since the last pose; after a failure, this many searches are not retried
+// (twice as many after each further failure in a row).
+constexpr double kSweepMargin = 1e-3;
+constexpr double kSweepMarginLimit = 1e-2;
+constexpr double kSweepPoses = 16;
+constexpr double kSweepTurn = 1e-3;
+constexpr int kSweepWait = 16;
 
 // Body-frame points relative to tip A (the pivot).
 struct Relative {
@@ -137,8 +147,9 @@ struct Cone {
 
 // The x extent of the points at distances [r0, r1] from c, at polar angles in the cone, with
 // heights in [y0, y1]: a compact region whose extremes in x are among its corners and its arcs'
-// leftmost and rightmost points. Empty when lo > hi.
-std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, const Cone& cone, double y0,
+// leftmost and rightmost points. Empty when lo > hi. Inlined into the hot tangency search, as it
+// was when it had one caller.
+[[gnu::always_inline]] inline std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, const Cone& cone, double y0,
                                              double y1) {
   const auto [u0, u1] = cone.edges();
   const bool wide = cone.c < 0;  // over a half-turn between the edges
@@ -196,6 +207,7 @@ class Solver {
   template <class Inner>
   void smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
                          const Inner& inner);
+  bool covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max, double d_lo) const;
   void pivot_face_events();
   bool rest_on_one_line(Pose& pose, double reach);
   Walk walk();
@@ -221,6 +233,8 @@ class Solver {
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
   bool has_arcs_ = false, has_smooth_ = false;
+  bool first_pass_ = false;  // the first range of deferred events, from the top of the window
+  Vec2 previous_pivot_ = Vec2::Zero();  // the workspace's last pose's (NaN: none)
   double top_ = kInf;  // no piece within reach rises above this
   Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
@@ -473,40 +487,114 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   };
   if (!reaches(1.0) && (c_s == 0.0 || !reaches(-1.0))) return;
   const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
+  // No touch point within d_lo of x_A, found where first wanted. The segment's points are r_min
+  // or more from the pivot, and the touch point is in the band. Leg A's line passes through the
+  // pivot, where χ has a double root: keep clear of it. Where h″ keeps its sign, the graph lies
+  // strictly on one side of each tangent line, so no tangent line there passes through the
+  // pivot, a point of the graph: no tangency of leg A within the radius r about x_A over which
+  // |h″ − h″(x_A)| ≤ |h‴(x_A)|·r + d4·r²/2 stays below |h″(x_A)|.
+  double d_lo = -1;
+  const auto find_d_lo = [&] {
+    if (d_lo >= 0) return d_lo;
+    const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
+    const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
+    double gap = 0.0;
+    if (k == 0) {
+      const Jet j = t_.smooth_jet(p_A_.x());
+      const double a2 = std::abs(j.d2h), a3 = std::abs(j.d3h);
+      const double convex = 2 * a2 / (a3 + std::sqrt(a3 * a3 + 2 * jb.d4 * a2)) * (1 - 1e-9);
+      gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
+    }
+    d_lo = std::max(d_min, gap);
+    return d_lo;
+  };
+  // A side a fine sweep showed clear with room for this pose is not searched (covers).
+  std::array<bool, 2> spared{false, false};
+  auto& kept = ws_.tangency_clear[k];
+  if (kept[0].terrain.get() == m_.terrain.get() || kept[1].terrain.get() == m_.terrain.get()) {
+    bool all_spared = true;
+    for (double sign : {1.0, -1.0}) {
+      if (sign < 0 && c_s == 0.0) break;
+      if (!reaches(sign)) continue;
+      const int side = sign < 0 ? 1 : 0;
+      spared[side] = covers(kept[side], k, c_s, r_min, r_max, find_d_lo());
+      if (spared[side]) ++ws_.tangency_searches_spared;
+      all_spared = all_spared && spared[side];
+    }
+    if (all_spared) return;
+  }
+  // A fine sweep, where the pivot moved χ by little since the last pose: a side is shown clear
+  // with room for the next poses (TangencyClear), over the x region of the pitch range widened
+  // by kSweepTurn, of the band widened by the margin, widened by the margin; the range stays
+  // under a half-turn.
+  const double step =
+      std::abs(p_A_.y() - previous_pivot_.y()) + jb.d1 * std::abs(p_A_.x() - previous_pivot_.x());
+  const double margin = std::max(kSweepMargin * r_max, kSweepPoses * step);
+  const bool fine = first_pass_ && !range_cone_.all && range_cone_.c > 0.01 &&
+                    kSweepPoses * step <= kSweepMarginLimit * r_max;
+  static const Rotation turn(kSweepTurn);
+  double room_lo = kInf, room_hi = -kInf;  // found where first wanted
+  const auto find_room = [&] {
+    if (room_lo <= room_hi) return;
+    const double rc = range_half_.c * turn.c - range_half_.s * turn.s, rs = range_half_.s * turn.c + range_half_.c * turn.s;
+    const auto& d = from_A.directions[k];
+    const Cone wider = Cone::swept(range_mid_, rc, rs, d.mid, d.cos_half, d.sin_half);
+    room_lo = p_A_.x() - X - margin;
+    room_hi = p_A_.x() + X + margin;
+    if (!wider.all) {
+      const auto [e_lo, e_hi] =
+          sector_band_extent(p_A_, r_min, r_max, wider, jb.h_lo - margin, jb.h_hi + margin);
+      room_lo = std::max(room_lo, e_lo - margin);
+      room_hi = std::min(room_hi, e_hi + margin);
+    }
+  };
+  // What a side shown clear keeps: what covers reads.
+  const auto keep = [&](detail::TangencyClear& clear) {
+    static const Rotation turn_in(kSweepTurn - 1e-6);
+    const auto& d = from_A.directions[k];
+    clear.terrain = m_.terrain;
+    clear.c_s = c_s, clear.r_min = r_min, clear.r_max = r_max;
+    clear.body = {d.mid.x(), d.mid.y(), d.cos_half, d.sin_half};
+    clear.x_A = p_A_.x(), clear.y_A = p_A_.y(), clear.margin = margin, clear.gap = std::max(find_d_lo() - margin, 0.0);
+    clear.mid_c = range_mid_.c, clear.mid_s = range_mid_.s;
+    clear.half_c = range_half_.c * turn_in.c - range_half_.s * turn_in.s;
+    clear.half_s = range_half_.s * turn_in.c + range_half_.c * turn_in.s;
+    clear.wait = clear.failures = 0;
+  };
   double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
   // At a pitch in the range the segment's points lie in its cone of directions about the pivot.
   if (!segment_cone_[k].all) {
     const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, segment_cone_[k], jb.h_lo, jb.h_hi);
     x_lo = std::max(x_lo, e_lo);
     x_hi = std::min(x_hi, e_hi);
-    if (!(x_lo < x_hi)) return;
+    if (!(x_lo < x_hi)) {
+      // Nothing to search; where the room is empty too, the next poses need not look.
+      if (fine) {
+        find_room();
+        if (!(room_lo < room_hi))
+          for (double sign : {1.0, -1.0})
+            if (!(sign < 0 && c_s == 0.0) && reaches(sign) && !spared[sign < 0 ? 1 : 0])
+              keep(ws_.tangency_clear[k][sign < 0 ? 1 : 0]);
+      }
+      return;
+    }
   }
-  const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
-  const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
+  find_d_lo();
   // The guards are h″, whose slope is h‴ and second derivative h⁗, and h′'s distance outside
-  // the slopes wanted, whose slope is ±h″ and second derivative ±h‴.
-  const numeric::Certificate cert{
-      jb.d3 * X + jb.d2 + ac * (jb.d2 * jb.d2 + jb.d3),
-      jb.d4 * X + 2 * jb.d3 + ac * (4 * jb.d2 * jb.d3 + 3 * jb.d2 * jb.d2 * jb.d2 + jb.d4),
-      {jb.d3, jb.d2},
-      {jb.d4, jb.d3}};
-  // Leg A's line passes through the pivot, where χ has a double root: keep clear of it. Where h″
-  // keeps its sign, the graph lies strictly on one side of each tangent line, so no tangent line
-  // there passes through the pivot, a point of the graph: no tangency of leg A within the radius
-  // r about x_A over which |h″ − h″(x_A)| ≤ |h‴(x_A)|·r + d4·r²/2 stays below |h″(x_A)|.
-  double gap = 0.0;
-  if (k == 0) {
-    const Jet j = t_.smooth_jet(p_A_.x());
-    const double a2 = std::abs(j.d2h), a3 = std::abs(j.d3h);
-    const double convex = 2 * a2 / (a3 + std::sqrt(a3 * a3 + 2 * jb.d4 * a2)) * (1 - 1e-9);
-    gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
-  }
-  const double d_lo = std::max(d_min, gap);
+  // the slopes wanted, whose slope is ±h″ and second derivative ±h‴. |x − x_A| ≤ reach.
+  const auto certificate = [&](double reach) {
+    return numeric::Certificate{
+        jb.d3 * reach + jb.d2 + ac * (jb.d2 * jb.d2 + jb.d3),
+        jb.d4 * reach + 2 * jb.d3 + ac * (4 * jb.d2 * jb.d3 + 3 * jb.d2 * jb.d2 * jb.d2 + jb.d4),
+        {jb.d3, jb.d2},
+        {jb.d4, jb.d3}};
+  };
+  const numeric::Certificate cert = certificate(X);
   const double min_width = t_.sample_step() / 1024.0;
   const auto pitch_edges = range_cone_.edges();
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
-    if (!reaches(sign)) continue;
+    if (!reaches(sign) || spared[sign < 0 ? 1 : 0]) continue;
     // The slopes the range's pitches give the tangent, tan(pitch − centre), from the directions
     // of its ends turned by the segment's (turned a half-turn more on side −1): ±∞ where an end
     // is a quarter turn or more from the centre.
@@ -518,15 +606,64 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     const double u_hi = range_cone_.all ? kInf : slope(pitch_edges.second, kInf);
     // Where h″ > 0 the tangent line runs inside the solid on both sides of X: the robot is not
     // free there at that pitch or near it, so the event changes nothing. Guard: h″ ≤ 0.
+    // The slopes the guard wants: this range's, but the wider range's while it is shown clear.
+    double want_lo = u_lo, want_hi = u_hi;
     const auto chi = [&](double x) {
       const Jet j = t_.smooth_jet(x);
       const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x(), sc = sign * c_s;
       numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sc * D, -j.d2h * dx - sc * j.dh * j.d2h / D,
                             -j.d3h * dx - j.d2h - sc * (j.d2h * j.d2h / (D * D * D) + j.dh * j.d3h / D)};
-      v.guard = {j.d2h, std::max(u_lo - j.dh, j.dh - u_hi)};
+      v.guard = {j.d2h, std::max(want_lo - j.dh, j.dh - want_hi)};
       v.dguard = {j.d3h, j.d2h};
       return v;
     };
+    detail::TangencyClear& clear = ws_.tangency_clear[k][sign < 0 ? 1 : 0];
+    if (fine && clear.wait > 0) {
+      --clear.wait;
+    } else if (fine && (k != 0 || d_lo > margin)) {
+      // |χ| > margin wherever the slope is within the widened range's: the guard h″ ≤ 0 is left
+      // out, for a root it drops would still be an event of the search.
+      const auto show_clear = [&] {
+        find_room();
+        // The room reaches beyond this pose's pieces, which end at its reach: shown only where
+        // the terrain there is one analytic piece too (its graph, whatever the window, on an
+        // analytic terrain).
+        t_.pieces(room_lo, room_hi, ws_.room_pieces);
+        if (!(ws_.room_pieces.size() == 1 && ws_.room_pieces[0].kind == PieceKind::smooth &&
+              ws_.room_pieces[0].p0.x() <= room_lo && ws_.room_pieces[0].p1.x() >= room_hi))
+          return false;
+        const numeric::Certificate room_cert =
+            certificate(std::max(p_A_.x() - room_lo, room_hi - p_A_.x()) * (1 + 1e-9));
+        const double room_gap = d_lo - margin;
+        const auto chi_room = [&](double x) {
+          numeric::ValueSlope v = chi(x);
+          v.guard[0] = numeric::kNaN;
+          return v;
+        };
+        const auto shown_over = [&](double a, double b) {
+          return numeric::clear_of(chi_room, a, b, room_cert, margin, min_width);
+        };
+        want_lo = u_lo == -kInf ? -kInf : slope(turn.inverse(pitch_edges.first), -kInf);
+        want_hi = u_hi == kInf ? kInf : slope(turn(pitch_edges.second), kInf);
+        const bool shown = room_gap > 0 ? shown_over(room_lo, std::min(room_hi, p_A_.x() - room_gap)) &&
+                                              shown_over(std::max(room_lo, p_A_.x() + room_gap), room_hi)
+                                        : shown_over(room_lo, room_hi);
+        want_lo = u_lo, want_hi = u_hi;
+        return shown;
+      };
+      if (show_clear()) {
+        keep(clear);
+        if (covers(clear, k, c_s, r_min, r_max, d_lo)) {
+          ++ws_.tangency_searches_spared;
+          continue;
+        }
+      } else {
+        // Each failure in a row doubles the wait (up to 64 times).
+        clear.terrain.reset();
+        clear.wait = kSweepWait << std::min(clear.failures, 6);
+        ++clear.failures;
+      }
+    }
     ws_.samples.clear();
     if (d_lo > 0) {
       numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width, ws_.samples);
@@ -541,6 +678,31 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
       if (inner(touch, Rotation(pitch))) add(pitch, feature_on_segment(k, 0.5), touch, -1, piece_i);
     }
   }
+}
+
+// Whether `clear` covers this pose's search of segment k (its offset c_s, its points' distances
+// [r_min, r_max] from the pivot, none within d_lo of x_A searched): then the search finds nothing.
+// - The range's pitches are within those shown clear (mid ± half): so are the slopes they give
+//   the tangent, and the segment's directions.
+// - The pivot moved by under the margin in x and in y: the x region of this pose's search, whose
+//   band is fixed in the world, is within the one shown clear, and the gap about x_A covers the
+//   one left out there.
+// - χ differs from the one shown clear by (y_A′ − y_A) − h′·(x_A′ − x_A), at most |Δy_A| + d1·|Δx_A|,
+//   under half the margin: it has roots only where the tangent's slope is outside the slopes
+//   shown clear, hence outside this range's, whose pitches `add` drops.
+bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max,
+                    double d_lo) const {
+  if (clear.terrain.get() != m_.terrain.get() || range_cone_.all) return false;
+  const auto& d = m_.robot.from_tip_A().directions[k];
+  const double dx = std::abs(p_A_.x() - clear.x_A), dy = std::abs(p_A_.y() - clear.y_A);
+  return clear.c_s == c_s && clear.r_min == r_min && clear.r_max == r_max &&
+         clear.body == std::array<double, 4>{d.mid.x(), d.mid.y(), d.cos_half, d.sin_half} &&
+         dx <= clear.margin && dy <= clear.margin && dy + t_.smooth_bounds().d1 * dx <= 0.5 * clear.margin &&
+         range_half_.c >= clear.half_c &&
+         range_mid_.c * clear.mid_c + range_mid_.s * clear.mid_s >=
+             clear.half_c * range_half_.c + clear.half_s * range_half_.s &&
+         (clear.gap <= 0 ||
+          (d_lo > 0 && p_A_.x() - d_lo <= clear.x_A - clear.gap && p_A_.x() + d_lo >= clear.x_A + clear.gap));
 }
 
 // Foot A on a vertex: leg A swinging through the direction of either face leaving the pivot.
@@ -732,6 +894,8 @@ Pose Solver::solve(double q) {
     pose.reason = NoPoseReason::outside_terrain;
     return pose;
   }
+  previous_pivot_ = ws_.pivot;
+  ws_.pivot = p_A_;
   lo_ = theta_A_ - kPi / 2;
   hi_ = theta_A_ + kPi / 2;
   pose.window_lo = lo_;
@@ -782,6 +946,7 @@ Pose Solver::solve(double q) {
     point_events(true);
     vertex_events();
     tangency_events(PieceKind::arc);
+    first_pass_ = searched > hi_;
     tangency_events(PieceKind::smooth);
     const bool walked = searched <= hi_;
     searched = want;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 namespace footing::numeric {
@@ -183,6 +184,83 @@ TEST(DipsBelow, DecidesAMinimumJustAboveOrBelowTheThreshold) {
       EXPECT_EQ(dips_below(f, 0.0, 2 * kPi, {1.0, local ? 1.0 : kInf}, 0.0, 1e-12), eps > 0)
           << "eps = " << eps << ", local " << local;
     }
+}
+
+TEST(ClearOf, DecidesTheLeastOfAbsFJustAboveOrBelowTheMargin) {
+  // |sin x + 1.5| on [0, 10] is least, 0.5, at 3π/2; |sin x − 0.2·(x − 3)| crosses zero.
+  for (bool local : {false, true}) {
+    const auto lifted = [local](double x) {
+      ValueSlope v{std::sin(x) + 1.5, std::cos(x)};
+      if (local) v.d2f = -std::sin(x);
+      return v;
+    };
+    const Certificate cert{1.0, local ? 1.0 : kInf};
+    for (double d : {1e-3, 1e-6}) {
+      EXPECT_TRUE(clear_of(lifted, 0.0, 10.0, cert, 0.5 - d, 1e-12)) << "local " << local << ", margin 0.5 − " << d;
+      EXPECT_FALSE(clear_of(lifted, 0.0, 10.0, cert, 0.5 + d, 1e-12)) << "local " << local << ", margin 0.5 + " << d;
+    }
+    const auto crossing = [local](double x) {
+      ValueSlope v{std::sin(x) - 0.2 * (x - 3), std::cos(x) - 0.2};
+      if (local) v.d2f = -std::sin(x);
+      return v;
+    };
+    EXPECT_FALSE(clear_of(crossing, 0.0, 10.0, cert, 1e-9, 1e-12)) << "local " << local;
+  }
+}
+
+TEST(ClearOf, AGuardExcludesWhereItIsPositive) {
+  // f = x on [−1, 1] is within 0.1 of zero only on |x| < 0.1, where the guard 0.25 − x² is
+  // positive; with the margin 0.6, |f| ≤ 0.6 at x = 0.55, where the guard is negative.
+  const auto f = [](double x) {
+    ValueSlope v{x, 1.0, 0.0};
+    v.guard[1] = 0.25 - x * x;
+    v.dguard[1] = -2 * x;
+    return v;
+  };
+  const Certificate cert{0.0, 0.0, {0.0, 2.0}, {kInf, 2.0}};
+  EXPECT_TRUE(clear_of(f, -1.0, 1.0, cert, 0.1, 1e-12));
+  EXPECT_FALSE(clear_of(f, -1.0, 1.0, cert, 0.6, 1e-12));
+}
+
+TEST(ClearOf, NeverClaimsWhatDenseSamplesContradict) {
+  // Random sums of three sines shifted by about their amplitude (some cross zero, some do not),
+  // random margins about their least |f|: whenever clear_of says |f| > margin, no sample of
+  // 20 001 on [0, 1] may be within the margin; and where the samples' least |f| is clearly above
+  // it (by 1 %, far above the sampling's error), clear_of must say so.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int cleared = 0, refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    double amp[3], freq[3], phase[3], m2 = 0, m3 = 0, sum = 0;
+    for (int i = 0; i < 3; ++i) {
+      amp[i] = unit(rng), freq[i] = 1 + 40 * unit(rng), phase[i] = 2 * kPi * unit(rng);
+      m2 += amp[i] * freq[i] * freq[i], m3 += amp[i] * freq[i] * freq[i] * freq[i], sum += amp[i];
+    }
+    const double offset = (unit(rng) < 0.5 ? -1 : 1) * sum * (0.8 + 0.4 * unit(rng));
+    const auto f = [&](double x) {
+      ValueSlope v{offset, 0.0, 0.0};
+      for (int i = 0; i < 3; ++i) {
+        const double u = freq[i] * x + phase[i];
+        v.f += amp[i] * std::sin(u), v.df += amp[i] * freq[i] * std::cos(u), v.d2f -= amp[i] * freq[i] * freq[i] * std::sin(u);
+      }
+      return v;
+    };
+    double least = kInf;
+    for (int i = 0; i <= 20000; ++i) least = std::min(least, std::abs(f(i / 20000.0).f));
+    const double margin = least * (0.5 + unit(rng));
+    const bool clear = clear_of(f, 0.0, 1.0, {m2, m3}, margin, 1e-12);
+    if (clear) {
+      ++cleared;
+      EXPECT_GT(least, margin) << "trial " << trial;
+    } else {
+      ++refused;
+      if (least > 1e-3) {
+        EXPECT_GT(margin, least / 1.01) << "trial " << trial << ": least |f| " << least;
+      }
+    }
+  }
+  EXPECT_GT(cleared, 50);
+  EXPECT_GT(refused, 50);
 }
 
 }  // namespace

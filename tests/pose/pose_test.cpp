@@ -1300,6 +1300,69 @@ TEST(RestPoseWorkspace, ReusedAcrossPosesAndTerrainsSolvesAsAFreshOne) {
   EXPECT_GT(poses, 3000);
 }
 
+TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
+  // On an analytic terrain a fine sweep's tangency searches are shown clear with room for the
+  // next poses, which then skip them. Through a period of the seed's sinusoid, of the Fourier
+  // zig-zag, and of a steep sinusoid on which the spine and the legs' sides rest for some q (the
+  // searches then find what holds the pose, and the room must not hide it): every pose as a fresh
+  // workspace solves it, bit for bit, and most searches spared.
+  struct Case {
+    TerrainSpec terrain;
+    RobotSpec robot;
+    double from, to;
+  };
+  const std::vector<Case> cases = {
+      {SinusoidSpec{}, robot(0.3, 0.1, 0.12), 0.0, 0.4},
+      {ZigzagFourierSpec{}, robot(0.3, 0.1, 0.12), 0.0, 0.25},
+      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05), 0.0, 0.3}};
+  for (const Case& c : cases) {
+    const Model m = make_model(c.terrain, c.robot);
+    Workspace shared;
+    int poses = 0, body = 0;
+    constexpr int kSteps = 4000;
+    for (int i = 0; i <= kSteps; ++i) {
+      const double q = c.from + (c.to - c.from) * i / kSteps;
+      expect_as_fresh(m, shared, q, poses);
+      Workspace fresh;
+      const Pose p = rest_pose(m, fresh, q);
+      if (p.status == PoseStatus::ok && p.contacts[1].feature != Feature::B_tip) ++body;
+    }
+    const std::string what = describe_scenario(c.terrain, c.robot, c.from);
+    EXPECT_EQ(poses, kSteps + 1) << what;
+    // More than one search spared a pose: most of the spine's and leg B's.
+    EXPECT_GT(shared.tangency_searches_spared, poses) << what;
+    if (c.robot.leg_lengths[0] < 0.05) {
+      EXPECT_GT(body, 1000) << what;
+    }
+  }
+}
+
+TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
+  // A workspace shown clear at q0 by a fine step (q0 − 1e-7, then q0), then asked for q nearby:
+  // within the room the search is spared, beyond it (the pivot moved χ by more than half the
+  // margin, or the pitch range moved out of the one shown clear) it must be searched again. On
+  // the steep sinusoid, where the legs' sides and the spine hold half the poses, jumps of up to
+  // three margins (the margin is 1e-3 of the segment's reach, about 0.3 mm here) from every
+  // tenth of 400 poses: each pose as a fresh workspace solves it, bit for bit.
+  const Model m = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05));
+  int poses = 0, spared = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double q = 0.3 * i / 400;
+    for (double jump : {-9e-4, -6e-4, -4e-4, -3e-4, -2e-4, -1e-4, 1e-4, 2e-4, 3e-4, 4e-4, 6e-4, 9e-4}) {
+      Workspace shared;
+      rest_pose(m, shared, q - jump - 1e-7);
+      rest_pose(m, shared, q - jump);
+      const long before = shared.tangency_searches_spared;
+      expect_as_fresh(m, shared, q, poses);
+      spared += shared.tangency_searches_spared > before;
+    }
+  }
+  EXPECT_EQ(poses, 400 * 12);
+  // Some jumps land within the room, some beyond it.
+  EXPECT_GT(spared, poses / 20);
+  EXPECT_LT(spared, poses * 9 / 10);
+}
+
 TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
   constexpr double kPitchRounding = 4e-16;  // rad
   const SinusoidSpec s{0.02, 0.4, 0.0, 0.01};
