@@ -81,8 +81,11 @@ struct PitchEvent {
 /// smooth_tangencies, covers): the pitches mid ± half, the pivots within `margin` of (x_A, y_A)
 /// (and within margin/2 in the tangent's offset), x within `gap` of x_A left out.
 struct TangencyClear {
-  std::shared_ptr<const Terrain> terrain;  ///< null: nothing shown
+  /// null: nothing shown. Held, not pointed to: a terrain freed while the workspace lives cannot
+  /// leave its address to another.
+  std::shared_ptr<const Terrain> terrain;
   double c_s = 0, r_min = 0, r_max = 0;   ///< the segment's offset and distances from the pivot
+  double line_angle = 0;                   ///< and its line's angle in the body
   std::array<double, 4> body{};           ///< its directions in the body: middle, cosine and sine of half
   double x_A = 0, y_A = 0, margin = 0, gap = 0;
   double mid_c = 1, mid_s = 0, half_c = 1, half_s = 0;  ///< the pitch range's middle and half-width

@@ -289,7 +289,8 @@ struct Clearer {
 /// where |f| ≤ margin at a point no guard excludes (it gives up early where f comes near zero).
 template <class F>
 bool clear_of(const F& f, double a, double b, const Certificate& cert, double margin, double min_width) {
-  if (!(b >= a)) return true;
+  if (a > b) return true;      // nothing to show
+  if (!(a <= b)) return false;  // NaN: nothing shown
   const ValueSlope fa = f(a), fb = f(b);
   return detail::Clearer<F>{f, cert, margin, min_width}.cell(a, fa, b, fb);
 }

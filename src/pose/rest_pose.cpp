@@ -234,7 +234,7 @@ class Solver {
   std::array<Cone, 3> segment_cone_;
   bool has_arcs_ = false, has_smooth_ = false;
   bool first_pass_ = false;  // the first range of deferred events, from the top of the window
-  Vec2 previous_pivot_ = Vec2::Zero();  // the workspace's last pose's (NaN: none)
+  Vec2 previous_pivot_ = Vec2::Zero();  // the workspace's last pose's, set by solve (NaN: none)
   double top_ = kInf;  // no piece within reach rises above this
   Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
@@ -493,9 +493,9 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   // strictly on one side of each tangent line, so no tangent line there passes through the
   // pivot, a point of the graph: no tangency of leg A within the radius r about x_A over which
   // |h″ − h″(x_A)| ≤ |h‴(x_A)|·r + d4·r²/2 stays below |h″(x_A)|.
-  double d_lo = -1;
+  double d_lo = numeric::kNaN;
   const auto find_d_lo = [&] {
-    if (d_lo >= 0) return d_lo;
+    if (d_lo == d_lo) return d_lo;
     const double dy = std::max(std::abs(jb.h_hi - p_A_.y()), std::abs(jb.h_lo - p_A_.y()));
     const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
     double gap = 0.0;
@@ -553,7 +553,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     static const Rotation turn_in(kSweepTurn - 1e-6);
     const auto& d = from_A.directions[k];
     clear.terrain = m_.terrain;
-    clear.c_s = c_s, clear.r_min = r_min, clear.r_max = r_max;
+    clear.c_s = c_s, clear.r_min = r_min, clear.r_max = r_max, clear.line_angle = phi_e;
     clear.body = {d.mid.x(), d.mid.y(), d.cos_half, d.sin_half};
     clear.x_A = p_A_.x(), clear.y_A = p_A_.y(), clear.margin = margin, clear.gap = std::max(find_d_lo() - margin, 0.0);
     clear.mid_c = range_mid_.c, clear.mid_s = range_mid_.s;
@@ -626,8 +626,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
       const auto show_clear = [&] {
         find_room();
         // The room reaches beyond this pose's pieces, which end at its reach: shown only where
-        // the terrain there is one analytic piece too (its graph, whatever the window, on an
-        // analytic terrain).
+        // the terrain there is one analytic piece too. Always so on today's analytic terrains
+        // (one piece, whatever the window); the test guards a terrain that mixes pieces.
         t_.pieces(room_lo, room_hi, ws_.room_pieces);
         if (!(ws_.room_pieces.size() == 1 && ws_.room_pieces[0].kind == PieceKind::smooth &&
               ws_.room_pieces[0].p0.x() <= room_lo && ws_.room_pieces[0].p1.x() >= room_hi))
@@ -681,23 +681,26 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
 }
 
 // Whether `clear` covers this pose's search of segment k (its offset c_s, its points' distances
-// [r_min, r_max] from the pivot, none within d_lo of x_A searched): then the search finds nothing.
-// - The range's pitches are within those shown clear (mid ± half): so are the slopes they give
-//   the tangent, and the segment's directions.
-// - The pivot moved by under the margin in x and in y: the x region of this pose's search, whose
-//   band is fixed in the world, is within the one shown clear, and the gap about x_A covers the
-//   one left out there.
-// - χ differs from the one shown clear by (y_A′ − y_A) − h′·(x_A′ − x_A), at most |Δy_A| + d1·|Δx_A|,
-//   under half the margin: it has roots only where the tangent's slope is outside the slopes
-//   shown clear, hence outside this range's, whose pitches `add` drops.
+// [r_min, r_max] from the pivot, its line's angle, none within d_lo of x_A searched): then the
+// search would add no event. An event `add` keeps has its pitch in this pose's range, and
+// `inner` puts its touch point on the segment, so:
+// - its pitch is within the range shown clear (mid ± half, this range's middle and half-width
+//   inside it), so the tangent's slope is within the slopes shown clear;
+// - its touch point lies in the segment's sector over that range about this pivot and in the
+//   band, which for a pivot moved by under the margin in x and in y is within the room shown
+//   clear (the band and the x extent were widened by the margin), and outside the gap about x_A
+//   left out there, which this pose's gap covers;
+// - χ differs from the one shown clear by (y_A′ − y_A) − h′·(x_A′ − x_A), at most
+//   |Δy_A| + d1·|Δx_A|, under half the margin, so it cannot vanish there.
 bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max,
                     double d_lo) const {
   if (clear.terrain.get() != m_.terrain.get() || range_cone_.all) return false;
   const auto& d = m_.robot.from_tip_A().directions[k];
   const double dx = std::abs(p_A_.x() - clear.x_A), dy = std::abs(p_A_.y() - clear.y_A);
   return clear.c_s == c_s && clear.r_min == r_min && clear.r_max == r_max &&
+         clear.line_angle == m_.robot.from_tip_A().line_angle[k] &&
          clear.body == std::array<double, 4>{d.mid.x(), d.mid.y(), d.cos_half, d.sin_half} &&
-         dx <= clear.margin && dy <= clear.margin && dy + t_.smooth_bounds().d1 * dx <= 0.5 * clear.margin &&
+         dx < clear.margin && dy < clear.margin && dy + t_.smooth_bounds().d1 * dx < 0.5 * clear.margin &&
          range_half_.c >= clear.half_c &&
          range_mid_.c * clear.mid_c + range_mid_.s * clear.mid_s >=
              clear.half_c * range_half_.c + clear.half_s * range_half_.s &&

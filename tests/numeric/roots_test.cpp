@@ -205,6 +205,9 @@ TEST(ClearOf, DecidesTheLeastOfAbsFJustAboveOrBelowTheMargin) {
       return v;
     };
     EXPECT_FALSE(clear_of(crossing, 0.0, 10.0, cert, 1e-9, 1e-12)) << "local " << local;
+    // An empty interval has nothing to show; an end that is NaN shows nothing.
+    EXPECT_TRUE(clear_of(crossing, 1.0, 0.0, cert, 1e-9, 1e-12));
+    EXPECT_FALSE(clear_of(lifted, std::numeric_limits<double>::quiet_NaN(), 10.0, cert, 0.1, 1e-12));
   }
 }
 
