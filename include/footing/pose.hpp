@@ -76,21 +76,39 @@ struct PitchEvent {
   int piece = -1;   ///< index into the workspace's pieces otherwise
 };
 
-/// A region one robot segment's tangency search on an analytic terrain, on one side, was shown to
-/// find nothing over, with room for the next poses of a fine sweep (the rest pose's
-/// smooth_tangencies, covers): the pitches mid ± half, the pivots within `margin` of (x_A, y_A)
-/// (and within margin/2 in the tangent's offset), x within `gap` of x_A left out.
-struct TangencyClear {
+/// What a fine sweep showed a search on an analytic terrain to find nothing over, with room for
+/// the next poses (the rest pose's `covers`): the pivots within `margin` of (x_A, y_A), the
+/// pitches mid ± half.
+struct SweepRoom {
   /// null: nothing shown. Held, not pointed to: a terrain freed while the workspace lives cannot
   /// leave its address to another.
   std::shared_ptr<const Terrain> terrain;
-  double c_s = 0, r_min = 0, r_max = 0;   ///< the segment's offset and distances from the pivot
-  double line_angle = 0;                   ///< and its line's angle in the body
-  std::array<double, 4> body{};           ///< its directions in the body: middle, cosine and sine of half
-  double x_A = 0, y_A = 0, margin = 0, gap = 0;
+  double x_A = 0, y_A = 0, margin = 0;
   double mid_c = 1, mid_s = 0, half_c = 1, half_s = 0;  ///< the pitch range's middle and half-width
   int wait = 0;      ///< searches to wait after one that could not be shown clear
   int failures = 0;  ///< such searches in a row
+};
+
+/// One robot segment's tangency search, on one side (smooth_tangencies): the pivots also within
+/// margin/2 in the tangent's offset, x within `gap` of x_A left out.
+struct TangencyClear : SweepRoom {
+  double c_s = 0, r_min = 0, r_max = 0;   ///< the segment's offset and distances from the pivot
+  double line_angle = 0;                   ///< and its line's angle in the body
+  std::array<double, 4> body{};           ///< its directions in the body: middle, cosine and sine of half
+  double gap = 0;
+};
+
+/// The terrain's jet at x on piece `piece` (the piece's index; x NaN: none).
+struct JetAt {
+  double x = std::numeric_limits<double>::quiet_NaN();
+  long piece = -1;
+  Jet jet;
+};
+
+/// One hip's search for the terrain points at its distance from the pivot (point_events): the
+/// pivots within `margin` of (x_A, y_A) in distance.
+struct HipClear : SweepRoom {
+  Vec2 point = Vec2::Zero();  ///< the hip in the body, from tip A
 };
 }  // namespace detail
 
@@ -107,11 +125,19 @@ struct Workspace {
   /// Per robot segment and side: a region its tangency search on an analytic terrain was shown
   /// to find nothing over, with room for the next poses of a fine sweep.
   std::array<std::array<detail::TangencyClear, 2>, 3> tangency_clear;
-  std::vector<Piece> room_pieces;  ///< the pieces a TangencyClear's region reaches
+  /// Per hip (A, B): a region its search was shown to find nothing over, likewise.
+  std::array<detail::HipClear, 2> hip_clear;
+  std::vector<Piece> room_pieces;  ///< the pieces a region shown clear reaches
   /// The last pose's pivot (foot A's tip), to tell a fine sweep's next pose.
   Vec2 pivot = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The jets the last pose's rest_pose computed at foot A and at the second contact where each
+  /// stands on an analytic piece: pose_derivatives reads them instead of evaluating the terrain
+  /// again (of that pose's terrain, as `pieces` are).
+  std::array<detail::JetAt, 2> contact_jets;
   /// Tangency searches spared, counted: those a TangencyClear answered.
   long tangency_searches_spared = 0;
+  /// Hips' searches spared, counted: those a HipClear answered.
+  long hip_searches_spared = 0;
 };
 
 /// Stage `rest_pose`: foot A at x = q on the terrain; lowers the nose from the highest free pitch

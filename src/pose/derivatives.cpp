@@ -19,29 +19,38 @@ std::span<const Piece> pieces_at(const Terrain& t, double x) {
   return ps;
 }
 
-// The jet at p of the first graph piece over p.x among `near`, or those within 1e-9 of it.
-std::optional<Jet> jet_at_point(const Terrain& t, std::span<const Piece> near, const Vec2& p) {
-  for (const Piece& pc : near.empty() ? pieces_at(t, p.x()) : near)
-    if (!piece::vertical(pc) && p.x() >= piece::x_lo(pc) && p.x() <= piece::x_hi(pc)) return piece::jet_at(t, pc, p.x());
+// The jet at p of the first graph piece over p.x among `near`, or those within 1e-9 of it: one
+// of `known` where it is that piece's at that x (the rest pose's, on an analytic piece).
+std::optional<Jet> jet_at_point(const Terrain& t, std::span<const Piece> near, const Vec2& p,
+                                std::span<const detail::JetAt> known) {
+  for (const Piece& pc : near.empty() ? pieces_at(t, p.x()) : near) {
+    if (piece::vertical(pc) || p.x() < piece::x_lo(pc) || p.x() > piece::x_hi(pc)) continue;
+    for (const detail::JetAt& k : known)
+      if (k.x == p.x() && k.piece == pc.index && pc.kind == PieceKind::smooth) return k.jet;
+    return piece::jet_at(t, pc, p.x());
+  }
   return std::nullopt;
 }
 
-std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near, const Pose& pose);
+std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near,
+                                           std::span<const detail::JetAt> known, const Pose& pose);
 
 }  // namespace
 
 std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose) {
-  return derivatives(m, {}, pose);
+  return derivatives(m, {}, {}, pose);
 }
 
 std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Workspace& ws, const Pose& pose) {
-  return derivatives(m, ws.pieces, pose);
+  return derivatives(m, ws.pieces, ws.contact_jets, pose);
 }
 
 namespace {
 
-// `near`: pieces about both contacts (the rest pose's), or empty to fetch them.
-std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near, const Pose& pose) {
+// `near`: pieces about both contacts (the rest pose's), or empty to fetch them; `known`: jets
+// the rest pose computed on them.
+std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece> near,
+                                           std::span<const detail::JetAt> known, const Pose& pose) {
   if (pose.status != PoseStatus::ok || pose.contacts[0].on_vertex) return std::nullopt;
   const Terrain& t = *m.terrain;
   const Robot& r = m.robot;
@@ -49,7 +58,7 @@ std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece
   // The rigid point at body offset `rel` from tip A is w = R(β)·rel, dw/dβ = perp(w),
   // d²w/dβ² = −w; R(β) read off the spine, x_b = (H_B − H_A)/Ls, without trigonometry.
   const Rotation to_world = Rotation::between(Vec2::UnitX(), (pose.hips_W[1] - pose.hips_W[0]).normalized());
-  const auto jA = jet_at_point(t, near, pose.feet_W[0]);
+  const auto jA = jet_at_point(t, near, pose.feet_W[0], known);
   if (!jA) return std::nullopt;
   const Vec2 dpA(1.0, jA->dh), d2pA(0.0, jA->d2h);
   const Vec2 tipA = r.tip_B(kFootA);
@@ -64,7 +73,7 @@ std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece
     if (c.feature == Feature::B_tip) rel_contact = r.tip_B(kFootB) - tipA;
     else rel_contact = ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
     const Vec2 w = to_world(rel_contact);
-    const auto jP = jet_at_point(t, near, c.point_W);
+    const auto jP = jet_at_point(t, near, c.point_W, known);
     if (!jP) return std::nullopt;
     F = implicit::point_on_curve(*jA, *jP, w);
   } else {

@@ -208,14 +208,23 @@ class Solver {
   void smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
                          const Inner& inner);
   bool covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max, double d_lo) const;
+  bool covers(const detail::HipClear& clear, const Vec2& p) const;
+  bool hip_room(detail::HipClear& clear, const Vec2& p, double rho, const Vec2& ahead);
+  // A fine sweep's rooms (SweepRoom): the range widened by kSweepTurn, as a turn from its middle;
+  // whether this pose's range lies within a room's; what a room shown clear now keeps of this
+  // pose; the wait after a failure.
+  Rotation wider_half() const;
+  bool range_within(const detail::SweepRoom& room) const;
+  void keep_room(detail::SweepRoom& room, double margin) const;
+  static void wait_after_failure(detail::SweepRoom& room);
   void pivot_face_events();
   bool rest_on_one_line(Pose& pose, double reach);
   Walk walk();
   bool free_at(double pitch) const;
   bool free_at_remembered(double pitch);
   void assemble(Pose& pose, double pitch) const;
-  void classify(Pose& pose, double pitch) const;
-  Contact terrain_contact(Feature f, const Vec2& point, int piece) const;
+  void classify(Pose& pose, double pitch);
+  Contact terrain_contact(Feature f, const Vec2& point, int piece);  // keeps its jet
 
   const Model& m_;
   const Terrain& t_;
@@ -248,6 +257,8 @@ class Solver {
   int n_tested_ = 0;
   int vertex_A_ = -1;
   long piece_A_ = -1;  // the piece foot A stands on (off a vertex)
+  Jet jet_A_;          // and the terrain's jet there
+  bool smooth_A_ = false;  // that piece is analytic
 };
 
 bool Solver::place_foot_a(double q, Pose& pose) {
@@ -256,6 +267,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
   // On a vertex (the highest, where a vertical face has two at one x).
   vertex_A_ = -1;
   piece_A_ = -1;
+  smooth_A_ = false;
   for (int i = 0; i < static_cast<int>(ws_.vertices.size()); ++i) {
     const Vertex& v = ws_.vertices[i];
     if (std::abs(v.point.x() - q) <= kVertexSnap &&
@@ -279,8 +291,13 @@ bool Solver::place_foot_a(double q, Pose& pose) {
   }
   for (const Piece& pc : ws_.pieces) {
     if (piece::vertical(pc) || q < piece::x_lo(pc) || q > piece::x_hi(pc)) continue;
-    p_A_ = {q, piece::jet_at(t_, pc, q).h};
-    const Vec2 tg = piece::tangent_at(t_, pc, p_A_);
+    jet_A_ = piece::jet_at(t_, pc, q);
+    smooth_A_ = pc.kind == PieceKind::smooth;
+    if (smooth_A_) ws_.contact_jets[0] = {q, pc.index, jet_A_};
+    p_A_ = {q, jet_A_.h};
+    // On an analytic piece the tangent from the jet's slope: the bits tangent_at gives, without
+    // evaluating the terrain again.
+    const Vec2 tg = smooth_A_ ? Vec2(Vec2(1.0, jet_A_.dh).normalized()) : piece::tangent_at(t_, pc, p_A_);
     c.point_W = p_A_;
     c.normal_count = 1;
     c.normal_W = perp(tg);
@@ -344,13 +361,15 @@ void Solver::point_events(bool deferred) {
   const std::pair<Vec2, Feature> points[] = {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   std::vector<Vec2>& hits = ws_.points;
-  for (const auto& [p, f] : points) {
+  for (int n = 0; n < 3; ++n) {
+    const auto& [p, f] = points[n];
     const bool hip = f != Feature::B_tip;
     if (deferred != hip) continue;
     const double rho = p.norm();
     // The directions the range's pitches give the point: its own turned by the middle pitch,
     // ± half the range (within π/2 of it over the whole window, a half-plane).
     const Vec2 ahead = range_mid_(p) / rho;
+    if (hip && has_smooth_ && hip_room(ws_.hip_clear[n], p, rho, ahead)) continue;
     const auto wanted = piece::Directions::around(ahead, range_half_, 2e-9);
     std::optional<Cone> cone;  // for arcs
     for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
@@ -500,7 +519,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     const double d_min = std::sqrt(std::max(r_min * r_min - dy * dy, 0.0)) * (1 - 1e-9);
     double gap = 0.0;
     if (k == 0) {
-      const Jet j = t_.smooth_jet(p_A_.x());
+      // Foot A's jet where it stands on the analytic piece (off a vertex).
+      const Jet j = smooth_A_ ? jet_A_ : t_.smooth_jet(p_A_.x());
       const double a2 = std::abs(j.d2h), a3 = std::abs(j.d3h);
       const double convex = 2 * a2 / (a3 + std::sqrt(a3 * a3 + 2 * jb.d4 * a2)) * (1 - 1e-9);
       gap = std::max(1e-9 * (1 + std::abs(p_A_.x())), convex);
@@ -536,9 +556,9 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   double room_lo = kInf, room_hi = -kInf;  // found where first wanted
   const auto find_room = [&] {
     if (room_lo <= room_hi) return;
-    const double rc = range_half_.c * turn.c - range_half_.s * turn.s, rs = range_half_.s * turn.c + range_half_.c * turn.s;
+    const Rotation wide_half = wider_half();
     const auto& d = from_A.directions[k];
-    const Cone wider = Cone::swept(range_mid_, rc, rs, d.mid, d.cos_half, d.sin_half);
+    const Cone wider = Cone::swept(range_mid_, wide_half.c, wide_half.s, d.mid, d.cos_half, d.sin_half);
     room_lo = p_A_.x() - X - margin;
     room_hi = p_A_.x() + X + margin;
     if (!wider.all) {
@@ -550,16 +570,11 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   };
   // What a side shown clear keeps: what covers reads.
   const auto keep = [&](detail::TangencyClear& clear) {
-    static const Rotation turn_in(kSweepTurn - 1e-6);
     const auto& d = from_A.directions[k];
-    clear.terrain = m_.terrain;
+    keep_room(clear, margin);
     clear.c_s = c_s, clear.r_min = r_min, clear.r_max = r_max, clear.line_angle = phi_e;
     clear.body = {d.mid.x(), d.mid.y(), d.cos_half, d.sin_half};
-    clear.x_A = p_A_.x(), clear.y_A = p_A_.y(), clear.margin = margin, clear.gap = std::max(find_d_lo() - margin, 0.0);
-    clear.mid_c = range_mid_.c, clear.mid_s = range_mid_.s;
-    clear.half_c = range_half_.c * turn_in.c - range_half_.s * turn_in.s;
-    clear.half_s = range_half_.s * turn_in.c + range_half_.c * turn_in.s;
-    clear.wait = clear.failures = 0;
+    clear.gap = std::max(find_d_lo() - margin, 0.0);
   };
   double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
   // At a pitch in the range the segment's points lie in its cone of directions about the pivot.
@@ -658,10 +673,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
           continue;
         }
       } else {
-        // Each failure in a row doubles the wait (up to 64 times).
-        clear.terrain.reset();
-        clear.wait = kSweepWait << std::min(clear.failures, 6);
-        ++clear.failures;
+        wait_after_failure(clear);
       }
     }
     ws_.samples.clear();
@@ -694,18 +706,87 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
 //   |Δy_A| + d1·|Δx_A|, under half the margin, so it cannot vanish there.
 bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max,
                     double d_lo) const {
-  if (clear.terrain.get() != m_.terrain.get() || range_cone_.all) return false;
+  if (!range_within(clear)) return false;
   const auto& d = m_.robot.from_tip_A().directions[k];
   const double dx = std::abs(p_A_.x() - clear.x_A), dy = std::abs(p_A_.y() - clear.y_A);
   return clear.c_s == c_s && clear.r_min == r_min && clear.r_max == r_max &&
          clear.line_angle == m_.robot.from_tip_A().line_angle[k] &&
          clear.body == std::array<double, 4>{d.mid.x(), d.mid.y(), d.cos_half, d.sin_half} &&
          dx < clear.margin && dy < clear.margin && dy + t_.smooth_bounds().d1 * dx < 0.5 * clear.margin &&
-         range_half_.c >= clear.half_c &&
-         range_mid_.c * clear.mid_c + range_mid_.s * clear.mid_s >=
-             clear.half_c * range_half_.c + clear.half_s * range_half_.s &&
          (clear.gap <= 0 ||
           (d_lo > 0 && p_A_.x() - d_lo <= clear.x_A - clear.gap && p_A_.x() + d_lo >= clear.x_A + clear.gap));
+}
+
+Rotation Solver::wider_half() const {
+  static const Rotation turn(kSweepTurn);
+  return Rotation::between(Vec2::UnitX(), turn(Vec2(range_half_.c, range_half_.s)));
+}
+
+// Whether this pose's pitch range (its middle and half-width) lies within the room's, on the
+// room's terrain: the middles closer than the difference of the half-widths.
+bool Solver::range_within(const detail::SweepRoom& room) const {
+  return room.terrain.get() == m_.terrain.get() && !range_cone_.all && range_half_.c >= room.half_c &&
+         range_mid_.c * room.mid_c + range_mid_.s * room.mid_s >= room.half_c * range_half_.c + room.half_s * range_half_.s;
+}
+
+// The room kept is 10⁻⁶ rad inside the range widened by kSweepTurn that was shown clear, against
+// the rounding of the ranges compared.
+void Solver::keep_room(detail::SweepRoom& room, double margin) const {
+  static const Rotation turn_in(kSweepTurn - 1e-6);
+  room.terrain = m_.terrain;
+  room.x_A = p_A_.x(), room.y_A = p_A_.y(), room.margin = margin;
+  room.mid_c = range_mid_.c, room.mid_s = range_mid_.s;
+  const Vec2 half = turn_in(Vec2(range_half_.c, range_half_.s));
+  room.half_c = half.x(), room.half_s = half.y();
+  room.wait = room.failures = 0;
+}
+
+// Each failure in a row doubles the wait (up to 64 times).
+void Solver::wait_after_failure(detail::SweepRoom& room) {
+  room.terrain.reset();
+  room.wait = kSweepWait << std::min(room.failures, 6);
+  ++room.failures;
+}
+
+// Whether hip p's search need not run, for a room shown clear covers it: one shown for an earlier
+// pose of a fine sweep, or one shown now. A fine sweep's pose shows its room when the pivot moved
+// by under 1/16 of the margin since the last pose (the margin 10⁻³ of ρ = |p|, or 16 steps):
+// g = |X − p_A|² − ρ², whose roots are where the hip's circle meets the terrain, is shown to keep
+// |g| > (2ρ + margin)·margin over the x ranges of the circle's points at the pitches of the range
+// widened by kSweepTurn with heights within the margin of the terrain's band, widened by the
+// margin (circle_clear).
+bool Solver::hip_room(detail::HipClear& clear, const Vec2& p, double rho, const Vec2& ahead) {
+  if (covers(clear, p)) return ++ws_.hip_searches_spared, true;
+  const double step = (p_A_ - previous_pivot_).norm();  // NaN on a first pose: not fine
+  if (!(first_pass_ && !range_cone_.all && range_cone_.c > 0.01 && kSweepPoses * step <= kSweepMarginLimit * rho))
+    return false;
+  if (clear.wait > 0) return --clear.wait, false;
+  const double margin = std::max(kSweepMargin * rho, kSweepPoses * step);
+  const auto wanted = piece::Directions::around(ahead, wider_half(), 2e-9);
+  // The room reaches beyond this pose's pieces: shown only where the terrain there is one
+  // analytic piece (as for the tangencies).
+  const double reach = rho + 2 * margin;
+  t_.pieces(p_A_.x() - reach, p_A_.x() + reach, ws_.room_pieces);
+  if (ws_.room_pieces.size() != 1 ||
+      !piece::circle_clear(t_, ws_.room_pieces[0], p_A_, rho, wanted, margin, (2 * rho + margin) * margin)) {
+    wait_after_failure(clear);
+    return false;
+  }
+  keep_room(clear, margin);
+  clear.point = p;
+  return ++ws_.hip_searches_spared, true;
+}
+
+// Whether `clear` covers this pose's search of hip p: then the search would add no event. An
+// event `add` keeps has its pitch in this pose's range, within the room's, so its point X lies on
+// the circle of radius ρ about this pivot in a direction the room was shown clear in. Moved by
+// −Δp (Δp: this pivot less the room's, |Δp| < margin), X lands on the room's circle in that
+// direction at a height within the margin of the band, so X lies in the x ranges shown clear;
+// and there |X − p_A,room| is within |Δp| of ρ, so the room's g at X is at most
+// 2ρ|Δp| + |Δp|² < (2ρ + margin)·margin: no such X.
+bool Solver::covers(const detail::HipClear& clear, const Vec2& p) const {
+  const double dx = p_A_.x() - clear.x_A, dy = p_A_.y() - clear.y_A;
+  return range_within(clear) && clear.point == p && dx * dx + dy * dy < clear.margin * clear.margin;
 }
 
 // Foot A on a vertex: leg A swinging through the direction of either face leaving the pivot.
@@ -800,7 +881,7 @@ bool Solver::free_at(double pitch) const {
 
 void Solver::assemble(Pose& pose, double pitch) const { place(rel_, p_A_, pitch, pose); }
 
-Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const {
+Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) {
   Contact c;
   c.feature = f;
   c.point_W = point;
@@ -816,7 +897,16 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const
     return c;
   }
   const Piece& pc = ws_.pieces[piece_i];
-  const Vec2 tg = piece::tangent_at(t_, pc, point);
+  // On an analytic piece the whole jet, kept for the pose's derivatives; the tangent from its
+  // slope is the one tangent_at gives, to the bit.
+  Vec2 tg;
+  if (pc.kind == PieceKind::smooth) {
+    const Jet j = piece::jet_at(t_, pc, point.x());
+    ws_.contact_jets[1] = {point.x(), pc.index, j};
+    tg = Vec2(1.0, j.dh).normalized();
+  } else {
+    tg = piece::tangent_at(t_, pc, point);
+  }
   c.normal_W = perp(tg);
   c.normals_W = {c.normal_W, c.normal_W};
   c.normal_count = 1;
@@ -827,7 +917,7 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) const
   return c;
 }
 
-void Solver::classify(Pose& pose, double pitch) const {
+void Solver::classify(Pose& pose, double pitch) {
   const detail::PitchEvent* best = nullptr;
   for (const auto& ev : ws_.events) {
     if (std::abs(ev.pitch - pitch) > kMergeTol) continue;
@@ -878,6 +968,7 @@ void Solver::classify(Pose& pose, double pitch) const {
 Pose Solver::solve(double q) {
   Pose pose;
   pose.q = q;
+  ws_.contact_jets[0].x = ws_.contact_jets[1].x = numeric::kNaN;
   if (!std::isfinite(q) || std::abs(q) > kMaxCoordinate || q < t_.x_min() || q > t_.x_max()) {
     pose.reason = NoPoseReason::outside_terrain;
     return pose;
@@ -946,10 +1037,10 @@ Pose Solver::solve(double q) {
   while (true) {
     const std::size_t before = ws_.events.size();
     set_range(want, searched, from_B && searched > hi_ ? &want_direction : nullptr);
+    first_pass_ = searched > hi_;
     point_events(true);
     vertex_events();
     tangency_events(PieceKind::arc);
-    first_pass_ = searched > hi_;
     tangency_events(PieceKind::smooth);
     const bool walked = searched <= hi_;
     searched = want;

@@ -123,6 +123,24 @@ double line_slope(const Piece& pc) { return (pc.p1.y() - pc.p0.y()) / (pc.p1.x()
 double line_height(const Piece& pc, double m, double x) { return pc.p0.y() + m * (x - pc.p0.x()); }
 double arc_rise(const Piece& pc, double u) { return std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0)); }
 
+// g(x) = |X(x) − c|² − R² along an analytic piece, X(x) = (x, h(x)): zero where the circle (c, R)
+// meets it. g″ = 2(1 + h′² + (h − y_c)h″), g‴ = 2(3h′h″ + (h − y_c)h‴), bounded through the
+// terrain's jet bounds.
+struct CircleGap {
+  const Terrain& t;
+  Vec2 c;
+  double R;
+  numeric::Certificate certificate(const JetBounds& jb) const {
+    const double reach_y = std::max(std::abs(jb.h_hi - c.y()), std::abs(jb.h_lo - c.y()));
+    return {2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2), 2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
+  }
+  numeric::ValueSlope operator()(double x) const {
+    const Jet j = t.smooth_jet2(x);
+    const double dx = x - c.x(), dy = j.h - c.y();
+    return {dx * dx + dy * dy - R * R, 2.0 * (dx + dy * j.dh), 2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
+  }
+};
+
 }  // namespace
 
 Jet jet_at(const Terrain& t, const Piece& pc, double x) {
@@ -198,19 +216,10 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       return;
     }
     case PieceKind::smooth: {
-      // g(x) = |X(x) − centre|² − R², g″ = 2(1 + h′² + (h − y_c)h″), g‴ = 2(3h′h″ + (h − y_c)h‴),
-      // bounded through the terrain's jet bounds. Roots only where the circle's upper or lower
-      // point above x is in the band.
+      // Roots only where the circle's upper or lower point above x is in the band.
       const JetBounds jb = t.smooth_bounds();
-      const double reach_y = std::max(std::abs(jb.h_hi - centre.y()), std::abs(jb.h_lo - centre.y()));
-      const numeric::Certificate cert{2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2),
-                                      2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
-      const auto g = [&](double x) {
-        const Jet j = t.smooth_jet2(x);
-        const double dx = x - centre.x(), dy = j.h - centre.y();
-        return numeric::ValueSlope{dx * dx + dy * dy - radius * radius, 2.0 * (dx + dy * j.dh),
-                                   2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
-      };
+      const CircleGap g{t, centre, radius};
+      const numeric::Certificate cert = g.certificate(jb);
       thread_local std::vector<double> xs;
       xs.clear();
       Ranges ranges;
@@ -221,6 +230,24 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       return;
     }
   }
+}
+
+bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius, const Directions& wanted,
+                  double widen, double margin) {
+  if (pc.kind != PieceKind::smooth) return false;
+  const JetBounds jb = t.smooth_bounds();
+  JetBounds band = jb;
+  band.h_lo -= widen;
+  band.h_hi += widen;
+  const CircleGap g{t, centre, radius};
+  const numeric::Certificate cert = g.certificate(jb);
+  Ranges ranges;
+  circle_band_ranges(centre, radius, band, -kInf, kInf, wanted, ranges);
+  for (const auto& [lo, hi] : ranges)
+    if (lo - widen < pc.p0.x() || hi + widen > pc.p1.x() ||
+        !numeric::clear_of(g, lo - widen, hi + widen, cert, margin, t.sample_step() * kMinCellFraction))
+      return false;
+  return true;
 }
 
 namespace {

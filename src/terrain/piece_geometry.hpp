@@ -32,6 +32,15 @@ struct Directions {
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
                           std::vector<Vec2>& out, const Directions& wanted = {});
 
+/// Whether the circle (centre, radius) is shown, with certified bounds, to keep |g| > margin,
+/// g = |X(x) − centre|² − radius², along the analytic piece pc over the x ranges of its points in
+/// the directions `wanted` from the centre with heights within `widen` of the terrain's band,
+/// each range widened by `widen` (where the circle about a centre moved by under `widen` may meet
+/// the terrain in those directions): then no function within `margin` of g has a root there.
+/// False where not shown, or where the ranges leave pc.
+bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius, const Directions& wanted,
+                  double widen, double margin);
+
 /// Least of y_s − h(x) over the part of segment s above the pieces (+inf where none is below it).
 /// Negative means s enters the solid. Vertical pieces are skipped: a segment crossing a vertical
 /// face inside the solid is seen by the piece on the face's high side.

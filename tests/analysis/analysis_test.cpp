@@ -118,11 +118,12 @@ TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
 
 // The derivatives read from the rest pose's pieces are those of a fresh fetch, on every example
 // along a stretch of q (vertices, arcs and analytic pieces included): to rounding, as a straight
-// piece's slope is read from ends that depend on the stretch fetched.
+// piece's slope is read from ends that depend on the stretch fetched; on analytic terrain, whose
+// jets the rest pose keeps, to the bit.
 TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
   const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-13 * (1 + std::abs(a)); };
   const auto near2 = [&](const Vec2& a, const Vec2& b) { return near(a.x(), b.x()) && near(a.y(), b.y()); };
-  int compared = 0;
+  int compared = 0, analytic = 0;
   for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
     for (int i = 0; i <= 100; ++i) {
@@ -134,10 +135,17 @@ TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
       EXPECT_TRUE(near(fetched->d2pitch, reused->d2pitch)) << path << " q = " << p.q;
       EXPECT_TRUE(near2(fetched->d2com, reused->d2com)) << path << " q = " << p.q;
       EXPECT_TRUE(near2(fetched->dcontact_B, reused->dcontact_B)) << path << " q = " << p.q;
+      if (m.terrain->kind() == TerrainKind::sinusoid || m.terrain->kind() == TerrainKind::zigzag_fourier) {
+        EXPECT_EQ(fetched->dpitch, reused->dpitch) << path << " q = " << p.q;
+        EXPECT_EQ(fetched->d2pitch, reused->d2pitch) << path << " q = " << p.q;
+        EXPECT_EQ(fetched->dcontact_B, reused->dcontact_B) << path << " q = " << p.q;
+        ++analytic;
+      }
       ++compared;
     }
   });
   EXPECT_GT(compared, 1000);
+  EXPECT_GT(analytic, 300);
 }
 
 TEST(Potential, NullWhereThePoseIsNotDifferentiable) {

@@ -1301,8 +1301,8 @@ TEST(RestPoseWorkspace, ReusedAcrossPosesAndTerrainsSolvesAsAFreshOne) {
 }
 
 TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
-  // On an analytic terrain a fine sweep's tangency searches are shown clear with room for the
-  // next poses, which then skip them. Through a period of the seed's sinusoid, of the Fourier
+  // On an analytic terrain a fine sweep's tangency searches and hips' searches are shown clear
+  // with room for the next poses, which then skip them. Through a period of the seed's sinusoid, of the Fourier
   // zig-zag, and of a steep sinusoid on which the spine and the legs' sides rest for some q (the
   // searches then find what holds the pose, and the room must not hide it): every pose as a fresh
   // workspace solves it, bit for bit, and most searches spared.
@@ -1314,23 +1314,36 @@ TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
   const std::vector<Case> cases = {
       {SinusoidSpec{}, robot(0.3, 0.1, 0.12), 0.0, 0.4},
       {ZigzagFourierSpec{}, robot(0.3, 0.1, 0.12), 0.0, 0.25},
-      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05), 0.0, 0.3}};
+      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05), 0.0, 0.3},
+      {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.1, 0.08, 0.02), 0.0, 0.3}};
   for (const Case& c : cases) {
     const Model m = make_model(c.terrain, c.robot);
     Workspace shared;
-    int poses = 0, body = 0;
+    int poses = 0, body = 0, hip = 0, ok = 0;
     constexpr int kSteps = 4000;
     for (int i = 0; i <= kSteps; ++i) {
       const double q = c.from + (c.to - c.from) * i / kSteps;
       expect_as_fresh(m, shared, q, poses);
       Workspace fresh;
       const Pose p = rest_pose(m, fresh, q);
-      if (p.status == PoseStatus::ok && p.contacts[1].feature != Feature::B_tip) ++body;
+      if (p.status != PoseStatus::ok) continue;
+      ++ok;
+      if (p.contacts[1].feature != Feature::B_tip) ++body;
+      if ((p.contacts[1].point_W - p.hips_W[1]).norm() < 1e-12) ++hip;
     }
     const std::string what = describe_scenario(c.terrain, c.robot, c.from);
-    EXPECT_EQ(poses, kSteps + 1) << what;
-    // More than one search spared a pose: most of the spine's and leg B's.
-    EXPECT_GT(shared.tangency_searches_spared, poses) << what;
+    EXPECT_EQ(poses, ok) << what;
+    EXPECT_GT(poses, kSteps * 3 / 4) << what;
+    if (c.robot.leg_lengths[1] >= 0.05) {
+      // More than one search spared a pose: most of the spine's and leg B's; and hip B's.
+      EXPECT_GT(shared.tangency_searches_spared, poses) << what;
+      EXPECT_GT(shared.hip_searches_spared, poses * 9 / 10) << what;
+    } else {
+      // On the steepest, hip B holds some poses (the room must not hide them), and about one in
+      // eight of its searches is spared.
+      EXPECT_GT(hip, 200) << what;
+      EXPECT_GT(shared.hip_searches_spared, poses / 10) << what;
+    }
     if (c.robot.leg_lengths[0] < 0.05) {
       EXPECT_GT(body, 1000) << what;
     }
@@ -1340,27 +1353,73 @@ TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
 TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
   // A workspace shown clear at q0 by a fine step (q0 − 1e-7, then q0), then asked for q nearby:
   // within the room the search is spared, beyond it (the pivot moved χ by more than half the
-  // margin, or the pitch range moved out of the one shown clear) it must be searched again. On
-  // the steep sinusoid, where the legs' sides and the spine hold half the poses, jumps of up to
-  // three margins (the margin is 1e-3 of the segment's reach, about 0.3 mm here) from every
-  // tenth of 400 poses: each pose as a fresh workspace solves it, bit for bit.
-  const Model m = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05));
-  int poses = 0, spared = 0;
-  for (int i = 0; i < 400; ++i) {
-    const double q = 0.3 * i / 400;
-    for (double jump : {-9e-4, -6e-4, -4e-4, -3e-4, -2e-4, -1e-4, 1e-4, 2e-4, 3e-4, 4e-4, 6e-4, 9e-4}) {
-      Workspace shared;
-      rest_pose(m, shared, q - jump - 1e-7);
-      rest_pose(m, shared, q - jump);
-      const long before = shared.tangency_searches_spared;
-      expect_as_fresh(m, shared, q, poses);
-      spared += shared.tangency_searches_spared > before;
+  // margin, or moved by more than the margin, or the pitch range moved out of the one shown
+  // clear) it must be searched again. On the steep sinusoid, where the legs' sides and the spine
+  // hold half the poses, and on a steeper one, where hip B holds some: jumps of up to three
+  // margins (the margin is 1e-3 of the segment's reach or of the hip's distance from the pivot,
+  // about 0.1–0.3 mm here) from every tenth of 400 poses: each pose as a fresh workspace solves
+  // it, bit for bit.
+  struct Case {
+    TerrainSpec terrain;
+    RobotSpec robot;
+  };
+  const std::vector<Case> cases = {{SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05)},
+                                   {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.1, 0.08, 0.02)}};
+  for (const Case& c : cases) {
+    const Model m = make_model(c.terrain, c.robot);
+    int poses = 0, ok = 0, spared = 0, hips_spared = 0;
+    for (int i = 0; i < 400; ++i) {
+      const double q = 0.3 * i / 400;
+      for (double jump : {-9e-4, -6e-4, -4e-4, -3e-4, -2e-4, -1e-4, -5e-5, 5e-5, 1e-4, 2e-4, 3e-4, 4e-4, 6e-4, 9e-4}) {
+        Workspace shared;
+        rest_pose(m, shared, q - jump - 1e-7);
+        rest_pose(m, shared, q - jump);
+        const long before = shared.tangency_searches_spared, hips_before = shared.hip_searches_spared;
+        expect_as_fresh(m, shared, q, poses);
+        Workspace fresh;
+        ok += rest_pose(m, fresh, q).status == PoseStatus::ok;
+        spared += shared.tangency_searches_spared > before;
+        hips_spared += shared.hip_searches_spared > hips_before;
+      }
     }
+    const std::string what = describe_scenario(c.terrain, c.robot, 0.0);
+    EXPECT_EQ(poses, ok) << what;
+    EXPECT_GT(poses, 400 * 14 * 3 / 4) << what;
+    // Some jumps land within the room, some beyond it (on the steeper, only hips' rooms).
+    if (c.robot.leg_lengths[1] >= 0.05) {
+      EXPECT_GT(spared, poses / 20) << what;
+      EXPECT_LT(spared, poses * 9 / 10) << what;
+    }
+    EXPECT_GT(hips_spared, poses / 20) << what;
+    EXPECT_LT(hips_spared, poses * 9 / 10) << what;
   }
-  EXPECT_EQ(poses, 400 * 12);
-  // Some jumps land within the room, some beyond it.
-  EXPECT_GT(spared, poses / 20);
-  EXPECT_LT(spared, poses * 9 / 10);
+}
+
+TEST(RestPoseWorkspace, TwoRobotsTakingTurnsOnOneTerrainSolveAsFreshOnes) {
+  // The rooms a fine sweep shows clear hold for one robot: its segments and hips. Two robots on
+  // one terrain, with tip B in the same place (legs 1 cm longer each, the spine as long) and so
+  // the same pitch ranges, take turns at each q of a fine sweep of the steep sinusoid: the one
+  // whose hips stand higher first, then the one whose spine and legs' sides hold about half the
+  // poses, on the same workspace. The second must not take the first's rooms for its own: each
+  // pose as a fresh workspace solves it, bit for bit.
+  const Model low = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05));
+  Model high = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.05, 0.06));
+  high.terrain = low.terrain;
+  Workspace shared;
+  int poses = 0, body = 0;
+  constexpr int kSteps = 4000;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double q = 0.3 * i / kSteps;
+    expect_as_fresh(high, shared, q, poses);
+    expect_as_fresh(low, shared, q, poses);
+    Workspace fresh;
+    const Pose p = rest_pose(low, fresh, q);
+    if (p.status == PoseStatus::ok && p.contacts[1].feature != Feature::B_tip) ++body;
+  }
+  EXPECT_EQ(poses, 2 * (kSteps + 1));
+  EXPECT_GT(body, 1000);
+  EXPECT_GT(shared.tangency_searches_spared, kSteps);
+  EXPECT_GT(shared.hip_searches_spared, kSteps / 2);
 }
 
 TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {

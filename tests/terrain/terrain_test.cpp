@@ -20,6 +20,7 @@
 
 #include "footing/error.hpp"
 #include "support/tolerances.hpp"
+#include "terrain/piece_geometry.hpp"
 
 namespace footing {
 namespace {
@@ -886,6 +887,62 @@ TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
     EXPECT_LE(most[4], slack(jb.d4)) << to_string(t.kind());
     // Bounds, not overestimates by orders of magnitude: h⁗'s is reached within a factor 10.
     EXPECT_GT(most[4], jb.d4 / 10) << to_string(t.kind());
+  }
+}
+
+TEST(TerrainAnalytic, ACircleShownClearMeetsTheTerrainInNoDirectionShownAfterItsCentreMoves) {
+  // circle_clear's promise, which a fine sweep's hips rely on: shown with widen δ and margin
+  // (2ρ + δ)·δ, a circle of the same radius about any centre less than δ away meets the terrain
+  // in none of the directions shown. Checked by dense samples of |X(x) − c′|² − ρ² along the
+  // graph for sign changes: 600 random circles near each of three analytic terrains, each moved
+  // 0.999·δ in 8 directions. Every other circle passes within −δ to 5δ of a terrain point in a
+  // direction asked about, so that the margin decides some.
+  const std::vector<std::shared_ptr<const Terrain>> terrains = {
+      compile(SinusoidSpec{}), compile(SinusoidSpec{0.08, 0.3, 0.0, 0.0}), compile(ZigzagFourierSpec{})};
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  constexpr int kCircles = 600, kMoves = 8, kSamples = 4001;
+  for (const auto& terrain : terrains) {
+    const Terrain& t = *terrain;
+    int shown = 0, not_shown = 0, checked = 0;
+    std::vector<Piece> pieces;
+    for (int i = 0; i < kCircles; ++i) {
+      // A circle passing within a few δ of a terrain point X0 in a direction it is asked about.
+      const double x = -0.3 + 0.6 * u01(rng), rho = 0.02 + 0.28 * u01(rng);
+      const double delta = 1e-5 * std::pow(100.0, u01(rng)), mid = 2 * kPi * u01(rng), half = 0.05 + 1.5 * u01(rng);
+      const double psi = mid + half * (2 * u01(rng) - 1), miss = delta * (6 * u01(rng) - 1);
+      const Vec2 near = Vec2(x, *height(t, x)) - (rho + miss) * Vec2(std::cos(psi), std::sin(psi));
+      // Or, every other one, about the terrain at x within 1.2ρ in height.
+      const Vec2 c = i % 2 ? near : Vec2(x, *height(t, x) + rho * (2 * u01(rng) - 1) * 1.2);
+      const auto wanted = piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 2e-9);
+      t.pieces(c.x() - rho - 2 * delta, c.x() + rho + 2 * delta, pieces);
+      ASSERT_EQ(pieces.size(), 1u);
+      if (!piece::circle_clear(t, pieces[0], c, rho, wanted, delta, (2 * rho + delta) * delta)) {
+        ++not_shown;
+        continue;
+      }
+      ++shown;
+      const auto exact = piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 0.0);
+      for (int k = 0; k < kMoves; ++k) {
+        const double phi = 2 * kPi * k / kMoves;
+        const Vec2 moved = c + 0.999 * delta * Vec2(std::cos(phi), std::sin(phi));
+        const auto g = [&](double xs) { return (Vec2(xs, *height(t, xs)) - moved).squaredNorm() - rho * rho; };
+        double x0 = moved.x() - rho, g0 = g(x0);
+        for (int n = 1; n < kSamples; ++n) {
+          const double x1 = moved.x() - rho + 2 * rho * n / (kSamples - 1), g1 = g(x1);
+          if ((g0 <= 0) != (g1 <= 0)) {
+            ++checked;
+            const Vec2 d = Vec2(x1, *height(t, x1)) - moved;
+            EXPECT_FALSE(exact.contains(d)) << to_string(t.kind()) << " circle " << i << " moved " << k << " x = " << x1;
+          }
+          x0 = x1, g0 = g1;
+        }
+      }
+    }
+    // Both outcomes, and sign changes (in other directions) to check.
+    EXPECT_GT(shown, kCircles / 10) << to_string(t.kind());
+    EXPECT_GT(not_shown, kCircles / 10) << to_string(t.kind());
+    EXPECT_GT(checked, shown) << to_string(t.kind());
   }
 }
 
