@@ -347,7 +347,9 @@ Cone Solver::point_cone(const Vec2& p_unit) const {
   return Cone::swept(range_mid_, range_half_.c, range_half_.s, p_unit, 1.0, 0.0);
 }
 
-void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
+// Out of line: inlined into the arc tangencies' loop it costs the cylinders 1 % more
+// instructions than the call (bench/instructions.sh).
+[[gnu::noinline]] void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
   const double b = wrap_near(pitch_raw, theta_A_);
   if (!(b > lo_ && b < hi_ && b > range_lo_ && b <= range_hi_)) return;
   ws_.events.push_back({b, f, point, vertex, piece});
