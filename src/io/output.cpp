@@ -307,8 +307,8 @@ struct Cells {
 class CellWriter {
  public:
   explicit CellWriter(Cells& c) : c_(c) {}
-  void number(double v) { c_.number[next(Kind::number)] = v; }
-  void number(const std::optional<double>& v) { number(v ? *v : kNaN); }
+  [[gnu::always_inline]] void number(double v) { c_.number[next(Kind::number)] = v; }
+  [[gnu::always_inline]] void number(const std::optional<double>& v) { number(v ? *v : kNaN); }
   void word(std::string_view w) { c_.word[next(Kind::word)] = w; }
   void flag(bool f) { c_.flag[next(Kind::flag)] = f ? 1 : 0; }
   // The remaining cells missing.
