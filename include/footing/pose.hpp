@@ -98,8 +98,9 @@ struct TangencyClear : SweepRoom {
   double gap = 0;
 };
 
-/// The terrain's jet at x on piece `piece` (the piece's index; x NaN: none).
+/// The jet of `terrain` at x on piece `piece` (the piece's index; x NaN: none).
 struct JetAt {
+  const Terrain* terrain = nullptr;
   double x = std::numeric_limits<double>::quiet_NaN();
   long piece = -1;
   Jet jet;

@@ -20,13 +20,14 @@ std::span<const Piece> pieces_at(const Terrain& t, double x) {
 }
 
 // The jet at p of the first graph piece over p.x among `near`, or those within 1e-9 of it: one
-// of `known` where it is that piece's at that x (the rest pose's, on an analytic piece).
+// of `known` where it is that terrain's and piece's at that x (the rest pose's, on an analytic
+// piece; a workspace asked about another terrain's pose computes it anew).
 std::optional<Jet> jet_at_point(const Terrain& t, std::span<const Piece> near, const Vec2& p,
                                 std::span<const detail::JetAt> known) {
   for (const Piece& pc : near.empty() ? pieces_at(t, p.x()) : near) {
     if (piece::vertical(pc) || p.x() < piece::x_lo(pc) || p.x() > piece::x_hi(pc)) continue;
     for (const detail::JetAt& k : known)
-      if (k.x == p.x() && k.piece == pc.index && pc.kind == PieceKind::smooth) return k.jet;
+      if (k.terrain == &t && k.x == p.x() && k.piece == pc.index && pc.kind == PieceKind::smooth) return k.jet;
     return piece::jet_at(t, pc, p.x());
   }
   return std::nullopt;

@@ -293,7 +293,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     if (piece::vertical(pc) || q < piece::x_lo(pc) || q > piece::x_hi(pc)) continue;
     jet_A_ = piece::jet_at(t_, pc, q);
     smooth_A_ = pc.kind == PieceKind::smooth;
-    if (smooth_A_) ws_.contact_jets[0] = {q, pc.index, jet_A_};
+    if (smooth_A_) ws_.contact_jets[0] = {&t_, q, pc.index, jet_A_};
     p_A_ = {q, jet_A_.h};
     // On an analytic piece the tangent from the jet's slope: the bits tangent_at gives, without
     // evaluating the terrain again.
@@ -904,7 +904,7 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) {
   Vec2 tg;
   if (pc.kind == PieceKind::smooth) {
     const Jet j = piece::jet_at(t_, pc, point.x());
-    ws_.contact_jets[1] = {point.x(), pc.index, j};
+    ws_.contact_jets[1] = {&t_, point.x(), pc.index, j};
     tg = Vec2(1.0, j.dh).normalized();
   } else {
     tg = piece::tangent_at(t_, pc, point);

@@ -148,6 +148,30 @@ TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
   EXPECT_GT(analytic, 300);
 }
 
+TEST(Potential, DerivativesFromAWorkspaceLastUsedOnAnotherTerrainAreThePosesOwn) {
+  // The rest pose keeps the terrain's jets at the contacts for the derivatives; a workspace that
+  // solved another terrain's pose since (both analytic, one piece of index 0, the same q) must
+  // not lend that terrain's jets to this pose's derivatives.
+  ModelSpec a, b;
+  a.terrain = SinusoidSpec{0.02, 0.4, 0.0, 0.01};
+  b.terrain = SinusoidSpec{0.03, 0.3, 1.0, 0.0};
+  const Model ma = compile(a), mb = compile(b);
+  Workspace ws;
+  int compared = 0;
+  for (int i = 0; i <= 20; ++i) {
+    const double q = 0.02 * i;
+    const Pose pb = rest_pose(mb, ws, q);
+    rest_pose(ma, ws, q);
+    const auto fetched = pose_derivatives(mb, pb), reused = pose_derivatives(mb, ws, pb);
+    ASSERT_EQ(fetched.has_value(), reused.has_value()) << "q = " << q;
+    if (!fetched) continue;
+    EXPECT_EQ(fetched->dpitch, reused->dpitch) << "q = " << q;
+    EXPECT_EQ(fetched->d2pitch, reused->d2pitch) << "q = " << q;
+    ++compared;
+  }
+  EXPECT_GT(compared, 15);
+}
+
 TEST(Potential, NullWhereThePoseIsNotDifferentiable) {
   // Foot A on a zig-zag peak (a vertex).
   ModelSpec s;
