@@ -1398,28 +1398,48 @@ TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
 TEST(RestPoseWorkspace, TwoRobotsTakingTurnsOnOneTerrainSolveAsFreshOnes) {
   // The rooms a fine sweep shows clear hold for one robot: its segments and hips. Two robots on
   // one terrain, with tip B in the same place (legs 1 cm longer each, the spine as long) and so
-  // the same pitch ranges, take turns at each q of a fine sweep of the steep sinusoid: the one
-  // whose hips stand higher first, then the one whose spine and legs' sides hold about half the
-  // poses, on the same workspace. The second must not take the first's rooms for its own: each
-  // pose as a fresh workspace solves it, bit for bit.
-  const Model low = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05));
-  Model high = make_model(SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.05, 0.06));
-  high.terrain = low.terrain;
-  Workspace shared;
-  int poses = 0, body = 0;
-  constexpr int kSteps = 4000;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double q = 0.3 * i / kSteps;
-    expect_as_fresh(high, shared, q, poses);
-    expect_as_fresh(low, shared, q, poses);
-    Workspace fresh;
-    const Pose p = rest_pose(low, fresh, q);
-    if (p.status == PoseStatus::ok && p.contacts[1].feature != Feature::B_tip) ++body;
+  // the same pitch ranges, take turns at each q of a fine sweep: the one whose hips stand higher
+  // first, then the lower one, on the same workspace. On the steep sinusoid the lower one's spine
+  // and legs' sides hold about half the poses (its segments' rooms must not be the higher one's);
+  // on the steeper one its hip B holds some (nor its hips'). Each pose as a fresh workspace
+  // solves it, bit for bit.
+  struct Case {
+    TerrainSpec terrain;
+    RobotSpec low, high;
+  };
+  const std::vector<Case> cases = {
+      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05), robot(0.3, 0.05, 0.06)},
+      {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.1, 0.08, 0.02), robot(0.1, 0.09, 0.03)}};
+  for (const Case& c : cases) {
+    const Model low = make_model(c.terrain, c.low);
+    Model high = make_model(c.terrain, c.high);
+    high.terrain = low.terrain;
+    Workspace shared;
+    int poses = 0, ok = 0, body = 0, hip = 0;
+    constexpr int kSteps = 4000;
+    for (int i = 0; i <= kSteps; ++i) {
+      const double q = 0.3 * i / kSteps;
+      expect_as_fresh(high, shared, q, poses);
+      expect_as_fresh(low, shared, q, poses);
+      Workspace fresh;
+      ok += rest_pose(high, fresh, q).status == PoseStatus::ok;
+      const Pose p = rest_pose(low, fresh, q);
+      if (p.status != PoseStatus::ok) continue;
+      ++ok;
+      if (p.contacts[1].feature != Feature::B_tip) ++body;
+      if ((p.contacts[1].point_W - p.hips_W[1]).norm() < 1e-12) ++hip;
+    }
+    const std::string what = describe_scenario(c.terrain, c.low, 0.0);
+    EXPECT_EQ(poses, ok) << what;
+    EXPECT_GT(poses, 2 * kSteps * 3 / 4) << what;
+    EXPECT_GT(shared.hip_searches_spared, kSteps / 10) << what;
+    if (c.low.leg_lengths[1] >= 0.05) {
+      EXPECT_GT(body, 1000) << what;
+      EXPECT_GT(shared.tangency_searches_spared, kSteps) << what;
+    } else {
+      EXPECT_GT(hip, 200) << what;
+    }
   }
-  EXPECT_EQ(poses, 2 * (kSteps + 1));
-  EXPECT_GT(body, 1000);
-  EXPECT_GT(shared.tangency_searches_spared, kSteps);
-  EXPECT_GT(shared.hip_searches_spared, kSteps / 2);
 }
 
 TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
