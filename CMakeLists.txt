@@ -50,6 +50,41 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+# A short run of the command line (one pose, `--help`) spent most of its time loading libstdc++,
+# libfmt and libyaml-cpp and binding their symbols: 8 ms of a one-pose sweep's 10, against 2 ms for
+# a program that loads only the C library (docs/performance.md). With this option the command
+# line carries them in: the C++ runtime linked statically, Debian's libyaml-cpp.a (the same
+# package as the shared library), fmt compiled from its headers. Every target uses the same fmt
+# and yaml-cpp (FOOTING_FMT, FOOTING_YAML), so no program mixes two builds of either.
+option(FOOTING_STATIC_RUNTIME "Link the command line with the C++ runtime, fmt and yaml-cpp built in" ON)
+set(FOOTING_FMT fmt::fmt)
+set(FOOTING_YAML yaml-cpp)
+set(FOOTING_STATIC_RUNTIME_ACTIVE OFF)
+if(FOOTING_STATIC_RUNTIME AND NOT FOOTING_SANITIZE)
+  get_target_property(yaml_location yaml-cpp LOCATION)
+  get_filename_component(yaml_dir "${yaml_location}" DIRECTORY)
+  find_library(FOOTING_YAML_ARCHIVE NAMES libyaml-cpp.a HINTS "${yaml_dir}" NO_DEFAULT_PATH)
+  if(FOOTING_YAML_ARCHIVE)
+    add_library(footing_yaml_archive STATIC IMPORTED)
+    get_target_property(yaml_includes yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
+    set_target_properties(footing_yaml_archive PROPERTIES IMPORTED_LOCATION "${FOOTING_YAML_ARCHIVE}")
+    if(yaml_includes)
+      set_target_properties(footing_yaml_archive PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${yaml_includes}")
+    endif()
+    set(FOOTING_FMT fmt::fmt-header-only)
+    set(FOOTING_YAML footing_yaml_archive)
+    set(FOOTING_STATIC_RUNTIME_ACTIVE ON)
+  else()
+    message(STATUS "footing: no libyaml-cpp.a beside ${yaml_location}; the command line links the shared libraries")
+  endif()
+endif()
+# Links `target` with the C++ runtime built in where FOOTING_STATIC_RUNTIME is active.
+function(footing_static_runtime target)
+  if(FOOTING_STATIC_RUNTIME_ACTIVE)
+    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(apps/footing)
 

@@ -19,7 +19,7 @@ add_library(footing STATIC ${FOOTING_SOURCES} "${FOOTING_EMBEDDED}" "${FOOTING_P
 add_library(footing::footing ALIAS footing)
 target_include_directories(footing PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                    PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(footing PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers fmt::fmt yaml-cpp Threads::Threads)
+target_link_libraries(footing PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers ${FOOTING_FMT} ${FOOTING_YAML} Threads::Threads)
 target_compile_options(footing PRIVATE ${FOOTING_WARNINGS})
 if(FOOTING_LTO_ACTIVE)
   target_compile_options(footing PRIVATE -flto=auto -ffat-lto-objects)

@@ -10,7 +10,7 @@ foreach(dir ${FOOTING_TEST_MODULES})
     if(sources)
       add_executable(${module}_test ${sources})
       target_link_libraries(${module}_test PRIVATE footing footing_test_support GTest::gtest_main
-                            GTest::gmock GLPK::GLPK Boost::headers fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+                            GTest::gmock GLPK::GLPK Boost::headers ${FOOTING_FMT} nlohmann_json::nlohmann_json Threads::Threads)
       # Internal modules (numeric) are tested through their own headers.
       target_include_directories(${module}_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
       target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})
@@ -53,3 +53,14 @@ endif()
 # Alone: its latency measurement should not share the two cores with other tests.
 set_tests_properties(server.Browser.PlaywrightDrivesTheViewer PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE LABELS browser)
+
+# Where FOOTING_STATIC_RUNTIME is active (CMakeLists.txt), the command line carries its C++
+# runtime, fmt and yaml-cpp: its dynamic section names the C library and none of those.
+if(FOOTING_STATIC_RUNTIME_ACTIVE)
+  find_program(FOOTING_READELF readelf REQUIRED)
+  add_test(NAME cli.Build.TheCommandLineCarriesItsCxxRuntimeFmtAndYamlCpp
+           COMMAND "${FOOTING_READELF}" --dynamic "$<TARGET_FILE:footing_cli>")
+  set_tests_properties(cli.Build.TheCommandLineCarriesItsCxxRuntimeFmtAndYamlCpp PROPERTIES
+    PASS_REGULAR_EXPRESSION "NEEDED[^\n]*libc\\.so"
+    FAIL_REGULAR_EXPRESSION "libstdc\\+\\+|libgcc_s|libfmt|libyaml-cpp")
+endif()
