@@ -1397,47 +1397,51 @@ TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
 
 TEST(RestPoseWorkspace, TwoRobotsTakingTurnsOnOneTerrainSolveAsFreshOnes) {
   // The rooms a fine sweep shows clear hold for one robot: its segments and hips. Two robots on
-  // one terrain, with tip B in the same place (legs 1 cm longer each, the spine as long) and so
-  // the same pitch ranges, take turns at each q of a fine sweep: the one whose hips stand higher
-  // first, then the lower one, on the same workspace. On the steep sinusoid the lower one's spine
-  // and legs' sides hold about half the poses (its segments' rooms must not be the higher one's);
-  // on the steeper one its hip B holds some (nor its hips'). Each pose as a fresh workspace
-  // solves it, bit for bit.
+  // one terrain take turns at each q of a fine sweep on the same workspace, and each pose is as a
+  // fresh workspace solves it, bit for bit. In the first two cases tip B is in the same place
+  // (legs 1 cm longer each, the spine as long), so the pitch ranges are the same; the one whose
+  // hips stand higher goes first. On the steep sinusoid the second one's spine and legs' sides
+  // hold about half the poses (its segments' rooms must not be the first one's); on the steeper
+  // one its hip B holds some. In the third the robots differ in every length: the second one's
+  // range lies within the first one's, whose hips' rooms it must not take for its own, and its
+  // hip B holds some poses.
   struct Case {
     TerrainSpec terrain;
-    RobotSpec low, high;
+    RobotSpec first, second;
+    bool hip_holds;  // the second robot's hip B holds some poses (else its body, often)
   };
   const std::vector<Case> cases = {
-      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.04, 0.05), robot(0.3, 0.05, 0.06)},
-      {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.1, 0.08, 0.02), robot(0.1, 0.09, 0.03)}};
+      {SinusoidSpec{0.05, 0.3, 0.0, 0.0}, robot(0.3, 0.05, 0.06), robot(0.3, 0.04, 0.05), false},
+      {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.1, 0.09, 0.03), robot(0.1, 0.08, 0.02), true},
+      {SinusoidSpec{0.08, 0.3, 0.0, 0.0}, robot(0.18, 0.12, 0.06), robot(0.14, 0.12, 0.04), true}};
   for (const Case& c : cases) {
-    const Model low = make_model(c.terrain, c.low);
-    Model high = make_model(c.terrain, c.high);
-    high.terrain = low.terrain;
+    const Model second = make_model(c.terrain, c.second);
+    Model first = make_model(c.terrain, c.first);
+    first.terrain = second.terrain;
     Workspace shared;
     int poses = 0, ok = 0, body = 0, hip = 0;
     constexpr int kSteps = 4000;
     for (int i = 0; i <= kSteps; ++i) {
       const double q = 0.3 * i / kSteps;
-      expect_as_fresh(high, shared, q, poses);
-      expect_as_fresh(low, shared, q, poses);
+      expect_as_fresh(first, shared, q, poses);
+      expect_as_fresh(second, shared, q, poses);
       Workspace fresh;
-      ok += rest_pose(high, fresh, q).status == PoseStatus::ok;
-      const Pose p = rest_pose(low, fresh, q);
+      ok += rest_pose(first, fresh, q).status == PoseStatus::ok;
+      const Pose p = rest_pose(second, fresh, q);
       if (p.status != PoseStatus::ok) continue;
       ++ok;
       if (p.contacts[1].feature != Feature::B_tip) ++body;
       if ((p.contacts[1].point_W - p.hips_W[1]).norm() < 1e-12) ++hip;
     }
-    const std::string what = describe_scenario(c.terrain, c.low, 0.0);
+    const std::string what = describe_scenario(c.terrain, c.second, 0.0);
     EXPECT_EQ(poses, ok) << what;
     EXPECT_GT(poses, 2 * kSteps * 3 / 4) << what;
     EXPECT_GT(shared.hip_searches_spared, kSteps / 10) << what;
-    if (c.low.leg_lengths[1] >= 0.05) {
+    if (c.hip_holds) {
+      EXPECT_GT(hip, 200) << what;
+    } else {
       EXPECT_GT(body, 1000) << what;
       EXPECT_GT(shared.tangency_searches_spared, kSteps) << what;
-    } else {
-      EXPECT_GT(hip, 200) << what;
     }
   }
 }
