@@ -309,8 +309,8 @@ class CellWriter {
   explicit CellWriter(Cells& c) : c_(c) {}
   [[gnu::always_inline]] void number(double v) { c_.number[next(Kind::number)] = v; }
   [[gnu::always_inline]] void number(const std::optional<double>& v) { number(v ? *v : kNaN); }
-  void word(std::string_view w) { c_.word[next(Kind::word)] = w; }
-  void flag(bool f) { c_.flag[next(Kind::flag)] = f ? 1 : 0; }
+  [[gnu::always_inline]] void word(std::string_view w) { c_.word[next(Kind::word)] = w; }
+  [[gnu::always_inline]] void flag(bool f) { c_.flag[next(Kind::flag)] = f ? 1 : 0; }
   // The remaining cells missing.
   void rest_missing() {
     for (; k_ < kColumnCount; ++k_) c_.number[k_] = kNaN, c_.word[k_] = {}, c_.flag[k_] = -1;
@@ -353,7 +353,7 @@ void fill_cells(const Analysis& a, Cells& cells) {
   w.flag(p.body_contact);
   w.word(to_string(p.seed_case));
   const Statics& s = *a.statics;
-  const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f) {
+  const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f) __attribute__((always_inline)) {
     for (int i = 0; i < 2; ++i) {
       const auto nt = f ? std::optional(components(p.contacts[i], (*f)[i])) : std::nullopt;
       w.number(nt ? std::optional(nt->first) : std::nullopt);
