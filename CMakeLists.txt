@@ -50,10 +50,10 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# A short run of the command line (one pose, `--help`) spent 2.2 of its 4.0 million instructions
-# in the dynamic loader, binding the symbols of libstdc++, libfmt and libyaml-cpp; carrying them
-# in, `footing pose` runs 1.3 ms sooner, 5.3 ms against 6.6 (docs/performance.md). With this
-# option the command line carries them in: the C++ runtime linked statically, Debian's libyaml-cpp.a (the same
+# A one-pose sweep spent 2.2 of its 4.0 million instructions in the dynamic loader, binding the
+# symbols of libstdc++, libfmt and libyaml-cpp; carrying them in, `footing --version` runs 1.2 ms
+# sooner and `footing pose` 1.3 ms (docs/performance.md). With this option the command line
+# carries them in: the C++ runtime linked statically, Debian's libyaml-cpp.a (the same
 # package as the shared library), fmt compiled from its headers. Every target uses the same fmt
 # and yaml-cpp (FOOTING_FMT, FOOTING_YAML), so no program mixes two builds of either.
 option(FOOTING_STATIC_RUNTIME "Link the command line with the C++ runtime, fmt and yaml-cpp built in" ON)
