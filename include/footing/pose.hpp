@@ -98,7 +98,9 @@ struct TangencyClear : SweepRoom {
   double gap = 0;
 };
 
-/// The jet of `terrain` at x on piece `piece` (the piece's index; x NaN: none).
+/// The jet of `terrain` at x on piece `piece` (the piece's index; x NaN: none). Pointed to, not
+/// held as the rooms' terrain is: a kept jet lives only until the next rest_pose clears it, and is
+/// read for the pose that rest_pose solved, whose model keeps the terrain alive meanwhile.
 struct JetAt {
   const Terrain* terrain = nullptr;
   double x = std::numeric_limits<double>::quiet_NaN();
