@@ -53,6 +53,7 @@ class Robot {
   struct FromTipA {
     Vec2 hip_A, hip_B, tip_B, com;
     std::array<double, 3> angle;  ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
+    std::array<double, 3> distance;  ///< of hip_A, hip_B and tip_B from tip A, m
     /// The least and greatest distance from tip A of the points of leg A, the spine and leg B.
     std::array<std::pair<double, double>, 3> reach;
     /// The polar angles of the points of leg A, the spine and leg B: within the turn

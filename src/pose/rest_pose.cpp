@@ -26,6 +26,8 @@ constexpr double kVertexSnap = 1e-12;  // q this close to a vertex's x stands on
 constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex is on it, m
 constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
 constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
+constexpr std::size_t kPiecesForExtent = 4;  // x extents pay from this many pieces within reach
+constexpr double kDirectionSlack = 2e-9;     // a robot point's directions over a range, widened by this, rad
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for deferred events overlap by this, rad
 constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
@@ -185,6 +187,17 @@ struct Cone {
   return {lo - slack, hi + slack};
 }
 
+// The x extent of the points at distance r from c in the directions (a turn of at most π between
+// from and to): the ends' and, where the arc passes them, its leftmost and rightmost points;
+// widened past rounding and the directions' slack.
+std::pair<double, double> arc_x_extent(const Vec2& c, double r, const piece::Directions& d) {
+  double lo = r * std::min(d.from.x(), d.to.x()), hi = r * std::max(d.from.x(), d.to.x());
+  if (d.from.y() <= d.slack && d.to.y() >= -d.slack) hi = r;   // (1, 0) within: d.contains
+  if (d.from.y() >= -d.slack && d.to.y() <= d.slack) lo = -r;  // (−1, 0)
+  const double slack = 2 * d.slack * r + 1e-12 * (r + std::abs(c.x()));
+  return {c.x() + lo - slack, c.x() + hi + slack};
+}
+
 class Solver {
  public:
   Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
@@ -201,6 +214,8 @@ class Solver {
   };
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
   void set_range(double lo, double hi, const Vec2* lo_direction = nullptr);
+  void set_extents();
+  std::pair<int, int> pieces_within(const std::pair<double, double>& extent) const;
   void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
@@ -241,6 +256,11 @@ class Solver {
   // The directions of each segment's points over the range, made where vertices, arcs or
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
+  // The x extents of the robot's points (hip A, hip B, tip B) and segments over the range: where
+  // their events can be (set_extents).
+  std::array<std::pair<double, double>, 3> point_extent_, segment_extent_;
+  std::array<Vec2, 3> point_ahead_;  // each point's direction at the range's middle pitch
+  bool extents_ = false;  // else every piece and vertex is within
   bool has_arcs_ = false, has_smooth_ = false;
   bool first_pass_ = false;  // the first range of deferred events, from the top of the window
   Vec2 previous_pivot_ = Vec2::Zero();  // the workspace's last pose's, set by solve (NaN: none)
@@ -335,11 +355,43 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_half_ = Rotation(half);
   }
   range_cone_ = point_cone(Vec2::UnitX());
+  set_extents();
   if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
     const auto& d = m_.robot.from_tip_A().directions[k];
     segment_cone_[k] = Cone::swept(range_mid_, range_half_.c, range_half_.s, d.mid, d.cos_half, d.sin_half);
   }
+}
+
+// Each point's direction at the range's middle pitch, and where they pay, the x extents over the
+// range of the points and segments: an event of theirs in the range lies within. With few pieces,
+// or an analytic one, extents spare less than they cost: every piece is then within.
+void Solver::set_extents() {
+  // The directions the range's pitches give each point: its own turned by the middle pitch, ±
+  // half the range (within π/2 of it over the whole window, a half-plane).
+  const Vec2* points[] = {&rel_.H1, &rel_.H2, &rel_.B};
+  const auto& rho = m_.robot.from_tip_A().distance;
+  for (int n = 0; n < 3; ++n) point_ahead_[n] = range_mid_(*points[n]) / rho[n];
+  extents_ = !has_smooth_ && ws_.pieces.size() >= kPiecesForExtent;
+  if (!extents_) return;
+  for (int n = 0; n < 3; ++n)
+    point_extent_[n] = arc_x_extent(p_A_, rho[n], piece::Directions::around(point_ahead_[n], range_half_, kDirectionSlack));
+  // A point of a segment is a convex combination of its ends, turned alike: between theirs.
+  const auto hull = [](const std::pair<double, double>& a, const std::pair<double, double>& b) {
+    return std::pair(std::min(a.first, b.first), std::max(a.second, b.second));
+  };
+  segment_extent_ = {hull({p_A_.x(), p_A_.x()}, point_extent_[0]), hull(point_extent_[0], point_extent_[1]),
+                     hull(point_extent_[1], point_extent_[2])};
+}
+
+// The pieces [from, to) less those at either end wholly beside the x extent: as the pieces run
+// left to right, nearly all of those beside it (any order would still be right, only slower).
+std::pair<int, int> Solver::pieces_within(const std::pair<double, double>& extent) const {
+  int from = 0, to = static_cast<int>(ws_.pieces.size());
+  if (!extents_) return {from, to};
+  while (from < to && piece::x_hi(ws_.pieces[from]) < extent.first) ++from;
+  while (to > from && piece::x_lo(ws_.pieces[to - 1]) > extent.second) --to;
+  return {from, to};
 }
 
 // The directions of the robot point whose body direction is p_unit, over the range.
@@ -367,14 +419,14 @@ void Solver::point_events(bool deferred) {
     const auto& [p, f] = points[n];
     const bool hip = f != Feature::B_tip;
     if (deferred != hip) continue;
-    const double rho = p.norm();
-    // The directions the range's pitches give the point: its own turned by the middle pitch,
-    // ± half the range (within π/2 of it over the whole window, a half-plane).
-    const Vec2 ahead = range_mid_(p) / rho;
+    const double rho = m_.robot.from_tip_A().distance[n];
+    const Vec2& ahead = point_ahead_[n];
     if (hip && has_smooth_ && hip_room(ws_.hip_clear[n], p, rho, ahead)) continue;
-    const auto wanted = piece::Directions::around(ahead, range_half_, 2e-9);
+    const auto wanted = piece::Directions::around(ahead, range_half_, kDirectionSlack);
+    // Only the pieces within the point's x extent over the range can hold a point of its arc.
+    const auto [from, to] = pieces_within(point_extent_[n]);
     std::optional<Cone> cone;  // for arcs
-    for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
+    for (int i = from; i < to; ++i) {
       const Piece& pc = ws_.pieces[i];
       if (pc.kind == PieceKind::arc) {
         if (!cone) cone = point_cone(p / rho);
@@ -404,7 +456,16 @@ void Solver::vertex_events() {
     const auto [r_min, r_max] = m_.robot.from_tip_A().reach[k];
     reach2[k] = {r_min * r_min * (1 - kReachMargin), r_max * r_max * (1 + kReachMargin)};
   }
-  for (int vi = 0; vi < static_cast<int>(ws_.vertices.size()); ++vi) {
+  // A vertex beside the robot's x extent over the range meets none of its segments: those at
+  // either end are skipped (the vertices run left to right, as the pieces).
+  int from = 0, to = static_cast<int>(ws_.vertices.size());
+  if (extents_) {
+    const double x_lo = std::min({segment_extent_[0].first, segment_extent_[1].first, segment_extent_[2].first});
+    const double x_hi = std::max({segment_extent_[0].second, segment_extent_[1].second, segment_extent_[2].second});
+    while (from < to && ws_.vertices[from].point.x() < x_lo) ++from;
+    while (to > from && ws_.vertices[to - 1].point.x() > x_hi) --to;
+  }
+  for (int vi = from; vi < to; ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
     const double rho2 = d.squaredNorm();
@@ -445,7 +506,8 @@ void Solver::tangency_events(PieceKind kind) {
       const double s = (rot.inverse(touch - p_A_) - q0).dot(e) / len;
       return s > kEndTol && s < 1 - kEndTol;
     };
-    for (int i = 0; i < static_cast<int>(ws_.pieces.size()); ++i) {
+    const auto [from, to] = pieces_within(segment_extent_[k]);
+    for (int i = from; i < to; ++i) {
       const Piece& pc = ws_.pieces[i];
       if (pc.kind != kind) continue;
       if (pc.kind == PieceKind::arc) {

@@ -77,6 +77,7 @@ Robot compile(const RobotSpec& s) {
   auto& f = r.from_tip_A_;
   f.hip_A = r.hip_B(kFootA) - a, f.hip_B = r.hip_B(kFootB) - a, f.tip_B = r.tip_B(kFootB) - a, f.com = r.com_B() - a;
   f.angle = {angle_of(f.hip_A), angle_of(f.hip_B), angle_of(f.tip_B)};
+  f.distance = {f.hip_A.norm(), f.hip_B.norm(), f.tip_B.norm()};
   const std::array<Segment, 3> segments = {Segment{Vec2::Zero(), f.hip_A}, Segment{f.hip_A, f.hip_B}, Segment{f.hip_B, f.tip_B}};
   for (int k = 0; k < 3; ++k) {
     f.reach[k] = {distance(segments[k], Vec2::Zero()), std::max(segments[k].a.norm(), segments[k].b.norm())};

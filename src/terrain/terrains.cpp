@@ -233,10 +233,11 @@ class Cylinders : public TerrainOf<CylindersSpec> {
       const double r = spec_.radius, pitch = 2 * r + spec_.gap;
       const auto k0 = static_cast<long>(std::floor((x_lo - r) / pitch)) - 1;
       const auto k1 = static_cast<long>(std::ceil((x_hi + r) / pitch)) + 1;
+      // keep's test on the ends before a piece is built: most of the margin's are not kept.
       for (long k = k0; k <= k1; ++k) {
-        const double c = static_cast<double>(k) * pitch;
-        keep(arc(c, r, 2 * k), x_lo, x_hi, out);
-        if (spec_.gap > 0) keep(line({c + r, 0}, {c + pitch - r, 0}, 2 * k + 1), x_lo, x_hi, out);
+        const double c = static_cast<double>(k) * pitch, gap_to = c + pitch - r;
+        if (c + r >= x_lo && c - r <= x_hi) out.push_back(arc(c, r, 2 * k));
+        if (spec_.gap > 0 && gap_to >= x_lo && c + r <= x_hi) out.push_back(line({c + r, 0}, {gap_to, 0}, 2 * k + 1));
       }
       return;
     }

@@ -876,6 +876,51 @@ TEST(RestPoseCylinders, Case2LegSideTangentToADisc) {
   EXPECT_LT((p.contacts[1].normal_W - xb).norm(), 1e-9);
 }
 
+// The rest-pose search visits only the pieces within each point's or segment's x extent over the
+// pitch range it searches; these two poses rest on a disc at the edge of such an extent.
+
+TEST(RestPoseCylinders, SpineOnADiscBetweenTheHips) {
+  // Foot A on the steep right flank of a small disc; the long spine comes to rest on a big disc
+  // whose top lies between the hips' x, beyond the x extent of either hip (and of tip B).
+  const double q = 0.1836, c_A = 0.1748, r_A = 0.0095;
+  const Vec2 big(0.3784, 0.0);
+  const double r_big = 0.149;
+  const RobotSpec rb = robot(0.451, 0.102, 0.153);
+  const double theta_A = std::acos((q - c_A) / r_A) - kPi / 2;  // the tangent at angle φ is φ − 90°
+  const Pose p = solve_and_check({CylindersSpec{0.05, 0.1, {{-0.0374, 0.1059}, {c_A, r_A}, {big.x(), r_big}}}, rb, q},
+                                 theta_A);
+  ASSERT_EQ(p.status, PoseStatus::ok);
+  EXPECT_EQ(p.contacts[1].feature, Feature::spine);
+  EXPECT_TRUE(p.body_contact);
+  // The spine's line passes r from the disc's centre, touching it between the hips.
+  const Vec2 H1 = p.hips_W[0], H2 = p.hips_W[1], along = (H2 - H1).normalized();
+  EXPECT_NEAR(std::abs(cross(along, big - H1)), r_big, kGeometryTol);
+  const double s = (p.contacts[1].point_W - H1).dot(along);
+  EXPECT_GT(s, 0.0);
+  EXPECT_LT(s, (H2 - H1).norm());
+  EXPECT_NEAR((p.contacts[1].point_W - big).norm(), r_big, kGeometryTol);
+}
+
+TEST(RestPoseCylinders, HipBehindThePivotOfARobotTurnedOver) {
+  // Legs far longer than the spine, foot A on a disc's rising flank: the window reaches past a
+  // quarter turn, and the robot turns over backwards until hip B, having passed straight behind
+  // the pivot, rests on the big disc there (a small one lies between, below it; with it, enough
+  // pieces are within reach for the search to narrow them by x).
+  const double q = -0.5292, c_A = -0.4484, r_A = 0.126;
+  const Vec2 behind(-0.8236, 0.0);
+  const double r_behind = 0.149;
+  const RobotSpec rb = robot(0.037, 0.158, 0.157);
+  const double theta_A = std::acos((q - c_A) / r_A) - kPi / 2;
+  const Pose p = solve_and_check(
+      {CylindersSpec{0.05, 0.1, {{behind.x(), r_behind}, {-0.6089, 0.025}, {c_A, r_A}}}, rb, q}, theta_A);
+  ASSERT_EQ(p.status, PoseStatus::ok);
+  EXPECT_GT(p.pitch, kPi / 2) << "turned over";
+  EXPECT_EQ(p.contacts[1].feature, Feature::spine);
+  expect_point(p.contacts[1].point_W, p.hips_W[1], "at hip B");
+  EXPECT_NEAR((p.hips_W[1] - behind).norm(), r_behind, kGeometryTol);
+  EXPECT_LT(p.hips_W[1].x(), p.feet_W[0].x() - 0.1) << "behind the pivot";
+}
+
 // ---------------------------------------------------------------------------------------------
 // A foot in a concave corner: two normals.
 
