@@ -198,6 +198,17 @@ std::pair<double, double> arc_x_extent(const Vec2& c, double r, const piece::Dir
   return {c.x() + lo - slack, c.x() + hi + slack};
 }
 
+// The items [from, to) less those at either end wholly beside the x extent (item i spans
+// [x0(i), x1(i)]): as pieces and vertices run left to right, nearly all of those beside it (any
+// order would still be right, only slower).
+template <class T, class X0, class X1>
+std::pair<int, int> run_within(const std::vector<T>& items, const std::pair<double, double>& extent, X0 x0, X1 x1) {
+  int from = 0, to = static_cast<int>(items.size());
+  while (from < to && x1(items[from]) < extent.first) ++from;
+  while (to > from && x0(items[to - 1]) > extent.second) --to;
+  return {from, to};
+}
+
 class Solver {
  public:
   Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
@@ -215,7 +226,7 @@ class Solver {
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
   void set_range(double lo, double hi, const Vec2* lo_direction = nullptr);
   void set_extents();
-  std::pair<int, int> pieces_within(const std::pair<double, double>& extent) const;
+  std::pair<int, int> pieces_within(const std::pair<double, double>& extent) const;  // run_within, where extents_
   void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
@@ -256,9 +267,10 @@ class Solver {
   // The directions of each segment's points over the range, made where vertices, arcs or
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
-  // The x extents of the robot's points (hip A, hip B, tip B) and segments over the range: where
-  // their events can be (set_extents).
+  // The x extents of the robot's points (hip A, hip B, tip B), segments and whole body over the
+  // range: where their events can be (set_extents).
   std::array<std::pair<double, double>, 3> point_extent_, segment_extent_;
+  std::pair<double, double> robot_extent_;  // the three segments' together
   std::array<Vec2, 3> point_ahead_;  // each point's direction at the range's middle pitch
   bool extents_ = false;  // else every piece and vertex is within
   bool has_arcs_ = false, has_smooth_ = false;
@@ -382,16 +394,13 @@ void Solver::set_extents() {
   };
   segment_extent_ = {hull({p_A_.x(), p_A_.x()}, point_extent_[0]), hull(point_extent_[0], point_extent_[1]),
                      hull(point_extent_[1], point_extent_[2])};
+  robot_extent_ = hull(segment_extent_[0], hull(segment_extent_[1], segment_extent_[2]));
 }
 
-// The pieces [from, to) less those at either end wholly beside the x extent: as the pieces run
-// left to right, nearly all of those beside it (any order would still be right, only slower).
 std::pair<int, int> Solver::pieces_within(const std::pair<double, double>& extent) const {
-  int from = 0, to = static_cast<int>(ws_.pieces.size());
-  if (!extents_) return {from, to};
-  while (from < to && piece::x_hi(ws_.pieces[from]) < extent.first) ++from;
-  while (to > from && piece::x_lo(ws_.pieces[to - 1]) > extent.second) --to;
-  return {from, to};
+  if (!extents_) return {0, static_cast<int>(ws_.pieces.size())};
+  return run_within(ws_.pieces, extent, [](const Piece& pc) { return piece::x_lo(pc); },
+                    [](const Piece& pc) { return piece::x_hi(pc); });
 }
 
 // The directions of the robot point whose body direction is p_unit, over the range.
@@ -458,13 +467,9 @@ void Solver::vertex_events() {
   }
   // A vertex beside the robot's x extent over the range meets none of its segments: those at
   // either end are skipped (the vertices run left to right, as the pieces).
-  int from = 0, to = static_cast<int>(ws_.vertices.size());
-  if (extents_) {
-    const double x_lo = std::min({segment_extent_[0].first, segment_extent_[1].first, segment_extent_[2].first});
-    const double x_hi = std::max({segment_extent_[0].second, segment_extent_[1].second, segment_extent_[2].second});
-    while (from < to && ws_.vertices[from].point.x() < x_lo) ++from;
-    while (to > from && ws_.vertices[to - 1].point.x() > x_hi) --to;
-  }
+  const auto x = [](const Vertex& v) { return v.point.x(); };
+  const auto [from, to] = extents_ ? run_within(ws_.vertices, robot_extent_, x, x)
+                                   : std::pair(0, static_cast<int>(ws_.vertices.size()));
   for (int vi = from; vi < to; ++vi) {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
@@ -826,7 +831,7 @@ bool Solver::hip_room(detail::HipClear& clear, const Vec2& p, double rho, const 
     return false;
   if (clear.wait > 0) return --clear.wait, false;
   const double margin = std::max(kSweepMargin * rho, kSweepPoses * step);
-  const auto wanted = piece::Directions::around(ahead, wider_half(), 2e-9);
+  const auto wanted = piece::Directions::around(ahead, wider_half(), kDirectionSlack);
   // The room reaches beyond this pose's pieces: shown only where the terrain there is one
   // analytic piece (as for the tangencies).
   const double reach = rho + 2 * margin;

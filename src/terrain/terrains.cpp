@@ -24,6 +24,14 @@ Piece line(Vec2 p0, Vec2 p1, long index) {
   return p;
 }
 
+// Whether a piece from x0 to x1 (x0 ≤ x1) reaches into [x_lo, x_hi].
+bool overlaps(double x0, double x1, double x_lo, double x_hi) { return x1 >= x_lo && x0 <= x_hi; }
+
+// Appends a piece running left to right (p0.x ≤ p1.x) where it reaches into [x_lo, x_hi].
+void keep(const Piece& p, double x_lo, double x_hi, std::vector<Piece>& out) {
+  if (overlaps(p.p0.x(), p.p1.x(), x_lo, x_hi)) out.push_back(p);
+}
+
 template <class Spec>
 class TerrainOf : public Terrain {
  public:
@@ -79,9 +87,6 @@ class Zigzag : public TerrainOf<ZigzagSpec> {
   }
 
  private:
-  static void keep(const Piece& p, double x_lo, double x_hi, std::vector<Piece>& out) {
-    if (p.p1.x() >= x_lo && p.p0.x() <= x_hi) out.push_back(p);
-  }
   double period_, peak_;
 };
 
@@ -233,11 +238,11 @@ class Cylinders : public TerrainOf<CylindersSpec> {
       const double r = spec_.radius, pitch = 2 * r + spec_.gap;
       const auto k0 = static_cast<long>(std::floor((x_lo - r) / pitch)) - 1;
       const auto k1 = static_cast<long>(std::ceil((x_hi + r) / pitch)) + 1;
-      // keep's test on the ends before a piece is built: most of the margin's are not kept.
+      // Each piece tested by its ends before it is built: most of the margin's are not kept.
       for (long k = k0; k <= k1; ++k) {
         const double c = static_cast<double>(k) * pitch, gap_to = c + pitch - r;
-        if (c + r >= x_lo && c - r <= x_hi) out.push_back(arc(c, r, 2 * k));
-        if (spec_.gap > 0 && gap_to >= x_lo && c + r <= x_hi) out.push_back(line({c + r, 0}, {gap_to, 0}, 2 * k + 1));
+        if (overlaps(c - r, c + r, x_lo, x_hi)) out.push_back(arc(c, r, 2 * k));
+        if (spec_.gap > 0 && overlaps(c + r, gap_to, x_lo, x_hi)) out.push_back(line({c + r, 0}, {gap_to, 0}, 2 * k + 1));
       }
       return;
     }
@@ -265,9 +270,6 @@ class Cylinders : public TerrainOf<CylindersSpec> {
     p.p1 = {c + r, 0.0};
     p.index = index;
     return p;
-  }
-  static void keep(const Piece& p, double x_lo, double x_hi, std::vector<Piece>& out) {
-    if (p.p1.x() >= x_lo && p.p0.x() <= x_hi) out.push_back(p);
   }
 };
 
