@@ -66,6 +66,10 @@ class Robot {
     /// Each segment's polar angle as a line, from its first point to its second: leg A up from
     /// tip A, the spine towards the nose, leg B down to its tip.
     std::array<double, 3> line_angle;
+    /// Each segment's unit direction along that line, its length, m, and the line's signed
+    /// offset from tip A along the direction turned a quarter-turn counter-clockwise, m.
+    std::array<Vec2, 3> line_direction;
+    std::array<double, 3> line_length, line_offset;
   };
   const FromTipA& from_tip_A() const { return from_tip_A_; }
 

@@ -155,8 +155,9 @@ struct Cone {
                                              double y1) {
   const auto [u0, u1] = cone.edges();
   const bool wide = cone.c < 0;  // over a half-turn between the edges
-  const auto in_angles = [&](const Vec2& v) {
-    const double tol = 1e-12 * v.norm();
+  // v at distance r from c (every point tested is): the tolerance needs no square root.
+  const auto in_angles = [&](const Vec2& v, double r) {
+    const double tol = 1e-12 * r;
     return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol) : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
   };
   const auto in_band = [&](double y) { return y >= y0 && y <= y1; };
@@ -165,13 +166,13 @@ struct Cone {
   for (double r : {r0, r1}) {
     if (r <= 0) continue;
     for (double side : {1.0, -1.0})
-      if (in_band(c.y()) && in_angles(Vec2(side * r, 0.0))) take(c.x() + side * r);
+      if (in_band(c.y()) && in_angles(Vec2(side * r, 0.0), r)) take(c.x() + side * r);
     for (double y : {y0, y1}) {
       const double dy = y - c.y();
       if (std::abs(dy) > r) continue;
       const double dx = std::sqrt(r * r - dy * dy);
       for (double side : {1.0, -1.0})
-        if (in_angles(Vec2(side * dx, dy))) take(c.x() + side * dx);
+        if (in_angles(Vec2(side * dx, dy), r)) take(c.x() + side * dx);
     }
   }
   for (const Vec2& u : {u0, u1}) {
@@ -264,6 +265,12 @@ class Solver {
   // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
   Rotation range_mid_{0.0}, range_half_{0.0};
   Cone range_cone_;
+  // Its edges, made when first wanted in a range: every segment's tangencies read them.
+  std::optional<std::pair<Vec2, Vec2>> range_edges_;
+  const std::pair<Vec2, Vec2>& range_edges() {
+    if (!range_edges_) range_edges_ = range_cone_.edges();
+    return *range_edges_;
+  }
   // The directions of each segment's points over the range, made where vertices, arcs or
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
@@ -367,6 +374,7 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_half_ = Rotation(half);
   }
   range_cone_ = point_cone(Vec2::UnitX());
+  range_edges_.reset();
   set_extents();
   if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
@@ -499,13 +507,12 @@ void Solver::tangency_events(PieceKind kind) {
   if (std::none_of(ws_.pieces.begin(), ws_.pieces.end(), [&](const Piece& pc) { return pc.kind == kind; }))
     return;
   const auto segs = relative_segments(rel_);
+  const auto& from_A = m_.robot.from_tip_A();
   for (int k = 0; k < 3; ++k) {
-    const Vec2 q0 = segs[k].a, dq = segs[k].b - segs[k].a;
-    const double len = dq.norm();
-    const Vec2 e = dq / len, ne = perp(e);
-    const double c_s = ne.dot(q0);
+    const Vec2 q0 = segs[k].a, e = from_A.line_direction[k], ne = perp(e);
+    const double len = from_A.line_length[k], c_s = from_A.line_offset[k];
     // The distances from the pivot of the segment's points: a touch point lies among them.
-    const auto [r_min, r_max] = m_.robot.from_tip_A().reach[k];
+    const auto [r_min, r_max] = from_A.reach[k];
     // Whether the touch point is inside the segment with the body turned by `rot`.
     const auto inner = [&](const Vec2& touch, const Rotation& rot) {
       const double s = (rot.inverse(touch - p_A_) - q0).dot(e) / len;
@@ -568,12 +575,13 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   // The pitches side σ can give, centre + atan h′ (|h′| ≤ d1), against the range wanted: the
   // cheapest test first.
   const double half = jb.slope_angle;
-  const auto centre_of = [&](double sign) { return wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_); };
-  const auto reaches = [&](double sign) {
-    const double centre = centre_of(sign);
+  const auto reaches_from = [&](double sign) {
+    const double centre = wrap_near((sign < 0 ? kPi : 0.0) - phi_e, theta_A_);
     return centre + half > p_lo && centre - half < p_hi;
   };
-  if (!reaches(1.0) && (c_s == 0.0 || !reaches(-1.0))) return;
+  const std::array<bool, 2> reach_side{reaches_from(1.0), c_s != 0.0 && reaches_from(-1.0)};
+  const auto reaches = [&](double sign) { return reach_side[sign < 0 ? 1 : 0]; };
+  if (!reach_side[0] && !reach_side[1]) return;
   const double X = r_max * (1 + 1e-9), ac = std::abs(c_s);
   // No touch point within d_lo of x_A, found where first wanted. The segment's points are r_min
   // or more from the pivot, and the touch point is in the band. Leg A's line passes through the
@@ -675,7 +683,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   };
   const numeric::Certificate cert = certificate(X);
   const double min_width = t_.sample_step() / 1024.0;
-  const auto pitch_edges = range_cone_.edges();
+  const auto& pitch_edges = range_edges();
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
     if (!reaches(sign) || spared[sign < 0 ? 1 : 0]) continue;
@@ -896,7 +904,7 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
       {rel_.H1, Feature::spine}, {rel_.H2, Feature::spine}, {rel_.B, Feature::B_tip}};
   for (int i = 0; i < 3; ++i) {
     const auto& [p, f] = points[i];
-    const double rho = p.norm();
+    const double rho = m_.robot.from_tip_A().distance[i];  // |p|
     if (rho == 0) return false;
     // At pitch `ahead` the point lies on the line ahead of the pivot (its polar angle turned onto
     // the line's); raising the nose lifts it.
@@ -1042,7 +1050,8 @@ Pose Solver::solve(double q) {
     pose.reason = NoPoseReason::outside_terrain;
     return pose;
   }
-  const double reach = std::max({rel_.H1.norm(), rel_.H2.norm(), rel_.B.norm()});
+  const auto& rho = m_.robot.from_tip_A().distance;  // |H1|, |H2|, |B|
+  const double reach = std::max({rho[0], rho[1], rho[2]});
   const double margin = 1e-6 * (1 + reach);
   // The vertices of the pieces within reach: the last pose's where its pieces were the same
   // lines and arcs, whose vertices depend on nothing else (whatever terrain they came from).

@@ -87,7 +87,10 @@ Robot compile(const RobotSpec& s) {
     const Vec2 mid = (u + v).normalized();
     f.directions[k] = {mid, u.dot(mid), std::abs(cross(u, mid))};
     const Vec2 along = segments[k].b - segments[k].a;
-    f.line_angle[k] = angle_of(along / along.norm());
+    f.line_length[k] = along.norm();
+    f.line_direction[k] = along / f.line_length[k];
+    f.line_angle[k] = angle_of(f.line_direction[k]);
+    f.line_offset[k] = perp(f.line_direction[k]).dot(segments[k].a);
   }
   return r;
 }

@@ -229,6 +229,50 @@ TEST(RobotGeometry, VirtualLinkAndFlatGroundPitch) {
   }
 }
 
+// The compiled robot's segment lines about tip A, by hand from the body points: leg A from tip A
+// up to hip A (straight up, through tip A: offset 0), the spine from hip A to hip B (level, at
+// leg A's length above tip A), leg B from hip B down to tip B (straight down, the spine's length
+// to the right of tip A; its direction turned a quarter-turn counter-clockwise points right).
+TEST(RobotGeometry, SegmentLinesFromTipA) {
+  RobotSpec s;
+  s.spine_length = 0.4;
+  s.leg_lengths = {0.07, 0.19};
+  const Robot r = compile(s);
+  const auto& f = r.from_tip_A();
+  const double length[] = {0.07, 0.4, 0.19};
+  const Vec2 direction[] = {{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}};
+  const double offset[] = {0.0, 0.07, 0.4};  // perp(direction) · (any point of the line)
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(f.line_length[k], length[k], 1e-15);
+    EXPECT_NEAR((f.line_direction[k] - direction[k]).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(f.line_offset[k], offset[k], 1e-15);
+  }
+  EXPECT_EQ(f.line_offset[0], 0.0);  // leg A's line passes through tip A exactly
+
+  // A robot turned by its unequal legs and offset centre of mass: the invariants. The direction is
+  // the unit vector from each segment's first point to its second, and both ends lie on the line
+  // at the offset.
+  s.leg_lengths = {0.05, 0.23};
+  s.com_offset = {0.03, -0.02};
+  const Robot t = compile(s);
+  const auto& g = t.from_tip_A();
+  const Vec2 a = t.tip_B(kFootA);
+  const Vec2 ends[][2] = {{Vec2::Zero(), t.hip_B(kFootA) - a},
+                          {t.hip_B(kFootA) - a, t.hip_B(kFootB) - a},
+                          {t.hip_B(kFootB) - a, t.tip_B(kFootB) - a}};
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    const Vec2 along = ends[k][1] - ends[k][0];
+    EXPECT_NEAR(g.line_length[k], std::hypot(along.x(), along.y()), 1e-15);
+    EXPECT_NEAR(g.line_direction[k].norm(), 1.0, 1e-15);
+    EXPECT_NEAR(g.line_direction[k].dot(along), g.line_length[k], 1e-15);
+    const Vec2 normal(-g.line_direction[k].y(), g.line_direction[k].x());
+    for (const Vec2& p : ends[k]) EXPECT_NEAR(normal.dot(p), g.line_offset[k], 1e-15);
+    EXPECT_NEAR(g.line_angle[k], std::atan2(along.y(), along.x()), kAngleTol);
+  }
+}
+
 // The distinct spec of each foot is kept apart: friction and legs per foot.
 TEST(RobotGeometry, PerFootValuesAreKept) {
   RobotSpec s;
