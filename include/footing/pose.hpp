@@ -108,6 +108,13 @@ struct JetAt {
   Jet jet;
 };
 
+/// The polar angle of the direction last asked for (NaN: none): the next pose of a sweep on the
+/// same straight piece asks for the same bits, and is spared the arctangent.
+struct AngleMemo {
+  Vec2 direction = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  double angle = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// One hip's search for the terrain points at its distance from the pivot (point_events): the
 /// pivots within `margin` of (x_A, y_A) in distance.
 struct HipClear : SweepRoom {
@@ -137,6 +144,8 @@ struct Workspace {
   /// stands on an analytic piece: pose_derivatives reads them instead of evaluating the terrain
   /// again (of that pose's terrain, as `pieces` are).
   std::array<detail::JetAt, 2> contact_jets;
+  /// The tangent angles of the last poses' contacts: foot A's, the second contact's.
+  std::array<detail::AngleMemo, 2> tangent_angles;
   /// Tangency searches spared, counted: those a TangencyClear answered.
   long tangency_searches_spared = 0;
   /// Hips' searches spared, counted: those a HipClear answered.

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -188,6 +190,13 @@ struct Cone {
   return {lo - slack, hi + slack};
 }
 
+// angle_of(d), from the memo where d has the bits it last held (signed zeros included).
+double memo_angle_of(detail::AngleMemo& memo, const Vec2& d) {
+  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  if (!same(memo.direction.x(), d.x()) || !same(memo.direction.y(), d.y())) memo = {d, angle_of(d)};
+  return memo.angle;
+}
+
 // The x extent of the points at distance r from c in the directions (a turn of at most π between
 // from and to): the ends' and, where the arc passes them, its leftmost and rightmost points;
 // widened past rounding and the directions' slack.
@@ -341,7 +350,7 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     c.normal_count = 1;
     c.normal_W = perp(tg);
     c.normals_W = {c.normal_W, c.normal_W};
-    theta_A_ = angle_of(tg);
+    theta_A_ = smooth_A_ ? angle_of(tg) : memo_angle_of(ws_.tangent_angles[0], tg);  // a sweep's tangents differ there
     to_window_ = Rotation::between(Vec2::UnitX(), tg);
     c.tangent_angle = theta_A_;
     c.on_vertex = false;
@@ -970,7 +979,7 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) {
     c.normal_W = (c.normals_W[0] + c.normals_W[1]).normalized();
     c.on_vertex = true;
     c.piece = v.piece_in;
-    c.tangent_angle = angle_of(tangent_of_normal(c.normal_W));
+    c.tangent_angle = memo_angle_of(ws_.tangent_angles[1], tangent_of_normal(c.normal_W));
     return c;
   }
   const Piece& pc = ws_.pieces[piece_i];
@@ -990,7 +999,9 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) {
   c.piece = pc.index;
   // On the straight piece foot A stands on, the tangent is foot A's: its angle is known.
   const bool on_A_line = pc.kind == PieceKind::line && vertex_A_ < 0 && pc.index == piece_A_;
-  c.tangent_angle = on_A_line ? theta_A_ : angle_of(tg);
+  c.tangent_angle = on_A_line                     ? theta_A_
+                    : pc.kind == PieceKind::smooth ? angle_of(tg)
+                                                   : memo_angle_of(ws_.tangent_angles[1], tg);
   return c;
 }
 

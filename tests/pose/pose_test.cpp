@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -1312,8 +1314,13 @@ void expect_as_fresh(const Model& m, Workspace& shared, double q, int& poses) {
   if (want.status != PoseStatus::ok) return;
   ++poses;
   EXPECT_EQ(got.pitch, want.pitch) << "q = " << q;
+  EXPECT_EQ(got.window_lo, want.window_lo) << "q = " << q;
   for (int c = 0; c < 2; ++c) {
     EXPECT_EQ(got.contacts[c].feature, want.contacts[c].feature) << "q = " << q;
+    // The bits, signed zeros included: a workspace remembers the last tangent angles.
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(got.contacts[c].tangent_angle),
+              std::bit_cast<std::uint64_t>(want.contacts[c].tangent_angle))
+        << "q = " << q << ", contact " << c;
     EXPECT_EQ(got.contacts[c].point_W, want.contacts[c].point_W) << "q = " << q;
     EXPECT_EQ(got.contacts[c].on_vertex, want.contacts[c].on_vertex) << "q = " << q;
     EXPECT_EQ(got.contacts[c].normal_W, want.contacts[c].normal_W) << "q = " << q;
@@ -1322,15 +1329,19 @@ void expect_as_fresh(const Model& m, Workspace& shared, double q, int& poses) {
 
 TEST(RestPoseWorkspace, ReusedAcrossPosesAndTerrainsSolvesAsAFreshOne) {
   // A workspace keeps the last pose's pieces and vertices, and reuses the vertices where the next
-  // pose fetches the same pieces. On one workspace: a sweep along each of four terrains (the
-  // window sliding over their pieces), the terrains in turn at each q, each twice (the same
-  // pieces), two of them after one another with as many pieces, and jumps of about a period (as
-  // many pieces, shifted). Every pose and vertex must be what a fresh workspace gives, bit for bit.
+  // pose fetches the same pieces; it remembers the last tangent angles (the zig-zag's faces share
+  // their tangents' x, the slopes the angle's magnitude). On one workspace: a sweep along each of
+  // six terrains (the window sliding over their pieces), the terrains in turn at each q, each
+  // twice (the same pieces), two of them after one another with as many pieces, and jumps of about
+  // a period (as many pieces, shifted). Every pose and vertex must be what a fresh workspace
+  // gives, bit for bit.
   const RobotSpec rb = robot(0.3, 0.1, 0.12);
   const std::vector<Model> models = {make_model(CylindersSpec{0.05, 0.05, {}}, rb),
                                      make_model(ZigzagSpec{deg(30), 0.1, 0.05}, rb),
                                      make_model(CylindersSpec{0.05, 0.08, {}}, rb),
-                                     make_model(ZigzagSpec{deg(30), 0.1, 0.0}, rb)};
+                                     make_model(ZigzagSpec{deg(30), 0.1, 0.0}, rb),
+                                     make_model(SlopeSpec{deg(20)}, rb),
+                                     make_model(SlopeSpec{deg(-20)}, rb)};
   Workspace shared;
   int poses = 0;
   for (const Model& m : models)
