@@ -192,7 +192,9 @@ struct Cone {
 
 // angle_of(d), from the memo where d has the bits it last held (signed zeros included).
 double memo_angle_of(detail::AngleMemo& memo, const Vec2& d) {
-  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
   if (!same(memo.direction.x(), d.x()) || !same(memo.direction.y(), d.y())) memo = {d, angle_of(d)};
   return memo.angle;
 }
@@ -350,7 +352,8 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     c.normal_count = 1;
     c.normal_W = perp(tg);
     c.normals_W = {c.normal_W, c.normal_W};
-    theta_A_ = smooth_A_ ? angle_of(tg) : memo_angle_of(ws_.tangent_angles[0], tg);  // a sweep's tangents differ there
+    // Along an analytic piece a sweep's tangents differ from pose to pose: no memo.
+    theta_A_ = smooth_A_ ? angle_of(tg) : memo_angle_of(ws_.tangent_angles[0], tg);
     to_window_ = Rotation::between(Vec2::UnitX(), tg);
     c.tangent_angle = theta_A_;
     c.on_vertex = false;
