@@ -64,3 +64,8 @@ if(FOOTING_STATIC_RUNTIME_ACTIVE)
     PASS_REGULAR_EXPRESSION "NEEDED[^\n]*libc\\.so"
     FAIL_REGULAR_EXPRESSION "libstdc\\+\\+|libgcc_s|libfmt|libyaml-cpp")
 endif()
+
+# CI's script with its steps stubbed: it stops at the first failing step, with that step's code
+# (tests/ci/run_test.sh).
+add_test(NAME ci.Run.StopsAtTheFirstFailingStepWithItsCode
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/run_test.sh" "${PROJECT_SOURCE_DIR}")
