@@ -276,12 +276,6 @@ class Solver {
   // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
   Rotation range_mid_{0.0}, range_half_{0.0};
   Cone range_cone_;
-  // Its edges, made when first wanted in a range: every segment's tangencies read them.
-  std::optional<std::pair<Vec2, Vec2>> range_edges_;
-  const std::pair<Vec2, Vec2>& range_edges() {
-    if (!range_edges_) range_edges_ = range_cone_.edges();
-    return *range_edges_;
-  }
   // The directions of each segment's points over the range, made where vertices, arcs or
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
@@ -386,7 +380,6 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_half_ = Rotation(half);
   }
   range_cone_ = point_cone(Vec2::UnitX());
-  range_edges_.reset();
   set_extents();
   if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
@@ -695,7 +688,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   };
   const numeric::Certificate cert = certificate(X);
   const double min_width = t_.sample_step() / 1024.0;
-  const auto& pitch_edges = range_edges();
+  const auto pitch_edges = range_cone_.edges();
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
     if (!reaches(sign) || spared[sign < 0 ? 1 : 0]) continue;
