@@ -166,8 +166,10 @@ struct Isolator {
   double min_width;
   double floor;  // f's rounding level: 1e-14 of its values at the ends of the whole search
   std::vector<double>& out;
+  double keep_lo, keep_hi;  // the roots wanted lie in [keep_lo, keep_hi]
 
   void cell(double a, const ValueSlope& fa, double b, const ValueSlope& fb) const {
+    if (b < keep_lo || a > keep_hi) return;
     const double w = 0.5 * (b - a), c = a + w;
     // Each end decides the half of the cell nearer it as the centre would decide the whole: where
     // both halves hold no wanted root, f is not evaluated at the centre (most cells a split
@@ -198,20 +200,27 @@ struct Isolator {
 
 }  // namespace detail
 
+/// Where a search's roots are wanted: cells of the search wholly outside are dropped.
+struct Within {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+};
+
 /// Every root of f in [a, b], certified by `cert` over [a, b]. A cell is dropped when |f| at its
 /// centre exceeds what its slope and the bounds allow, searched for one bracketed root when f′
 /// cannot vanish in it, and split otherwise. A cell narrower than `min_width` that still cannot
 /// be decided (a double root: a tangency) gets the sampled search of find_roots. Appended to
 /// `out` in increasing order, without repeats. Where f reports a guard, roots where the guard is
-/// positive may be left out. f is any callable x ↦ ValueSlope.
+/// positive may be left out; roots outside `within` may be too. The cells are those of the
+/// whole of [a, b] whatever `within` is, so a root wanted is refined from the same bracket, to
+/// the same bits. f is any callable x ↦ ValueSlope.
 template <class F>
 void isolate_roots(const F& f, double a, double b, const Certificate& cert, double min_width,
-                   std::vector<double>& out) {
-  if (!(b > a)) return;
+                   std::vector<double>& out, Within within = {}) {
+  if (!(b > a) || within.hi < a || within.lo > b) return;
   const std::size_t first = out.size();
   const ValueSlope fa = f(a), fb = f(b);
   const double floor = 1e-14 * std::max(std::abs(fa.f), std::abs(fb.f));
-  detail::Isolator<F>{f, cert, min_width, floor, out}.cell(a, fa, b, fb);
+  detail::Isolator<F>{f, cert, min_width, floor, out, within.lo, within.hi}.cell(a, fa, b, fb);
   if (fb.f == 0.0) out.push_back(b);
   detail::sort_unique(out, first);
 }

@@ -32,6 +32,7 @@ constexpr std::size_t kPiecesForExtent = 4;  // x extents pay from this many pie
 constexpr double kDirectionSlack = 2e-9;     // a robot point's directions over a range, widened by this, rad
 constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
 constexpr double kRangeTol = 1e-9;     // pitch ranges searched for deferred events overlap by this, rad
+constexpr double kSplitSteps = 32;     // a tangency search over more of the terrain's sample steps is made in halves
 constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
 constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
 // A fine sweep's tangency searches on analytic terrain are shown clear with room for the next
@@ -689,6 +690,40 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   const numeric::Certificate cert = certificate(X);
   const double min_width = t_.sample_step() / 1024.0;
   const auto pitch_edges = range_cone_.edges();
+  // A wide search is made in two halves of the range, each over the x extent of the segment's
+  // sector over its own pitches and for its own slopes: the touch points no half's sector
+  // reaches are not searched (the Fourier zig-zag's spine: 0.38× the evaluations of χ). Wide:
+  // over an extent of more than kSplitSteps of the terrain's sample steps, where the cells are
+  // many and cost more than the halves' extents. Each half's turn by the half-angle formulas.
+  struct Half {
+    double x_lo, x_hi;
+    Vec2 lo_edge, hi_edge;
+  };
+  std::array<Half, 2> halves{};
+  const bool split = !range_cone_.all && x_hi - x_lo > kSplitSteps * t_.sample_step();
+  bool halves_found = false;
+  const auto find_halves = [&] {
+    if (halves_found) return;
+    halves_found = true;
+    const double hc = std::sqrt(0.5 * (1 + range_half_.c)), hs = range_half_.s / (2 * hc);
+    const auto& d = from_A.directions[k];
+    for (int h = 0; h < 2; ++h) {
+      const double sine = h == 0 ? -hs : hs;  // the half's middle, turned from the range's
+      const Rotation to_mid = Rotation::between(
+          Vec2::UnitX(), Vec2(range_mid_.c * hc - range_mid_.s * sine, range_mid_.s * hc + range_mid_.c * sine));
+      const Cone cone = Cone::swept(to_mid, hc, hs, d.mid, d.cos_half, d.sin_half);
+      Half& half_range = halves[h];
+      half_range.x_lo = x_lo, half_range.x_hi = x_hi;
+      if (!cone.all) {
+        const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, cone, jb.h_lo, jb.h_hi);
+        half_range.x_lo = std::max(x_lo, e_lo);
+        half_range.x_hi = std::min(x_hi, e_hi);
+      }
+      const Vec2 mid(range_mid_.c, range_mid_.s);
+      half_range.lo_edge = h == 0 ? pitch_edges.first : mid;
+      half_range.hi_edge = h == 0 ? mid : pitch_edges.second;
+    }
+  };
   for (double sign : {1.0, -1.0}) {
     if (sign < 0 && c_s == 0.0) break;  // both sides are one line
     if (!reaches(sign) || spared[sign < 0 ? 1 : 0]) continue;
@@ -759,11 +794,28 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
       }
     }
     ws_.samples.clear();
-    if (d_lo > 0) {
-      numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width, ws_.samples);
-      numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, cert, min_width, ws_.samples);
+    // Over the cells of [x_lo, x_hi] whatever is wanted, so that each root has one bracket.
+    const auto search = [&](numeric::Within within) {
+      if (d_lo > 0) {
+        numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width, ws_.samples, within);
+        numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, cert, min_width, ws_.samples, within);
+      } else {
+        numeric::isolate_roots(chi, x_lo, x_hi, cert, min_width, ws_.samples, within);
+      }
+    };
+    if (split) {
+      find_halves();
+      for (const Half& half_range : halves) {
+        want_lo = slope(half_range.lo_edge, -kInf);
+        want_hi = slope(half_range.hi_edge, kInf);
+        if (half_range.x_lo < half_range.x_hi) search({half_range.x_lo, half_range.x_hi});
+      }
+      want_lo = u_lo, want_hi = u_hi;
+      // In increasing x, as one search finds them; a root both halves find, once (the same bits).
+      std::sort(ws_.samples.begin(), ws_.samples.end());
+      ws_.samples.erase(std::unique(ws_.samples.begin(), ws_.samples.end()), ws_.samples.end());
     } else {
-      numeric::isolate_roots(chi, x_lo, x_hi, cert, min_width, ws_.samples);
+      search({});
     }
     for (double x : ws_.samples) {
       const Jet j = t_.smooth_jet2(x);

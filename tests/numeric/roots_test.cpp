@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace footing::numeric {
@@ -157,6 +160,45 @@ TEST(IsolateRoots, KeepsEveryRootWhereTheGuardIsNotPositive) {
     // Only roots: |sin x| within a few ulps of x.
     for (double x : got) EXPECT_LE(std::abs(std::sin(x)), 4e-16 * x) << x;
   }
+}
+
+TEST(IsolateRoots, WithinKeepsTheWholeSearchsCellsAndBitsAndEvaluatesLess) {
+  // sin(kx) − c on [−1.3, 2.9], with the roots wanted only in a window: each root in it is found
+  // with the bits the whole search gives it (the same cells, so the same bracket), every root
+  // found is one of the whole search's, and cells wholly outside cost no evaluation.
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  int with_roots = 0;
+  for (double k : {7.3, 60.0})
+    for (double c : {0.3, -0.77})
+      for (const auto& [lo, hi] : {std::pair{0.21, 0.83}, std::pair{-1.3, -0.9}, std::pair{2.0, 5.0}}) {
+        const double a = -1.3, b = 2.9;
+        const Counted whole_f{k, c, true}, within_f{k, c, true};
+        const Certificate cert{k * k, k * k * k};
+        std::vector<double> whole, within;
+        isolate_roots(whole_f, a, b, cert, 1e-9, whole);
+        isolate_roots(within_f, a, b, cert, 1e-9, within, {lo, hi});
+        const auto want = sine_roots(k, c, std::max(lo, a), std::min(hi, b));
+        with_roots += want.empty() ? 0 : 1;
+        for (double r : want) {
+          const auto near = [&](const std::vector<double>& v) {
+            return std::find_if(v.begin(), v.end(), [&](double x) { return std::abs(x - r) < kRootTol * std::max(1.0, std::abs(r)); });
+          };
+          const auto in_whole = near(whole), in_within = near(within);
+          ASSERT_NE(in_whole, whole.end()) << r;
+          ASSERT_NE(in_within, within.end()) << "root " << r << " in [" << lo << ", " << hi << "] kept";
+          EXPECT_EQ(bits(*in_within), bits(*in_whole)) << "root " << r << ": the same bracket, the same bits";
+        }
+        for (double x : within)
+          EXPECT_TRUE(std::any_of(whole.begin(), whole.end(), [&](double y) { return bits(x) == bits(y); })) << x;
+        EXPECT_LT(within_f.calls, whole_f.calls) << "k = " << k << ", c = " << c << ", [" << lo << ", " << hi << "]";
+      }
+  EXPECT_GE(with_roots, 10) << "of 12 windows, these hold roots";
+  // A window beside [a, b] costs nothing, not even the ends.
+  const Counted beside{7.3, 0.3, true};
+  std::vector<double> none;
+  isolate_roots(beside, 0.0, 1.0, {7.3 * 7.3, 7.3 * 7.3 * 7.3}, 1e-9, none, {1.5, 2.0});
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ(beside.calls, 0);
 }
 
 TEST(DipsBelow, EachEndDecidesTheHalfNearerIt) {
