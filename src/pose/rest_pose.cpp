@@ -692,9 +692,10 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   const auto pitch_edges = range_cone_.edges();
   // A wide search is made in two halves of the range, each over the x extent of the segment's
   // sector over its own pitches and for its own slopes: the touch points no half's sector
-  // reaches are not searched (the Fourier zig-zag's spine: 0.38× the evaluations of χ). Wide:
+  // reaches are not searched (the Fourier zig-zag's spine: 0.39× the evaluations of χ). Wide:
   // over an extent of more than kSplitSteps of the terrain's sample steps, where the cells are
-  // many and cost more than the halves' extents. Each half's turn by the half-angle formulas.
+  // many and cost more than the halves' extents. Each half's middle and width by the half-angle
+  // formulas, without trigonometry.
   struct Half {
     double x_lo, x_hi;
     Vec2 lo_edge, hi_edge;
