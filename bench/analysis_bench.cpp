@@ -1,6 +1,7 @@
 // ns per rest pose, per full analysis (rest pose + derivatives + statics: μ*, λ and support
 // intervals, leg loads, tilt) and per map point (what `footing map` computes: no derivatives, leg
-// loads or tilt) on each built-in terrain, and sweep throughput against the thread count.
+// loads or tilt; the pose, statics, μ* and support interval) on each built-in terrain, the full
+// analysis less each optional part, and sweep throughput against the thread count.
 #include <benchmark/benchmark.h>
 
 #include "footing/analysis.hpp"
@@ -53,6 +54,28 @@ void map_analysis(benchmark::State& state, const char* example, double q_from, d
   const footing::AnalysisOptions needs = footing::analysis_for_map();
   over_q(state, example, q_from, q_to,
          [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
+}
+
+// The full analysis less one of its optional parts: its time less full_analysis's is what that
+// part costs a pose.
+enum class Part { derivatives, leg_loads, critical_tilt };
+template <Part part>
+void full_analysis_less(benchmark::State& state, const char* example, double q_from, double q_to) {
+  footing::AnalysisOptions needs;
+  if (part == Part::derivatives) needs.derivatives = false;
+  if (part == Part::leg_loads) needs.statics.parts.leg_loads = false;
+  if (part == Part::critical_tilt) needs.statics.parts.critical_tilt = false;
+  over_q(state, example, q_from, q_to,
+         [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
+}
+void full_analysis_less_derivatives(benchmark::State& s, const char* e, double a, double b) {
+  full_analysis_less<Part::derivatives>(s, e, a, b);
+}
+void full_analysis_less_leg_loads(benchmark::State& s, const char* e, double a, double b) {
+  full_analysis_less<Part::leg_loads>(s, e, a, b);
+}
+void full_analysis_less_critical_tilt(benchmark::State& s, const char* e, double a, double b) {
+  full_analysis_less<Part::critical_tilt>(s, e, a, b);
 }
 
 struct Context : footing::ItemContext {
@@ -119,6 +142,14 @@ void independent_threads(benchmark::State& state) {
 FOOTING_ON_EVERY_TERRAIN(rest_pose);
 FOOTING_ON_EVERY_TERRAIN(full_analysis);
 FOOTING_ON_EVERY_TERRAIN(map_analysis);
+// What the parts the "full analysis" leaves out cost, on the slope (where the statics
+// stage is most of the time) and the sinusoid.
+#define FOOTING_ON_SLOPE_AND_SINUSOID(stage)                                  \
+  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);      \
+  BENCHMARK_CAPTURE(stage, sinusoid, "sinusoid.yaml", 0.0, 0.4)
+FOOTING_ON_SLOPE_AND_SINUSOID(full_analysis_less_derivatives);
+FOOTING_ON_SLOPE_AND_SINUSOID(full_analysis_less_leg_loads);
+FOOTING_ON_SLOPE_AND_SINUSOID(full_analysis_less_critical_tilt);
 BENCHMARK_CAPTURE(full_analysis_fine, sinusoid, "sinusoid.yaml", 0.0, 0.4);
 BENCHMARK_CAPTURE(full_analysis_fine, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25);
 BENCHMARK(sweep_threads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
