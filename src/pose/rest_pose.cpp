@@ -277,6 +277,18 @@ class Solver {
   // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
   Rotation range_mid_{0.0}, range_half_{0.0};
   Cone range_cone_;
+  // The unit directions of range_cone_'s edges (not `all`), found once a range: every segment's
+  // tangency search reads them.
+  std::pair<Vec2, Vec2> range_edges_;
+  bool range_edges_found_ = false;
+  const std::pair<Vec2, Vec2>& range_edges() {
+    if (!range_edges_found_) range_edges_ = range_cone_.edges(), range_edges_found_ = true;
+    return range_edges_;
+  }
+  // The terrain's jet bounds and sampling step, asked once a pose where an analytic piece is in
+  // reach (each a virtual call; the step a division).
+  JetBounds smooth_bounds_;
+  double sample_step_ = 0;
   // The directions of each segment's points over the range, made where vertices, arcs or
   // analytic pieces need them.
   std::array<Cone, 3> segment_cone_;
@@ -381,6 +393,7 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
     range_half_ = Rotation(half);
   }
   range_cone_ = point_cone(Vec2::UnitX());
+  range_edges_found_ = false;
   set_extents();
   if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
@@ -576,7 +589,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   const Piece& pc = ws_.pieces[piece_i];
   const auto& from_A = m_.robot.from_tip_A();
   const double phi_e = from_A.line_angle[k];
-  const JetBounds jb = t_.smooth_bounds();
+  const JetBounds& jb = smooth_bounds_;
   const double p_lo = std::max(lo_, range_lo_), p_hi = std::min(hi_, range_hi_);
   // The pitches side σ can give, centre + atan h′ (|h′| ≤ d1), against the range wanted: the
   // cheapest test first.
@@ -688,8 +701,9 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
         {jb.d4, jb.d3}};
   };
   const numeric::Certificate cert = certificate(X);
-  const double min_width = t_.sample_step() / 1024.0;
-  const auto pitch_edges = range_cone_.edges();
+  const double min_width = sample_step_ / 1024.0;
+  const std::pair<Vec2, Vec2> no_edges{Vec2::Zero(), Vec2::Zero()};
+  const auto& pitch_edges = range_cone_.all ? no_edges : range_edges();
   // A wide search is made in two halves of the range, each over the x extent of the segment's
   // sector over its own pitches and for its own slopes: the touch points no half's sector
   // reaches are not searched (the Fourier zig-zag's spine: 0.39× the evaluations of χ). Wide:
@@ -701,7 +715,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     Vec2 lo_edge, hi_edge;
   };
   std::array<Half, 2> halves{};
-  const bool split = !range_cone_.all && x_hi - x_lo > kSplitSteps * t_.sample_step();
+  const bool split = !range_cone_.all && x_hi - x_lo > kSplitSteps * sample_step_;
   bool halves_found = false;
   const auto find_halves = [&] {
     if (halves_found) return;
@@ -847,7 +861,7 @@ bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, doubl
   return clear.c_s == c_s && clear.r_min == r_min && clear.r_max == r_max &&
          clear.line_angle == m_.robot.from_tip_A().line_angle[k] &&
          clear.body == std::array<double, 4>{d.mid.x(), d.mid.y(), d.cos_half, d.sin_half} &&
-         dx < clear.margin && dy < clear.margin && dy + t_.smooth_bounds().d1 * dx < 0.5 * clear.margin &&
+         dx < clear.margin && dy < clear.margin && dy + smooth_bounds_.d1 * dx < 0.5 * clear.margin &&
          (clear.gap <= 0 ||
           (d_lo > 0 && p_A_.x() - d_lo <= clear.x_A - clear.gap && p_A_.x() + d_lo >= clear.x_A + clear.gap));
 }
@@ -1140,9 +1154,10 @@ Pose Solver::solve(double q) {
   top_ = -kInf;
   for (const Piece& pc : ws_.pieces) {
     has_arcs_ = has_arcs_ || pc.kind == PieceKind::arc;
-    has_smooth_ = has_smooth_ || pc.kind == PieceKind::smooth;
+    if (pc.kind == PieceKind::smooth && !has_smooth_)
+      has_smooth_ = true, smooth_bounds_ = t_.smooth_bounds(), sample_step_ = t_.sample_step();
     top_ = std::max({top_, pc.p0.y(), pc.p1.y(), pc.kind == PieceKind::arc    ? pc.centre.y() + pc.radius
-                                                  : pc.kind == PieceKind::smooth ? t_.smooth_bounds().h_hi
+                                                  : pc.kind == PieceKind::smooth ? smooth_bounds_.h_hi
                                                                                  : -kInf});
   }
   set_range(lo_, hi_);

@@ -81,8 +81,9 @@ SupportInterval support_interval_rays(const StaticsProblem& problem, const std::
 LegLoad leg_load(const Vec2& force_W, const Vec2& point_W, const Vec2& hip_W, const Vec2& x_b);
 
 /// Generators of a cone: its two edges (one for a ray), or three for a half-plane, four for the
-/// plane. Returns how many were written.
-int generators(const ContactCone& cone, std::array<Vec2, 4>& out);
+/// plane, written from `out` on (room for four: callers collect both cones' in one array, with no
+/// copy). Returns how many were written.
+int generators(const ContactCone& cone, Vec2* out);
 
 /// The cone spanned by a finite set of planar vectors.
 struct PlanarHull {

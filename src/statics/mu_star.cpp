@@ -93,9 +93,8 @@ statics_detail::PlanarHull sum_hull(const StaticsProblem& pb, const std::array<d
                                     int& n) {
   n = 0;
   for (int i = 0; i < 2; ++i) {
-    std::array<Vec2, 4> g;
-    const int m = statics_detail::generators(cone_at(pb, i, k * base[i]), g);
-    for (int j = 0; j < m; ++j) gens[n] = g[j], owner[n] = i, ++n;
+    const int m = statics_detail::generators(cone_at(pb, i, k * base[i]), gens.data() + n);
+    for (int j = 0; j < m; ++j) owner[n++] = i;
   }
   return statics_detail::planar_hull(gens.data(), n);
 }

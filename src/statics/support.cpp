@@ -14,10 +14,11 @@ using statics_detail::RaySet;
 
 namespace statics_detail {
 
-int generators(const ContactCone& cone, std::array<Vec2, 4>& out) {
+int generators(const ContactCone& cone, Vec2* out) {
   switch (cone.shape) {
     case ConeShape::plane:
-      out = {Vec2::UnitX(), Vec2::UnitY(), -Vec2::UnitX(), -Vec2::UnitY()};
+      out[0] = Vec2::UnitX(), out[1] = Vec2::UnitY();
+      out[2] = -Vec2::UnitX(), out[3] = -Vec2::UnitY();
       return 4;
     case ConeShape::half_plane:
       out[0] = cone.lo, out[1] = -cone.lo, out[2] = perp(cone.lo);
@@ -99,7 +100,7 @@ void product_rays(const std::array<ContactCone, 2>& cones, RaySet<D>& rays) {
   rays.n = 0;
   for (int i = 0; i < 2; ++i) {
     std::array<Vec2, 4> g;
-    const int m = statics_detail::generators(cones[i], g);
+    const int m = statics_detail::generators(cones[i], g.data());
     for (int j = 0; j < m; ++j) {
       std::array<double, D> r{};
       r[2 * i] = g[j].x(), r[2 * i + 1] = g[j].y();
@@ -189,7 +190,8 @@ Offsets pointed_offsets(const StaticsProblem& pb, const std::array<ContactCone, 
   const double wn = w.norm();
   const Vec2 r_A = pb.contacts[0].point_W - pb.com_W, r_B = pb.contacts[1].point_W - pb.com_W;
   std::array<Vec2, 4> ga, gb;
-  const int na = statics_detail::generators(cones[0], ga), nb = statics_detail::generators(cones[1], gb);
+  const int na = statics_detail::generators(cones[0], ga.data());
+  const int nb = statics_detail::generators(cones[1], gb.data());
   const PlanarHull C_A{PlanarHull::Kind::pointed, cones[0].lo, cones[0].hi};
   const PlanarHull C_B{PlanarHull::Kind::pointed, cones[1].lo, cones[1].hi};
   const auto offset = [&](const Vec2& F_A) { return (cross(r_A, F_A) + cross(r_B, Vec2(w - F_A))) / wn; };
@@ -323,9 +325,8 @@ CriticalTilt statics_detail::critical_tilt(const StaticsProblem& pb,
     std::array<double, 8> moment;
     int n = 0;
     for (int c = 0; c < 2; ++c) {
-      std::array<Vec2, 4> g;
-      const int m = statics_detail::generators(cones[c], g);
-      for (int j = 0; j < m; ++j) gens[n] = g[j], moment[n] = cross(c == 0 ? r_A : r_B, g[j]), ++n;
+      const int m = statics_detail::generators(cones[c], gens.data() + n);
+      for (int j = 0; j < m; ++j, ++n) moment[n] = cross(c == 0 ? r_A : r_B, gens[n]);
     }
     std::array<Vec2, 24> sums;
     int ns = 0;
