@@ -62,9 +62,9 @@ enum class Part { derivatives, leg_loads, critical_tilt };
 template <Part part>
 void full_analysis_less(benchmark::State& state, const char* example, double q_from, double q_to) {
   footing::AnalysisOptions needs;
-  if (part == Part::derivatives) needs.derivatives = false;
-  if (part == Part::leg_loads) needs.statics.parts.leg_loads = false;
-  if (part == Part::critical_tilt) needs.statics.parts.critical_tilt = false;
+  if constexpr (part == Part::derivatives) needs.derivatives = false;
+  if constexpr (part == Part::leg_loads) needs.statics.parts.leg_loads = false;
+  if constexpr (part == Part::critical_tilt) needs.statics.parts.critical_tilt = false;
   over_q(state, example, q_from, q_to,
          [&](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q, needs); });
 }

@@ -702,8 +702,7 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   };
   const numeric::Certificate cert = certificate(X);
   const double min_width = sample_step_ / 1024.0;
-  const std::pair<Vec2, Vec2> no_edges{Vec2::Zero(), Vec2::Zero()};
-  const auto& pitch_edges = range_cone_.all ? no_edges : range_edges();
+  const auto& pitch_edges = range_edges();  // read only where the range is not `all`
   // A wide search is made in two halves of the range, each over the x extent of the segment's
   // sector over its own pitches and for its own slopes: the touch points no half's sector
   // reaches are not searched (the Fourier zig-zag's spine: 0.39× the evaluations of χ). Wide:
