@@ -142,7 +142,7 @@ void independent_threads(benchmark::State& state) {
 FOOTING_ON_EVERY_TERRAIN(rest_pose);
 FOOTING_ON_EVERY_TERRAIN(full_analysis);
 FOOTING_ON_EVERY_TERRAIN(map_analysis);
-// What the parts the "full analysis" leaves out cost, on the slope (where the statics
+// What the parts the targets' "full analysis" leaves out cost, on the slope (where the statics
 // stage is most of the time) and the sinusoid.
 #define FOOTING_ON_SLOPE_AND_SINUSOID(stage)                                  \
   BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);      \
