@@ -69,3 +69,9 @@ endif()
 # (tests/ci/run_test.sh).
 add_test(NAME ci.Run.StopsAtTheFirstFailingStepWithItsCode
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/run_test.sh" "${PROJECT_SOURCE_DIR}")
+
+# The command line's outputs against tests/golden/ byte for byte: every example's pose JSON at
+# three q, a .npy sweep and a map of every terrain type. `bash tests/golden/golden.sh
+# build/release/footing --write` writes them anew (docs/testing.md).
+add_test(NAME golden.Outputs.TheSameBytes
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh" "$<TARGET_FILE:footing_cli>")
