@@ -4,13 +4,13 @@
 // analysis less each optional part, and sweep throughput against the thread count.
 #include <benchmark/benchmark.h>
 
+#include <thread>
+#include <vector>
+
 #include "footing/analysis.hpp"
 #include "footing/output.hpp"
 #include "footing/scenario.hpp"
 #include "footing/sweep.hpp"
-
-#include <thread>
-#include <vector>
 
 namespace {
 
@@ -35,19 +35,21 @@ void over_q(benchmark::State& state, const char* example, double q_from, double 
 }
 
 void rest_pose(benchmark::State& state, const char* example, double q_from, double q_to) {
-  over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::rest_pose(m, ws, q); });
+  over_q(state, example, q_from, q_to,
+         [](const auto& m, auto& ws, double q) { return footing::rest_pose(m, ws, q); });
 }
 
 void full_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
-  over_q(state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); });
+  over_q(state, example, q_from, q_to,
+         [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); });
 }
 
 // The full analysis along a fine sweep, 100 001 q a period as the Python comparison's: the
 // tangency searches there are shown clear for the next poses (docs/terrain-and-pose.md).
 void full_analysis_fine(benchmark::State& state, const char* example, double q_from, double q_to) {
   over_q(
-      state, example, q_from, q_to, [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); },
-      100001);
+      state, example, q_from, q_to,
+      [](const auto& m, auto& ws, double q) { return footing::analyze(m, ws, q); }, 100001);
 }
 
 void map_analysis(benchmark::State& state, const char* example, double q_from, double q_to) {
@@ -95,7 +97,8 @@ void sweep_threads(benchmark::State& state) {
     footing::run_ordered(
         0, range.count, opt, [] { return std::make_unique<Context>(); },
         [&](long i, footing::ItemContext& ctx, std::string& out) {
-          const auto a = footing::analyze(model, static_cast<Context&>(ctx).ws, range.at(i), every_column);
+          const auto a =
+              footing::analyze(model, static_cast<Context&>(ctx).ws, range.at(i), every_column);
           out += std::to_string(a.pose.pitch);
           out += '\n';
         },
@@ -132,20 +135,20 @@ void independent_threads(benchmark::State& state) {
 }  // namespace
 
 // Each stage on each built-in terrain: the example scenario and one period of q.
-#define FOOTING_ON_EVERY_TERRAIN(stage)                                               \
-  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);              \
-  BENCHMARK_CAPTURE(stage, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);                   \
-  BENCHMARK_CAPTURE(stage, cylinders, "cylinders_case1.yaml", 0.0, 0.15);             \
-  BENCHMARK_CAPTURE(stage, step, "step.yaml", -0.2, 0.3);                             \
-  BENCHMARK_CAPTURE(stage, sinusoid, "sinusoid.yaml", 0.0, 0.4);                      \
+#define FOOTING_ON_EVERY_TERRAIN(stage)                                   \
+  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);  \
+  BENCHMARK_CAPTURE(stage, zigzag, "zigzag_ridge.yaml", 0.0, 0.25);       \
+  BENCHMARK_CAPTURE(stage, cylinders, "cylinders_case1.yaml", 0.0, 0.15); \
+  BENCHMARK_CAPTURE(stage, step, "step.yaml", -0.2, 0.3);                 \
+  BENCHMARK_CAPTURE(stage, sinusoid, "sinusoid.yaml", 0.0, 0.4);          \
   BENCHMARK_CAPTURE(stage, zigzag_fourier, "zigzag_fourier.yaml", 0.0, 0.25)
 FOOTING_ON_EVERY_TERRAIN(rest_pose);
 FOOTING_ON_EVERY_TERRAIN(full_analysis);
 FOOTING_ON_EVERY_TERRAIN(map_analysis);
 // What the parts the targets' "full analysis" leaves out cost, on the slope (where the statics
 // stage is most of the time) and the sinusoid.
-#define FOOTING_ON_SLOPE_AND_SINUSOID(stage)                                  \
-  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2);      \
+#define FOOTING_ON_SLOPE_AND_SINUSOID(stage)                             \
+  BENCHMARK_CAPTURE(stage, slope, "slope_unequal_legs.yaml", -0.2, 0.2); \
   BENCHMARK_CAPTURE(stage, sinusoid, "sinusoid.yaml", 0.0, 0.4)
 FOOTING_ON_SLOPE_AND_SINUSOID(full_analysis_less_derivatives);
 FOOTING_ON_SLOPE_AND_SINUSOID(full_analysis_less_leg_loads);

@@ -32,7 +32,8 @@ class CountingTerrain : public footing::Terrain {
   footing::Jet smooth_jet2(double x) const override { return ++jets2, t_->smooth_jet2(x); }
   double sample_step() const override { return t_->sample_step(); }
   footing::JetBounds smooth_bounds() const override { return t_->smooth_bounds(); }
-  std::optional<double> least_above_graph(double y0, double m, double x0, double lo, double hi) const override {
+  std::optional<double> least_above_graph(double y0, double m, double x0, double lo,
+                                          double hi) const override {
     ++clearances;
     return t_->least_above_graph(y0, m, x0, lo, hi);
   }
@@ -50,11 +51,13 @@ int main(int argc, char** argv) {
   const bool calls = argc > 1 && std::string_view(argv[argc - 1]) == "--calls";
   if (calls) --argc;
   if (argc != 6 && argc != 7) {
-    std::fprintf(stderr, "usage: count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map [STEPS] [--calls]\n");
+    std::fprintf(
+        stderr,
+        "usage: count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map [STEPS] [--calls]\n");
     return 2;
   }
-  footing::Model model =
-      footing::compile(footing::load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + argv[1]).model);
+  footing::Model model = footing::compile(
+      footing::load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + argv[1]).model);
   std::shared_ptr<const CountingTerrain> counter;
   if (calls) model.terrain = counter = std::make_shared<const CountingTerrain>(model.terrain);
   const double from = std::atof(argv[2]), to = std::atof(argv[3]);
@@ -65,7 +68,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool rest = stage == "rest";
-  const footing::AnalysisOptions needs = stage == "map" ? footing::analysis_for_map() : footing::AnalysisOptions{};
+  const footing::AnalysisOptions needs =
+      stage == "map" ? footing::analysis_for_map() : footing::AnalysisOptions{};
   const int steps = argc == 7 ? std::atoi(argv[6]) : 257;  // as analysis_bench
   if (steps < 2) {
     std::fprintf(stderr, "count_poses: STEPS must be at least 2, not %s\n", argv[6]);
@@ -76,15 +80,20 @@ int main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r)
     for (int i = 0; i < steps; ++i) {
       const double q = from + (to - from) * i / (steps - 1);
-      sum += rest ? footing::rest_pose(model, ws, q).pitch : footing::analyze(model, ws, q, needs).pose.pitch;
+      sum += rest ? footing::rest_pose(model, ws, q).pitch
+                  : footing::analyze(model, ws, q, needs).pose.pitch;
     }
   std::printf("%.17g\n", sum);
   if (counter) {
     const double poses = static_cast<double>(rounds) * steps;
-    const auto per_pose = [&](const std::atomic<long>& n) { return static_cast<double>(n.load()) / poses; };
-    std::printf("a pose asks the terrain for %.2f jets, %.2f jets without h‴, %.2f clearances and %.2f piece lists\n",
-                per_pose(counter->jets), per_pose(counter->jets2), per_pose(counter->clearances),
-                per_pose(counter->piece_lists));
+    const auto per_pose = [&](const std::atomic<long>& n) {
+      return static_cast<double>(n.load()) / poses;
+    };
+    std::printf(
+        "a pose asks the terrain for %.2f jets, %.2f jets without h‴, %.2f clearances and %.2f "
+        "piece lists\n",
+        per_pose(counter->jets), per_pose(counter->jets2), per_pose(counter->clearances),
+        per_pose(counter->piece_lists));
   }
   return 0;
 }

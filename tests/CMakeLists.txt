@@ -75,3 +75,8 @@ add_test(NAME ci.Run.StopsAtTheFirstFailingStepWithItsCode
 # build/release/footing --write` writes them anew (docs/testing.md).
 add_test(NAME golden.Outputs.TheSameBytes
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh" "$<TARGET_FILE:footing_cli>")
+
+# Every C++ file as .clang-format lays it out (tests/format/check.sh).
+find_program(FOOTING_CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME format.ClangFormat.EveryCppFile
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh" "${PROJECT_SOURCE_DIR}")

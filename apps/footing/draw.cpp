@@ -11,7 +11,8 @@ Action add_draw(CLI::App& app) {
     std::string out;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("draw", "The free-body diagram of the rest pose at one q (SVG)");
+  CLI::App* cmd =
+      app.add_subcommand("draw", "The free-body diagram of the rest pose at one q (SVG)");
   o->scenario.add_to(*cmd);
   cmd->add_option("--q", o->q, "x of foot A, m (default: the scenario's q)");
   cmd->add_option("--out", o->out, "Output file (.svg)")->required();

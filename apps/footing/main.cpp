@@ -1,6 +1,5 @@
 // footing: the command line. A thin edge: parse, load, call the library, write.
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -17,7 +16,8 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
 }
 
 Scenario ScenarioOptions::load() const {
-  return load_scenario(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file), sets);
+  return load_scenario(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file),
+                       sets);
 }
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
@@ -47,7 +47,8 @@ void OutputFile::commit() {
   }
 }
 
-Progress::Progress(std::string label, bool quiet) : label_(std::move(label)), on_(!quiet && ::isatty(2)) {}
+Progress::Progress(std::string label, bool quiet)
+    : label_(std::move(label)), on_(!quiet && ::isatty(2)) {}
 
 void Progress::operator()(long done, long total) {
   if (!on_ || total <= 0) return;
@@ -68,11 +69,13 @@ Progress::~Progress() {
 
 int main(int argc, char** argv) {
   using namespace footing::cli;
-  CLI::App app{"footing: where a two-legged robot rests on terrain, and which forces hold it there"};
+  CLI::App app{
+      "footing: where a two-legged robot rests on terrain, and which forces hold it there"};
   app.set_version_flag("--version", FOOTING_VERSION);
   app.require_subcommand(1, 1);
   std::map<CLI::App*, Action> actions;
-  for (auto add : {add_pose, add_sweep, add_map, add_draw, add_simulate, add_report, add_serve, add_scenario_keys}) {
+  for (auto add : {add_pose, add_sweep, add_map, add_draw, add_simulate, add_report, add_serve,
+                   add_scenario_keys}) {
     const auto before = app.get_subcommands({});
     Action a = add(app);
     for (CLI::App* sub : app.get_subcommands({}))

@@ -30,28 +30,34 @@ Action add_map(CLI::App& app) {
     bool quiet = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "map", "μ*, feasibility and margin on a grid over q and one parameter (CSV, NumPy .npy, JSON, or an SVG heat "
-      "map of μ*)");
+  CLI::App* cmd = app.add_subcommand("map",
+                                     "μ*, feasibility and margin on a grid over q and one "
+                                     "parameter (CSV, NumPy .npy, JSON, or an SVG heat "
+                                     "map of μ*)");
   o->scenario.add_to(*cmd);
   cmd->add_option("--q", o->q, "FROM:TO:N, m")->required();
-  cmd->add_option("--vary", o->vary, "KEY=FROM:TO:M: the scenario key to vary (e.g. robot.leg_lengths, terrain.gap)")
+  cmd->add_option("--vary", o->vary,
+                  "KEY=FROM:TO:M: the scenario key to vary (e.g. robot.leg_lengths, terrain.gap)")
       ->required();
   cmd->add_option("--out", o->out, "Output file: .csv, .npy, .json or .svg")->required();
-  cmd->add_option("--threads", o->threads, "Threads (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--shard", o->shard, "K/N: compute only the K-th of N contiguous parts (CSV, .npy and JSON)");
+  cmd->add_option("--threads", o->threads, "Threads (0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", o->shard,
+                  "K/N: compute only the K-th of N contiguous parts (CSV, .npy and JSON)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     const std::string ext = extension(o->out);
     if (ext != ".csv" && ext != ".npy" && ext != ".json" && ext != ".svg")
       throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .npy, .json or .svg");
     const auto eq = o->vary.find('=');
-    if (eq == std::string::npos) throw InputError("--vary " + o->vary, 0, "--vary", "must be KEY=FROM:TO:M");
+    if (eq == std::string::npos)
+      throw InputError("--vary " + o->vary, 0, "--vary", "must be KEY=FROM:TO:M");
     const std::string key = o->vary.substr(0, eq);
     const Range qr = parse_option("--q", o->q, parse_range);
     const Range vr = parse_option("--vary", o->vary.substr(eq + 1), parse_range);
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
-    if (ext == ".svg" && shard.count != 1) throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");
+    if (ext == ".svg" && shard.count != 1)
+      throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");
     // One compiled model per value of the parameter (each validated like a --set).
     std::vector<Model> models;
     for (long r = 0; r < vr.count; ++r) {
@@ -76,7 +82,8 @@ Action add_map(CLI::App& app) {
           0, total, run, make,
           [&](long i, ItemContext& ctx, std::string&) {
             const long r = i / qr.count, k = i % qr.count;
-            const Analysis a = analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), mu_star_only);
+            const Analysis a =
+                analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), mu_star_only);
             if (a.statics && a.statics->mu_star_factor) hm.v[r][k] = *a.statics->mu_star_factor;
           },
           [](const std::string&) {});
@@ -87,13 +94,14 @@ Action add_map(CLI::App& app) {
     const bool json = ext == ".json";
     const AnalysisOptions needs = analysis_for_map();
     // Shard 1 carries the header (the .npy header counts the whole grid) or the opening bracket.
-    if (shard.index == 1) file.write(json ? "[\n" : ext == ".npy" ? map_npy_header(key, total) : map_csv_header(key));
+    if (shard.index == 1)
+      file.write(json ? "[\n" : ext == ".npy" ? map_npy_header(key, total) : map_csv_header(key));
     run_ordered(
         shard.begin(total), shard.end(total), run, make,
         [&](long i, ItemContext& ctx, std::string& text) {
           const long r = i / qr.count, k = i % qr.count;
-          const MapPoint p =
-              map_point(vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), needs));
+          const MapPoint p = map_point(
+              vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), needs));
           if (json) {
             if (i > 0) text += ",\n";
             text += to_json(p).dump();

@@ -1,10 +1,11 @@
 // footing report: the HTML report of the given scenarios, or of the built-in seed cases.
+#include "footing/report.hpp"
+
 #include <fmt/format.h>
 
 #include <filesystem>
 
 #include "cli.hpp"
-#include "footing/report.hpp"
 
 namespace footing::cli {
 
@@ -16,7 +17,8 @@ Action add_report(CLI::App& app) {
     bool quiet = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("report", "The HTML report of the scenarios (none: the built-in seed cases)");
+  CLI::App* cmd = app.add_subcommand(
+      "report", "The HTML report of the scenarios (none: the built-in seed cases)");
   cmd->add_option("scenarios", o->files, "Scenario files (YAML)");
   cmd->add_option("--set", o->sets, "Override a key in every scenario: KEY=VALUE (repeatable)");
   cmd->add_option("--out", o->out, "Output folder (index.html is written there)");
@@ -27,13 +29,16 @@ Action add_report(CLI::App& app) {
       cases = builtin_report_cases();
       if (!o->sets.empty())
         for (std::size_t i = 0; i < cases.size(); ++i)
-          cases[i].scenario = load_scenario_text(builtin_scenarios()[i].text, cases[i].scenario.source, {}, o->sets);
+          cases[i].scenario = load_scenario_text(builtin_scenarios()[i].text,
+                                                 cases[i].scenario.source, {}, o->sets);
     }
     for (const std::string& f : o->files)
-      cases.push_back({std::filesystem::path(f).stem().string(), load_scenario(std::filesystem::path(f), o->sets)});
+      cases.push_back({std::filesystem::path(f).stem().string(),
+                       load_scenario(std::filesystem::path(f), o->sets)});
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);
-    if (ec) throw InputError("--out " + o->out, 0, "--out", "cannot create the folder: " + ec.message());
+    if (ec)
+      throw InputError("--out " + o->out, 0, "--out", "cannot create the folder: " + ec.message());
     Progress progress("report", o->quiet);
     const std::string html = report_html(cases, [&](long d, long t) { progress(d, t); });
     const std::string path = (std::filesystem::path(o->out) / "index.html").string();

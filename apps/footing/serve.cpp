@@ -15,10 +15,13 @@ Action add_serve(CLI::App& app) {
     int port = 8765;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("serve", "The interactive viewer in your browser (a local web server)");
-  cmd->add_option("scenario", o->file, "Scenario file (YAML) the page starts from; none: the built-in default");
+  CLI::App* cmd =
+      app.add_subcommand("serve", "The interactive viewer in your browser (a local web server)");
+  cmd->add_option("scenario", o->file,
+                  "Scenario file (YAML) the page starts from; none: the built-in default");
   cmd->add_option("--port", o->port, "Port (0: any free port)")->check(CLI::Range(0, 65535));
-  cmd->add_option("--host", o->host, "Address to bind (default loopback only; 0.0.0.0 exposes it to the network)");
+  cmd->add_option("--host", o->host,
+                  "Address to bind (default loopback only; 0.0.0.0 exposes it to the network)");
   return [o] {
     ViewerBase base;
     if (!o->file.empty()) {
@@ -33,7 +36,9 @@ Action add_serve(CLI::App& app) {
       fmt::print("footing: viewer at http://{}:{}/ (Ctrl-C stops it)\n", o->host, port);
       std::fflush(stdout);
     });
-    if (!ok) throw InputError("--port " + std::to_string(o->port), 0, "--port", "cannot listen there (in use, or not allowed)");
+    if (!ok)
+      throw InputError("--port " + std::to_string(o->port), 0, "--port",
+                       "cannot listen there (in use, or not allowed)");
     return kOk;
   };
 }

@@ -1,11 +1,12 @@
 // footing sweep: one row per q, streamed in order from all cores, to CSV, NumPy's .npy or JSON.
+#include "footing/sweep.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 
 #include "cli.hpp"
 #include "footing/output.hpp"
-#include "footing/sweep.hpp"
 
 namespace footing::cli {
 namespace {
@@ -15,7 +16,8 @@ struct PoseContext : ItemContext {
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -28,36 +30,46 @@ Action add_sweep(CLI::App& app) {
     bool quiet = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd =
-      app.add_subcommand("sweep", "The full analysis at every q of a range, one row each (CSV, NumPy .npy or JSON)");
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "The full analysis at every q of a range, one row each (CSV, NumPy .npy or JSON)");
   o->scenario.add_to(*cmd);
   cmd->add_option("--q", o->q, "FROM:TO:COUNT, m (COUNT values, both ends included)")->required();
-  cmd->add_option("--out", o->out, "Output file: .csv, .npy (NumPy structured array) or .json")->required();
-  cmd->add_option("--threads", o->threads, "Threads (0: every core)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--shard", o->shard, "K/N: compute only the K-th of N contiguous parts (outputs concatenate)");
-  cmd->add_option("--columns", o->columns,
-                  "CSV and .npy: the columns to write, comma-separated, in that order (default: all; "
-                  "see docs/cli.md)");
+  cmd->add_option("--out", o->out, "Output file: .csv, .npy (NumPy structured array) or .json")
+      ->required();
+  cmd->add_option("--threads", o->threads, "Threads (0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", o->shard,
+                  "K/N: compute only the K-th of N contiguous parts (outputs concatenate)");
+  cmd->add_option(
+      "--columns", o->columns,
+      "CSV and .npy: the columns to write, comma-separated, in that order (default: all; "
+      "see docs/cli.md)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     enum class Format { csv, npy, json };
-    const Format format = ends_with(o->out, ".json") ? Format::json
-                          : ends_with(o->out, ".npy") ? Format::npy
-                          : ends_with(o->out, ".csv") ? Format::csv
-                                                      : throw InputError("--out " + o->out, 0, "--out",
-                                                                         "must end in .csv, .npy or .json");
+    const Format format =
+        ends_with(o->out, ".json")  ? Format::json
+        : ends_with(o->out, ".npy") ? Format::npy
+        : ends_with(o->out, ".csv")
+            ? Format::csv
+            : throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .npy or .json");
     const Range range = parse_option("--q", o->q, parse_range);
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
     if (format == Format::json && !o->columns.empty())
-      throw InputError("--columns " + o->columns, 0, "--columns", "applies to CSV and .npy output only");
-    const SweepColumns columns =
-        o->columns.empty() ? SweepColumns{} : parse_option("--columns", o->columns, parse_sweep_columns);
+      throw InputError("--columns " + o->columns, 0, "--columns",
+                       "applies to CSV and .npy output only");
+    const SweepColumns columns = o->columns.empty()
+                                     ? SweepColumns{}
+                                     : parse_option("--columns", o->columns, parse_sweep_columns);
     // A .npy record's fields need distinct names (numpy.load refuses a repeated one).
     for (std::size_t k = 0; format == Format::npy && k < columns.index.size(); ++k)
-      if (std::count(columns.index.begin(), columns.index.begin() + static_cast<std::ptrdiff_t>(k), columns.index[k]) > 0)
-        throw InputError("--columns " + o->columns, 0, "--columns", "names a column twice; a .npy file's fields must differ");
+      if (std::count(columns.index.begin(), columns.index.begin() + static_cast<std::ptrdiff_t>(k),
+                     columns.index[k]) > 0)
+        throw InputError("--columns " + o->columns, 0, "--columns",
+                         "names a column twice; a .npy file's fields must differ");
     // JSON holds the whole analysis; CSV and .npy only what their columns read.
-    const AnalysisOptions needs = format == Format::json ? AnalysisOptions{} : analysis_for_columns(columns);
+    const AnalysisOptions needs =
+        format == Format::json ? AnalysisOptions{} : analysis_for_columns(columns);
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
@@ -65,7 +77,9 @@ Action add_sweep(CLI::App& app) {
     // Shard 1 carries the header (CSV; .npy, with the whole sweep's row count) or the opening
     // bracket (JSON), shard N the closing one: the shards concatenate to the whole output.
     if (shard.index == 1)
-      file.write(format == Format::json ? "[\n" : format == Format::npy ? npy_header(columns, range.count) : csv_header(columns));
+      file.write(format == Format::json  ? "[\n"
+                 : format == Format::npy ? npy_header(columns, range.count)
+                                         : csv_header(columns));
     Progress progress("sweep", o->quiet);
     RunOptions run;
     run.threads = o->threads;
@@ -79,8 +93,12 @@ Action add_sweep(CLI::App& app) {
               if (i > 0) text += ",\n";
               text += to_json(model, a).dump();
               break;
-            case Format::npy: append_npy_record(a, text, columns); break;
-            case Format::csv: append_csv_row(a, text, columns); break;
+            case Format::npy:
+              append_npy_record(a, text, columns);
+              break;
+            case Format::csv:
+              append_csv_row(a, text, columns);
+              break;
           }
         },
         [&](const std::string& text) { file.write(text); });

@@ -10,10 +10,11 @@ namespace footing {
 
 /// Everything footing reports at one q. Each field names the stage that fills it.
 struct Analysis {
-  Pose pose;                                  ///< stage rest_pose
-  std::optional<PoseDerivatives> derivatives; ///< stage pose_derivatives (null: not differentiable)
-  std::optional<Statics> statics;             ///< stage statics (null when there is no pose)
-  std::optional<double> dV, d2V;              ///< V′ = m·g·y_G′ (N), V″ = m·g·y_G″ (N/m)
+  Pose pose;  ///< stage rest_pose
+  std::optional<PoseDerivatives>
+      derivatives;                 ///< stage pose_derivatives (null: not differentiable)
+  std::optional<Statics> statics;  ///< stage statics (null when there is no pose)
+  std::optional<double> dV, d2V;   ///< V′ = m·g·y_G′ (N), V″ = m·g·y_G″ (N/m)
 };
 
 /// What to run beyond the rest pose (default: everything). A sweep or map that writes fewer

@@ -13,15 +13,16 @@
 namespace footing {
 
 /// The pose as a function of q on the branch where tip B stays on the terrain, with its exact
-/// derivatives (implicit differentiation of F(q, β) = h(q) + w_y − h(q + w_x) = 0, w = R(β)·(B − A)).
+/// derivatives (implicit differentiation of F(q, β) = h(q) + w_y − h(q + w_x) = 0, w = R(β)·(B −
+/// A)).
 struct Kinematics {
-  double q = 0, pitch = 0;          ///< m, rad
+  double q = 0, pitch = 0;                                          ///< m, rad
   Vec2 p_A = Vec2::Zero(), p_B = Vec2::Zero(), com = Vec2::Zero();  ///< world frame, m
-  Vec2 n_A = Vec2::UnitY(), n_B = Vec2::UnitY();  ///< outward terrain normals at the tips
-  Vec2 t_A = Vec2::UnitX(), t_B = Vec2::UnitX();  ///< unit tangents (towards +x)
-  double dpitch = 0, d2pitch = 0;   ///< β′, β″
-  Vec2 dcom = Vec2::Zero(), d2com = Vec2::Zero();   ///< G′, G″
-  Vec2 dp_A = Vec2::Zero(), dp_B = Vec2::Zero();    ///< p_A′, p_B′ (both tangent to the terrain)
+  Vec2 n_A = Vec2::UnitY(), n_B = Vec2::UnitY();   ///< outward terrain normals at the tips
+  Vec2 t_A = Vec2::UnitX(), t_B = Vec2::UnitX();   ///< unit tangents (towards +x)
+  double dpitch = 0, d2pitch = 0;                  ///< β′, β″
+  Vec2 dcom = Vec2::Zero(), d2com = Vec2::Zero();  ///< G′, G″
+  Vec2 dp_A = Vec2::Zero(), dp_B = Vec2::Zero();   ///< p_A′, p_B′ (both tangent to the terrain)
   double F_beta = 0;  ///< ∂F/∂β: B's branch ends (B would jump) where it vanishes
 };
 
@@ -42,17 +43,18 @@ struct Sliding {
 /// m·G̈ = F_A + F_B + W and I_G·β̈ = Σ (p_i − G) × F_i with G̈ = G′q̈ + G″v², β̈ = β′q̈ + β″v² and
 /// F_i = N_i·(n_i − μ_k,i·s_i·t_i), solved for (q̈, N_A, N_B). s_i ∈ {−1, 0, +1} is the sign of the
 /// tip's slip velocity along t_i (0: no friction at that tip).
-Sliding sliding_dynamics(const Model& model, const Kinematics& k, double v, std::array<int, 2> slip);
+Sliding sliding_dynamics(const Model& model, const Kinematics& k, double v,
+                         std::array<int, 2> slip);
 
 /// The slip signs of both tips for motion in the direction of `v` (or of `direction` when v = 0).
 std::array<int, 2> slip_signs(const Kinematics& k, double v_or_direction);
 
 /// Integration and event settings (scenario keys dynamics.*).
 struct DynamicsOptions {
-  double rtol = 1e-10;      ///< relative tolerance of the integrator
-  double atol = 1e-12;      ///< absolute tolerance (m, m/s)
-  double max_step = 1e-2;   ///< largest integration step, s
-  double event_tol = 1e-12; ///< events are located to this, s (well within 1e-9 s)
+  double rtol = 1e-10;       ///< relative tolerance of the integrator
+  double atol = 1e-12;       ///< absolute tolerance (m, m/s)
+  double max_step = 1e-2;    ///< largest integration step, s
+  double event_tol = 1e-12;  ///< events are located to this, s (well within 1e-9 s)
 };
 
 enum class EventKind {

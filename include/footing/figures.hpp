@@ -16,7 +16,8 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& analysis, 
 
 /// The robot moving along the terrain through a simulation's samples: an animated SVG (SMIL,
 /// plays offline in any browser), looping, in real time (at least 2 s a loop).
-std::string motion_animation_svg(const Model& model, const Simulation& simulation, int width_px = 820);
+std::string motion_animation_svg(const Model& model, const Simulation& simulation,
+                                 int width_px = 820);
 
 /// One curve of a line plot; NaN values leave gaps.
 struct Series {

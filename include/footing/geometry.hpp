@@ -37,7 +37,8 @@ inline SinCos sin_cos(double u) {
   // second subtraction is kept (Knuth's two-sum) and added back with the third part, so r is
   // within about half an ulp, near multiples of π/2 too, where r is tiny.
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
-  constexpr double kHalfPi1 = 0x1.921fb544p+0, kHalfPi2 = 0x1.0b4611a6p-34, kHalfPi3 = 0x1.3198a2e037073p-69;
+  constexpr double kHalfPi1 = 0x1.921fb544p+0, kHalfPi2 = 0x1.0b4611a6p-34,
+                   kHalfPi3 = 0x1.3198a2e037073p-69;
   constexpr double kShifter = 0x1.8p52;  // adding and subtracting it rounds to the nearest integer
   const double k = (u * kTwoOverPi + kShifter) - kShifter;
   const double t1 = u - k * kHalfPi1, p2 = -k * kHalfPi2;
@@ -64,10 +65,14 @@ inline SinCos sin_cos(double u) {
   const double s = r + r * z * ps;
   const double c = (1 - 0.5 * z) + z * z * pc;
   switch (static_cast<long>(k) & 3) {
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
+    case 0:
+      return {s, c};
+    case 1:
+      return {c, -s};
+    case 2:
+      return {-s, -c};
+    default:
+      return {-c, s};
   }
 }
 
@@ -100,7 +105,9 @@ struct Rotation {
   double c = 1.0, s = 0.0;
   explicit Rotation(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
   /// The rotation taking unit vector `from` to unit vector `to`, without trigonometry.
-  static Rotation between(const Vec2& from, const Vec2& to) { return {from.dot(to), cross(from, to)}; }
+  static Rotation between(const Vec2& from, const Vec2& to) {
+    return {from.dot(to), cross(from, to)};
+  }
   Vec2 operator()(const Vec2& a) const { return {c * a.x() - s * a.y(), s * a.x() + c * a.y()}; }
   Vec2 inverse(const Vec2& a) const { return {c * a.x() + s * a.y(), -s * a.x() + c * a.y()}; }
   double angle() const { return polar_angle(s, c); }
@@ -113,7 +120,9 @@ struct Rotation {
 inline double angle_of(const Vec2& a) { return polar_angle(a.y(), a.x()); }
 
 /// The angle that turns direction a onto direction b, rad, in (−π, π]: one arctangent.
-inline double angle_between(const Vec2& a, const Vec2& b) { return polar_angle(cross(a, b), a.dot(b)); }
+inline double angle_between(const Vec2& a, const Vec2& b) {
+  return polar_angle(cross(a, b), a.dot(b));
+}
 
 /// `angle` moved by a multiple of 2π into [centre − π, centre + π).
 inline double wrap_near(double angle, double centre) {

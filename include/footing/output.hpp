@@ -1,8 +1,8 @@
 // What users read: the JSON documents and text tables of the analysis results.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,7 +21,8 @@ std::string to_table(const Model& model, const Pose& pose);
 
 /// What a friction plot needs of an analysis, as its JSON document has them: statics.mu_star and
 /// statics.vertical.mu_required (both null where there is no statics).
-std::pair<nlohmann::ordered_json, nlohmann::ordered_json> friction_needed_json(const Analysis& analysis);
+std::pair<nlohmann::ordered_json, nlohmann::ordered_json> friction_needed_json(
+    const Analysis& analysis);
 
 /// The document of `footing pose --format json`: the pose document plus "statics" (MODEL.md §8
 /// conventions: null for what does not exist, null ends for open intervals, pairs per foot).
@@ -58,7 +59,8 @@ void append_csv_row(const Analysis& analysis, std::string& out, const SweepColum
 /// without bound), words as byte strings, flags as booleans (false where the CSV cell is empty).
 /// The records hold the same doubles the CSV's text reads back to.
 std::string npy_header(const SweepColumns& columns, long rows);
-void append_npy_record(const Analysis& analysis, std::string& out, const SweepColumns& columns = {});
+void append_npy_record(const Analysis& analysis, std::string& out,
+                       const SweepColumns& columns = {});
 
 /// One grid point of `footing map`: the varied key's value, q, the pose's status, μ* (as the
 /// factor on the configured μ), feasibility at the configured μ, the margin of x_G and the
@@ -67,7 +69,8 @@ void append_npy_record(const Analysis& analysis, std::string& out, const SweepCo
 struct MapPoint {
   double value = 0, q = 0;
   PoseStatus status = PoseStatus::no_pose;
-  double mu_star = std::numeric_limits<double>::quiet_NaN(), margin = mu_star, vertical_mu_required = mu_star;
+  double mu_star = std::numeric_limits<double>::quiet_NaN(), margin = mu_star,
+         vertical_mu_required = mu_star;
   bool feasible = false;
 };
 MapPoint map_point(double value, const Analysis& analysis);

@@ -42,9 +42,9 @@ struct Contact {
   std::array<Vec2, 2> normals_W{Vec2::UnitY(), Vec2::UnitY()};
   int normal_count = 1;
   Vec2 normal_W = Vec2::UnitY();  ///< the normal, or the normalised mean of the two
-  double tangent_angle = 0;       ///< θ_i = atan2(t_y, t_x) of the tangent (n rotated clockwise), rad
-  bool on_vertex = false;         ///< the point is a terrain vertex
-  long piece = 0;                 ///< index of the terrain piece (the left one at a vertex)
+  double tangent_angle = 0;  ///< θ_i = atan2(t_y, t_x) of the tangent (n rotated clockwise), rad
+  bool on_vertex = false;    ///< the point is a terrain vertex
+  long piece = 0;            ///< index of the terrain piece (the left one at a vertex)
 };
 
 /// The rest pose at one q. Filled by stage `rest_pose`.
@@ -56,7 +56,7 @@ struct Pose {
   Vec2 com_W = Vec2::Zero();
   std::array<Vec2, 2> hips_W{Vec2::Zero(), Vec2::Zero()};  ///< H1, H2
   std::array<Vec2, 2> feet_W{Vec2::Zero(), Vec2::Zero()};  ///< tips A, B
-  std::array<Contact, 2> contacts{};  ///< [0]: foot A; [1]: the second contact
+  std::array<Contact, 2> contacts{};                       ///< [0]: foot A; [1]: the second contact
   /// The body (spine, hips, leg A's side) touches the terrain: the seed's Assumption 0.1 broken.
   bool body_contact = false;
   SeedCase seed_case = SeedCase::none;
@@ -92,9 +92,9 @@ struct SweepRoom {
 /// One robot segment's tangency search, on one side (smooth_tangencies): the pivots also within
 /// margin/2 in the tangent's offset, x within `gap` of x_A left out.
 struct TangencyClear : SweepRoom {
-  double c_s = 0, r_min = 0, r_max = 0;   ///< the segment's offset and distances from the pivot
-  double line_angle = 0;                   ///< and its line's angle in the body
-  std::array<double, 4> body{};           ///< its directions in the body: middle, cosine and sine of half
+  double c_s = 0, r_min = 0, r_max = 0;  ///< the segment's offset and distances from the pivot
+  double line_angle = 0;                 ///< and its line's angle in the body
+  std::array<double, 4> body{};  ///< its directions in the body: middle, cosine and sine of half
   double gap = 0;
 };
 
@@ -159,10 +159,10 @@ Pose rest_pose(const Model& model, Workspace& ws, double q);
 /// Derivatives of the pose along the sliding coordinate q, both contacts kept (MODEL.md §5):
 /// exact, by implicit differentiation of the second contact's constraint.
 struct PoseDerivatives {
-  double dpitch = 0, d2pitch = 0;                ///< β′, β″ (rad/m, rad/m²)
-  Vec2 dcom = Vec2::Zero(), d2com = Vec2::Zero();  ///< G′, G″
+  double dpitch = 0, d2pitch = 0;                        ///< β′, β″ (rad/m, rad/m²)
+  Vec2 dcom = Vec2::Zero(), d2com = Vec2::Zero();        ///< G′, G″
   Vec2 dfoot_A = Vec2::Zero(), d2foot_A = Vec2::Zero();  ///< p_A′, p_A″
-  Vec2 dcontact_B = Vec2::Zero();                ///< velocity of the second contact's material point per unit q̇
+  Vec2 dcontact_B = Vec2::Zero();  ///< velocity of the second contact's material point per unit q̇
 };
 
 /// Stage `pose_derivatives`. nullopt where the pose is not twice differentiable in q: foot A or
@@ -170,7 +170,8 @@ struct PoseDerivatives {
 std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Pose& pose);
 /// The same, for the pose the workspace's last rest_pose solved: reads the terrain pieces it
 /// fetched instead of fetching them again.
-std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Workspace& ws, const Pose& pose);
+std::optional<PoseDerivatives> pose_derivatives(const Model& model, const Workspace& ws,
+                                                const Pose& pose);
 
 /// The robot's three segments (leg A: tip→hip, spine, leg B: hip→tip) for foot A at p_A_W, pitch β.
 std::array<Segment, 3> robot_segments(const Robot& robot, const Vec2& p_A_W, double pitch);

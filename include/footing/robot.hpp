@@ -14,13 +14,14 @@ enum Foot : int { kFootA = 0, kFootB = 1 };
 
 /// Editable description of the robot, SI units. Validated by compile().
 struct RobotSpec {
-  double spine_length = 0.30;                  ///< Ls, m, hip H1 to hip H2
+  double spine_length = 0.30;                     ///< Ls, m, hip H1 to hip H2
   std::array<double, 2> leg_lengths{0.10, 0.12};  ///< L1 (foot A), L2 (foot B), m
-  std::array<double, 2> leg_min{0.01, 0.01};   ///< shortest leg length per leg, m
-  std::array<double, 2> leg_max{1.0, 1.0};     ///< longest leg length per leg, m
-  double mass = 1.0;                           ///< m, kg
-  std::array<double, 2> com_offset{0.0, 0.0};  ///< G in the body frame: along x_b, along y_b (the seed's d), m
-  std::optional<double> inertia;               ///< I_G about G, kg·m²; default m·Ls²/12
+  std::array<double, 2> leg_min{0.01, 0.01};      ///< shortest leg length per leg, m
+  std::array<double, 2> leg_max{1.0, 1.0};        ///< longest leg length per leg, m
+  double mass = 1.0;                              ///< m, kg
+  std::array<double, 2> com_offset{
+      0.0, 0.0};                  ///< G in the body frame: along x_b, along y_b (the seed's d), m
+  std::optional<double> inertia;  ///< I_G about G, kg·m²; default m·Ls²/12
   std::array<double, 2> mu_static{0.6, 0.6};   ///< static friction coefficient per foot
   std::array<double, 2> mu_kinetic{0.5, 0.5};  ///< kinetic friction coefficient per foot
 };
@@ -52,7 +53,7 @@ class Robot {
   /// frame (m), with the polar angles of the first three (rad): fixed, so computed once.
   struct FromTipA {
     Vec2 hip_A, hip_B, tip_B, com;
-    std::array<double, 3> angle;  ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
+    std::array<double, 3> angle;     ///< of hip_A (π/2: the legs stand square), hip_B, tip_B
     std::array<double, 3> distance;  ///< of hip_A, hip_B and tip_B from tip A, m
     /// The least and greatest distance from tip A of the points of leg A, the spine and leg B.
     std::array<std::pair<double, double>, 3> reach;

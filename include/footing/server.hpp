@@ -1,6 +1,6 @@
 // The interactive viewer's server: a small JSON API over the same documents as the command line
-// (`/api/pose`, `/api/sweep`, `/api/simulate`, and the figures `/api/draw`, `/api/animate`), and the
-// page, built into the binary.
+// (`/api/pose`, `/api/sweep`, `/api/simulate`, and the figures `/api/draw`, `/api/animate`), and
+// the page, built into the binary.
 #pragma once
 
 #include <filesystem>
@@ -34,8 +34,9 @@ struct ApiResponse {
 
 /// Answers one request (method, path, body) without any network: the server calls it, and tests
 /// can. Bad input is 400 with {"error": message, "key": key}, the message the CLI would print.
-ApiResponse handle_request(const std::string& method, const std::string& path, const std::string& body,
-                           const ViewerBase& base, const ApiLimits& limits = {});
+ApiResponse handle_request(const std::string& method, const std::string& path,
+                           const std::string& body, const ViewerBase& base,
+                           const ApiLimits& limits = {});
 
 /// The answers to a request the server cannot read: a body over the limit (413), and anything
 /// else that is not HTTP it understands (400).
@@ -44,7 +45,8 @@ ApiResponse bad_request();
 
 /// Serves until stopped: binds host:port (port 0: any free one), calls `on_listening(port)` once
 /// bound, returns false if it could not bind. `stop` (if set) receives a function that stops it.
-bool serve(const std::string& host, int port, const ViewerBase& base, const std::function<void(int)>& on_listening,
+bool serve(const std::string& host, int port, const ViewerBase& base,
+           const std::function<void(int)>& on_listening,
            const std::function<void(std::function<void()>)>& stop = {});
 
 }  // namespace footing

@@ -14,7 +14,9 @@ struct Range {
   double from = 0, to = 0;
   long count = 1;
   double at(long i) const {
-    return count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+    return count == 1
+               ? from
+               : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
   }
 };
 /// Parses "FROM:TO:COUNT"; throws std::invalid_argument with the rule broken.

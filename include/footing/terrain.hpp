@@ -28,8 +28,8 @@ struct SlopeSpec {
 /// The seed's §2.4: triangles of base 2r and height r·tan θ separated by flat gaps of width d.
 struct ZigzagSpec {
   double angle = 30.0 * std::numbers::pi / 180.0;  ///< θ, rad, in (0, π/2)
-  double half_base = 0.10;                          ///< r, m
-  double gap = 0.05;                                ///< d, m, ≥ 0
+  double half_base = 0.10;                         ///< r, m
+  double gap = 0.05;                               ///< d, m, ≥ 0
 };
 /// The exact Fourier series of zigzag(θ, r, d), truncated after harmonic N.
 struct ZigzagFourierSpec {
@@ -47,8 +47,8 @@ struct SinusoidSpec {
 };
 /// One half-disc standing on the ground y = 0.
 struct Disc {
-  double centre = 0.0;  ///< x of the centre, m (the centre is on y = 0)
-  double radius = 0.05; ///< m
+  double centre = 0.0;   ///< x of the centre, m (the centre is on y = 0)
+  double radius = 0.05;  ///< m
 };
 /// Half-discs on flat ground: either identical ones, radius r every 2r + gap with one centred on
 /// x = 0 (when `discs` is empty), or the listed discs only.
@@ -133,7 +133,8 @@ class Terrain {
   virtual JetBounds smooth_bounds() const { return {}; }
   /// The least over x in [lo, hi] of y0 + m·(x − x0) − h(x), a line's height above the analytic
   /// graph, where the terrain knows where it is least in closed form; nullopt: search for it.
-  virtual std::optional<double> least_above_graph(double y0, double m, double x0, double lo, double hi) const {
+  virtual std::optional<double> least_above_graph(double y0, double m, double x0, double lo,
+                                                  double hi) const {
     (void)y0, (void)m, (void)x0, (void)lo, (void)hi;
     return std::nullopt;
   }

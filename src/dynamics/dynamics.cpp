@@ -2,10 +2,11 @@
 // Newton–Euler system while sliding, and the hybrid simulation with located events.
 #include "footing/dynamics.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "footing/statics.hpp"
@@ -17,7 +18,8 @@ namespace {
 
 constexpr int kNewtonIterations = 60;
 constexpr double kPitchTol = 1e-14;  // Newton on the pitch stops below this step, rad
-constexpr int kMaxPhases = 100000;   // sliding phases before giving up (a Zeno-like cascade of stops)
+constexpr int kMaxPhases =
+    100000;  // sliding phases before giving up (a Zeno-like cascade of stops)
 
 // The terrain's height and derivatives at x from the piece there (not at a vertex).
 std::optional<Jet> jet(const Terrain& t, double x) {
@@ -26,7 +28,8 @@ std::optional<Jet> jet(const Terrain& t, double x) {
   // A wide window: straight pieces clipped to it keep their slope exact to rounding.
   t.pieces(x - 0.5, x + 0.5, ps);
   for (const Piece& pc : ps)
-    if (!piece::vertical(pc) && x >= piece::x_lo(pc) && x <= piece::x_hi(pc)) return piece::jet_at(t, pc, x);
+    if (!piece::vertical(pc) && x >= piece::x_lo(pc) && x <= piece::x_hi(pc))
+      return piece::jet_at(t, pc, x);
   return std::nullopt;
 }
 
@@ -41,7 +44,8 @@ Pose pose_of(const Model& m, const Kinematics& k) {
   p.q = k.q;
   p.pitch = k.pitch;
   p.feet_W = {k.p_A, k.p_B};
-  p.hips_W = {k.p_A + rotate(r.hip_B(kFootA) - a, k.pitch), k.p_A + rotate(r.hip_B(kFootB) - a, k.pitch)};
+  p.hips_W = {k.p_A + rotate(r.hip_B(kFootA) - a, k.pitch),
+              k.p_A + rotate(r.hip_B(kFootB) - a, k.pitch)};
   p.com_W = k.com;
   const auto contact = [](Feature f, const Vec2& pt, const Vec2& n, const Vec2& t) {
     Contact c;
@@ -53,7 +57,8 @@ Pose pose_of(const Model& m, const Kinematics& k) {
     c.tangent_angle = angle_of(t);
     return c;
   };
-  p.contacts = {contact(Feature::A_tip, k.p_A, k.n_A, k.t_A), contact(Feature::B_tip, k.p_B, k.n_B, k.t_B)};
+  p.contacts = {contact(Feature::A_tip, k.p_A, k.n_A, k.t_A),
+                contact(Feature::B_tip, k.p_B, k.n_B, k.t_B)};
   return p;
 }
 
@@ -132,9 +137,8 @@ Sliding sliding_dynamics(const Model& m, const Kinematics& k, double v, std::arr
   const Vec2 d_B = k.n_B - r.mu_kinetic(kFootB) * slip[1] * k.t_B;
   const Vec2 rA = k.p_A - k.com, rB = k.p_B - k.com;
   Eigen::Matrix3d A;
-  A << mass * k.dcom.x(), -d_A.x(), -d_B.x(),
-       mass * k.dcom.y(), -d_A.y(), -d_B.y(),
-       I * k.dpitch, -cross(rA, d_A), -cross(rB, d_B);
+  A << mass * k.dcom.x(), -d_A.x(), -d_B.x(), mass * k.dcom.y(), -d_A.y(), -d_B.y(), I * k.dpitch,
+      -cross(rA, d_A), -cross(rB, d_B);
   const Eigen::Vector3d b(-mass * k.d2com.x() * v * v, -m.weight() - mass * k.d2com.y() * v * v,
                           -I * k.d2pitch * v * v);
   Sliding s;
@@ -149,28 +153,44 @@ Sliding sliding_dynamics(const Model& m, const Kinematics& k, double v, std::arr
 
 std::string_view to_string(EventKind k) {
   switch (k) {
-    case EventKind::stop: return "stop";
-    case EventKind::stick: return "stick";
-    case EventKind::slide: return "slide";
-    case EventKind::lift_off: return "lift_off";
-    case EventKind::jump: return "jump";
-    case EventKind::vertex: return "vertex";
-    case EventKind::terrain_end: return "terrain_end";
-    case EventKind::painleve: return "painleve";
-    case EventKind::end_time: return "end_time";
+    case EventKind::stop:
+      return "stop";
+    case EventKind::stick:
+      return "stick";
+    case EventKind::slide:
+      return "slide";
+    case EventKind::lift_off:
+      return "lift_off";
+    case EventKind::jump:
+      return "jump";
+    case EventKind::vertex:
+      return "vertex";
+    case EventKind::terrain_end:
+      return "terrain_end";
+    case EventKind::painleve:
+      return "painleve";
+    case EventKind::end_time:
+      return "end_time";
   }
   return "?";
 }
 
 std::string_view to_string(SimulationStatus s) {
   switch (s) {
-    case SimulationStatus::completed: return "completed";
-    case SimulationStatus::lift_off: return "lift_off";
-    case SimulationStatus::jump: return "jump";
-    case SimulationStatus::vertex: return "vertex";
-    case SimulationStatus::terrain_end: return "terrain_end";
-    case SimulationStatus::painleve: return "painleve";
-    case SimulationStatus::no_pose: return "no_pose";
+    case SimulationStatus::completed:
+      return "completed";
+    case SimulationStatus::lift_off:
+      return "lift_off";
+    case SimulationStatus::jump:
+      return "jump";
+    case SimulationStatus::vertex:
+      return "vertex";
+    case SimulationStatus::terrain_end:
+      return "terrain_end";
+    case SimulationStatus::painleve:
+      return "painleve";
+    case SimulationStatus::no_pose:
+      return "no_pose";
   }
   return "?";
 }
@@ -195,8 +215,11 @@ class Simulator {
     if (k) pitch_ = k->pitch;
     return k;
   }
-  void sample(double t, const State& x, bool stuck, const std::optional<std::array<double, 2>>& normal = {});
-  void event(double t, EventKind kind, std::string detail) { sim_.events.push_back({t, kind, std::move(detail)}); }
+  void sample(double t, const State& x, bool stuck,
+              const std::optional<std::array<double, 2>>& normal = {});
+  void event(double t, EventKind kind, std::string detail) {
+    sim_.events.push_back({t, kind, std::move(detail)});
+  }
   void finish(SimulationStatus s, std::string message) {
     sim_.status = s;
     sim_.message = std::move(message);
@@ -225,7 +248,8 @@ class Simulator {
   std::vector<double> vertex_x_;
 };
 
-void Simulator::sample(double t, const State& x, bool stuck, const std::optional<std::array<double, 2>>& normal) {
+void Simulator::sample(double t, const State& x, bool stuck,
+                       const std::optional<std::array<double, 2>>& normal) {
   const auto k = kin(x[0]);
   if (!k) return;
   SimulationSample s;
@@ -275,7 +299,8 @@ bool Simulator::phase(double& t, State& x, int dir) {
     for (const Vertex& v : vs) vertex_x_.push_back(v.point.x());
     (void)k;
   }
-  auto stepper = ode::make_dense_output(opt_.atol, opt_.rtol, opt_.max_step, ode::runge_kutta_dopri5<State>());
+  auto stepper =
+      ode::make_dense_output(opt_.atol, opt_.rtol, opt_.max_step, ode::runge_kutta_dopri5<State>());
   stepper.initialize(x, t, std::min(1e-4, opt_.max_step));
   std::vector<double> g0 = events_at(x);
   if (x[1] == 0) g0[0] = dir;  // leaving rest: v moves away from 0 towards dir
@@ -351,7 +376,8 @@ bool Simulator::phase(double& t, State& x, int dir) {
       }
       sample(t, x, false);
       if (which == 1 || which == 2) {
-        event(t, EventKind::lift_off, which == 1 ? "N_A = 0: foot A lifts off" : "N_B = 0: foot B lifts off");
+        event(t, EventKind::lift_off,
+              which == 1 ? "N_A = 0: foot A lifts off" : "N_B = 0: foot B lifts off");
         finish(SimulationStatus::lift_off, "a foot lifts off: the one-coordinate model ends");
         return false;
       }
@@ -366,7 +392,9 @@ bool Simulator::phase(double& t, State& x, int dir) {
       }
       if (which < 5 + 2 * nv) {
         const double xv = vertex_x_[(which - 5) / 2];
-        event(t, EventKind::vertex, fmt::format("tip {} reaches the vertex at x = {:.12g}", (which - 5) % 2 ? "B" : "A", xv));
+        event(t, EventKind::vertex,
+              fmt::format("tip {} reaches the vertex at x = {:.12g}", (which - 5) % 2 ? "B" : "A",
+                          xv));
         finish(SimulationStatus::vertex, "a tip reaches a non-smooth point of the terrain");
         return false;
       }
@@ -389,11 +417,12 @@ bool Simulator::phase(double& t, State& x, int dir) {
 Simulation Simulator::run(double q0, double v0) {
   Workspace ws;
   const Pose p = rest_pose(m_, ws, q0);
-  if (p.status != PoseStatus::ok || p.contacts[1].feature != Feature::B_tip || p.contacts[0].on_vertex ||
-      p.contacts[1].on_vertex) {
+  if (p.status != PoseStatus::ok || p.contacts[1].feature != Feature::B_tip ||
+      p.contacts[0].on_vertex || p.contacts[1].on_vertex) {
     finish(SimulationStatus::no_pose,
-           p.status != PoseStatus::ok ? describe(p)
-                                      : "the one-coordinate model needs both tips on smooth terrain at the start");
+           p.status != PoseStatus::ok
+               ? describe(p)
+               : "the one-coordinate model needs both tips on smooth terrain at the start");
     return sim_;
   }
   pitch_ = p.pitch;
@@ -416,8 +445,10 @@ Simulation Simulator::run(double q0, double v0) {
         if (const auto& f = st.mu_star_forces ? st.mu_star_forces : st.particular)
           normal = {(*f)[0].dot(k->n_A), (*f)[1].dot(k->n_B)};
         event(t, EventKind::stick, "the static test holds with μ_s");
-        if (last_sample_t_ < t) sample(t, x, true, normal);
-        else sim_.samples.back().stuck = true, sim_.samples.back().normal_forces = normal;
+        if (last_sample_t_ < t)
+          sample(t, x, true, normal);
+        else
+          sim_.samples.back().stuck = true, sim_.samples.back().normal_forces = normal;
         while (every_ > 0 && static_cast<double>(next_sample_) * every_ <= t_end_ + 1e-15) {
           const double ts = static_cast<double>(next_sample_++) * every_;
           if (ts > last_sample_t_) sample(ts, x, true, normal);
@@ -433,19 +464,24 @@ Simulation Simulator::run(double q0, double v0) {
       for (int d : {1, -1}) {
         const Sliding s = sliding_dynamics(m_, *k, 0.0, slip_signs(*k, d));
         if (!s.solvable || !(s.qdd * d > 0)) continue;
-        if (s.normal[0] >= 0 && s.normal[1] >= 0) dir = d, ++found;
-        else lift_dir = d, ++lifting;
+        if (s.normal[0] >= 0 && s.normal[1] >= 0)
+          dir = d, ++found;
+        else
+          lift_dir = d, ++lifting;
       }
       if (found == 0 && lifting == 1) {
         slip_ = slip_signs(*k, lift_dir);
         const Sliding s = sliding_dynamics(m_, *k, 0.0, slip_);
         if (last_sample_t_ < t) sample(t, x, false);
-        event(t, EventKind::lift_off, s.normal[0] < 0 ? "N_A < 0: foot A lifts off" : "N_B < 0: foot B lifts off");
+        event(t, EventKind::lift_off,
+              s.normal[0] < 0 ? "N_A < 0: foot A lifts off" : "N_B < 0: foot B lifts off");
         finish(SimulationStatus::lift_off, "a foot lifts off: the one-coordinate model ends");
         return sim_;
       }
       if (found != 1) {
-        event(t, EventKind::painleve, found == 0 ? "no sliding direction is consistent" : "both sliding directions are consistent");
+        event(t, EventKind::painleve,
+              found == 0 ? "no sliding direction is consistent"
+                         : "both sliding directions are consistent");
         finish(SimulationStatus::painleve, "the sliding problem has no unique consistent solution");
         return sim_;
       }
@@ -460,7 +496,8 @@ Simulation Simulator::run(double q0, double v0) {
     }
     if (t == 0 && last_sample_t_ < 0) sample(0, x, false);
     if (s.normal[0] < 0 || s.normal[1] < 0) {
-      event(t, EventKind::lift_off, s.normal[0] < 0 ? "N_A < 0: foot A lifts off" : "N_B < 0: foot B lifts off");
+      event(t, EventKind::lift_off,
+            s.normal[0] < 0 ? "N_A < 0: foot A lifts off" : "N_B < 0: foot B lifts off");
       finish(SimulationStatus::lift_off, "a foot lifts off: the one-coordinate model ends");
       return sim_;
     }

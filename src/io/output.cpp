@@ -43,41 +43,45 @@ nlohmann::ordered_json to_json(const Pose& p) {
   auto contacts = nlohmann::ordered_json::array();
   for (const Contact& c : p.contacts) {
     nlohmann::ordered_json cj = {{"feature", std::string(to_string(c.feature))},
-                         {"point", xy(c.point_W)},
-                         {"normal", xy(c.normal_W)},
-                         {"tangent_angle", c.tangent_angle},
-                         {"on_vertex", c.on_vertex}};
+                                 {"point", xy(c.point_W)},
+                                 {"normal", xy(c.normal_W)},
+                                 {"tangent_angle", c.tangent_angle},
+                                 {"on_vertex", c.on_vertex}};
     if (c.normal_count == 2) cj["normals"] = {xy(c.normals_W[0]), xy(c.normals_W[1])};
     contacts.push_back(cj);
   }
   j["contacts"] = contacts;
   j["body_contact"] = p.body_contact;
-  j["seed_case"] = p.seed_case == SeedCase::none ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(to_string(p.seed_case));
+  j["seed_case"] = p.seed_case == SeedCase::none ? nlohmann::ordered_json(nullptr)
+                                                 : nlohmann::ordered_json(to_string(p.seed_case));
   return j;
 }
 
 std::string describe(const Terrain& t) {
   struct V {
     std::string operator()(const FlatSpec&) const { return "flat"; }
-    std::string operator()(const SlopeSpec& s) const { return fmt::format("slope θ = {:g}°", s.angle * kDeg); }
+    std::string operator()(const SlopeSpec& s) const {
+      return fmt::format("slope θ = {:g}°", s.angle * kDeg);
+    }
     std::string operator()(const ZigzagSpec& s) const {
-      return fmt::format("zigzag θ = {:g}°, r = {:g} m, d = {:g} m", s.angle * kDeg, s.half_base, s.gap);
+      return fmt::format("zigzag θ = {:g}°, r = {:g} m, d = {:g} m", s.angle * kDeg, s.half_base,
+                         s.gap);
     }
     std::string operator()(const ZigzagFourierSpec& s) const {
-      return fmt::format("zigzag_fourier θ = {:g}°, r = {:g} m, d = {:g} m, N = {}", s.angle * kDeg, s.half_base,
-                         s.gap, s.harmonics);
+      return fmt::format("zigzag_fourier θ = {:g}°, r = {:g} m, d = {:g} m, N = {}", s.angle * kDeg,
+                         s.half_base, s.gap, s.harmonics);
     }
     std::string operator()(const SinusoidSpec& s) const {
-      return fmt::format("sinusoid A = {:g} m, T = {:g} m, φ = {:g}°, B = {:g} m", s.amplitude, s.period,
-                         s.phase * kDeg, s.offset);
+      return fmt::format("sinusoid A = {:g} m, T = {:g} m, φ = {:g}°, B = {:g} m", s.amplitude,
+                         s.period, s.phase * kDeg, s.offset);
     }
     std::string operator()(const CylindersSpec& s) const {
       if (!s.discs.empty()) return fmt::format("cylinders: {} listed discs", s.discs.size());
       return fmt::format("cylinders r = {:g} m, gap = {:g} m", s.radius, s.gap);
     }
     std::string operator()(const PolylineSpec& s) const {
-      return fmt::format("polyline of {} points, x in [{:g}, {:g}] m", s.points.size(), s.points.front().x(),
-                         s.points.back().x());
+      return fmt::format("polyline of {} points, x in [{:g}, {:g}] m", s.points.size(),
+                         s.points.front().x(), s.points.back().x());
     }
   };
   return std::visit(V{}, t.spec());
@@ -90,24 +94,29 @@ std::string to_table(const Model& m, const Pose& p) {
   };
   s += fmt::format("Rest pose on {}\n", describe(*m.terrain));
   const Robot& r = m.robot;
-  s += fmt::format("Robot: Ls = {:g} m, L1 = {:g} m, L2 = {:g} m, m = {:g} kg, L_AB = {:.9f} m\n\n", r.spine_length(),
-                   r.leg_length(kFootA), r.leg_length(kFootB), r.mass(), r.tip_distance());
+  s += fmt::format("Robot: Ls = {:g} m, L1 = {:g} m, L2 = {:g} m, m = {:g} kg, L_AB = {:.9f} m\n\n",
+                   r.spine_length(), r.leg_length(kFootA), r.leg_length(kFootB), r.mass(),
+                   r.tip_distance());
   row("q (x of foot A)", fmt::format("{:g} m", p.q));
-  row("status", p.status == PoseStatus::ok && !p.body_contact ? std::string("ok")
-                                                                 : fmt::format("{}: {}", to_string(p.status), describe(p)));
+  row("status", p.status == PoseStatus::ok && !p.body_contact
+                    ? std::string("ok")
+                    : fmt::format("{}: {}", to_string(p.status), describe(p)));
   if (p.status != PoseStatus::ok) return s;
   row("pitch β", fmt::format("{:+.12f} rad  ({:+.6f}°)", p.pitch, p.pitch * kDeg));
   row("centre of mass G", fmt_xy(p.com_W) + " m");
   row("hip H1, hip H2", fmt_xy(p.hips_W[0]) + "  " + fmt_xy(p.hips_W[1]) + " m");
   row("foot A, foot B", fmt_xy(p.feet_W[0]) + "  " + fmt_xy(p.feet_W[1]) + " m");
-  row("body touches terrain", p.body_contact ? "yes (the seed's Assumption 0.1 does not hold)" : "no");
-  row("seed's zig-zag case", p.seed_case == SeedCase::none ? "-" : std::string(to_string(p.seed_case)));
-  s += fmt::format("\n  {:<8} {:<30} {:<34} {}\n", "contact", "point (m)", "outward normal", "tangent angle");
+  row("body touches terrain",
+      p.body_contact ? "yes (the seed's Assumption 0.1 does not hold)" : "no");
+  row("seed's zig-zag case",
+      p.seed_case == SeedCase::none ? "-" : std::string(to_string(p.seed_case)));
+  s += fmt::format("\n  {:<8} {:<30} {:<34} {}\n", "contact", "point (m)", "outward normal",
+                   "tangent angle");
   for (const Contact& c : p.contacts) {
     std::string normal = fmt::format("({:+.6f}, {:+.6f})", c.normal_W.x(), c.normal_W.y());
     if (c.normal_count == 2) normal += " vertex";
-    s += fmt::format("  {:<8} {:<30} {:<34} {:+.6f}°\n", to_string(c.feature), fmt_xy(c.point_W), normal,
-                     c.tangent_angle * kDeg);
+    s += fmt::format("  {:<8} {:<30} {:<34} {:+.6f}°\n", to_string(c.feature), fmt_xy(c.point_W),
+                     normal, c.tangent_angle * kDeg);
   }
   return s;
 }
@@ -159,7 +168,8 @@ ojson to_json(const Model& model, const Analysis& a) {
   const Statics& s = *a.statics;
   ojson st;
   ojson vertical;
-  vertical["forces"] = s.vertical_defined && s.particular ? forces_json(*s.particular) : ojson(nullptr);
+  vertical["forces"] =
+      s.vertical_defined && s.particular ? forces_json(*s.particular) : ojson(nullptr);
   const auto [mu_star, mu_required] = friction_needed_json(a);
   vertical["mu_required"] = mu_required;
   st["vertical"] = vertical;
@@ -169,9 +179,11 @@ ojson to_json(const Model& model, const Analysis& a) {
   st["mu_star_forces"] = s.mu_star_forces ? forces_json(*s.mu_star_forces) : ojson(nullptr);
   st["mu"] = mu_json(s, s.mu);
   st["feasible"] = s.feasible;
-  st["lambda_interval"] = s.interval_empty ? ojson(nullptr) : ojson::array({opt(s.lambda_lo), opt(s.lambda_hi)});
-  st["support_interval"] = s.support_interval ? ojson::array({opt(s.support_interval->lo), opt(s.support_interval->hi)})
-                                              : ojson(nullptr);
+  st["lambda_interval"] =
+      s.interval_empty ? ojson(nullptr) : ojson::array({opt(s.lambda_lo), opt(s.lambda_hi)});
+  st["support_interval"] =
+      s.support_interval ? ojson::array({opt(s.support_interval->lo), opt(s.support_interval->hi)})
+                         : ojson(nullptr);
   st["margin"] = s.margin ? number(*s.margin) : ojson(nullptr);
   st["margin_unbounded"] = s.margin && std::isinf(*s.margin);
   if (s.legs) {
@@ -206,32 +218,43 @@ std::string to_table(const Model& m, const Analysis& a) {
   const auto force_row = [&](std::string_view name, const std::array<Vec2, 2>& f) {
     const auto [na, ta] = components(a.pose.contacts[0], f[0]);
     const auto [nb, tb] = components(a.pose.contacts[1], f[1]);
-    row(name, fmt::format("A: N = {:.6f} N, f = {:+.6f} N   B: N = {:.6f} N, f = {:+.6f} N", na, ta, nb, tb));
+    row(name, fmt::format("A: N = {:.6f} N, f = {:+.6f} N   B: N = {:.6f} N, f = {:+.6f} N", na, ta,
+                          nb, tb));
   };
   s += "\nStatics (weight m·g = " + fmt::format("{:g} N, μ = {})\n", m.weight(), pair(st.mu));
-  if (st.vertical_defined && st.particular) force_row("vertical (lever rule) forces", *st.particular);
+  if (st.vertical_defined && st.particular)
+    force_row("vertical (lever rule) forces", *st.particular);
   row("friction the vertical solution needs", val(st.vertical_mu_required, ""));
   row("μ* (least friction that holds)",
-      st.mu_star ? pair(*st.mu_star) + (st.mu_star_attained ? "" : " (approached, not attained)") : "none: no friction holds");
+      st.mu_star ? pair(*st.mu_star) + (st.mu_star_attained ? "" : " (approached, not attained)")
+                 : "none: no friction holds");
   if (st.mu_star_forces) force_row("forces at μ*", *st.mu_star_forces);
   row("λ at μ* (least squeeze)", val(st.lambda_at_mu_star, "N"));
   row("holds at the configured μ", st.feasible ? "yes" : "no");
   if (!st.interval_empty)
-    row("λ interval", fmt::format("[{}, {}] N", st.lambda_lo ? fmt::format("{:.9g}", *st.lambda_lo) : "-∞",
-                                  st.lambda_hi ? fmt::format("{:.9g}", *st.lambda_hi) : "+∞"));
-  else row("λ interval", "empty");
+    row("λ interval",
+        fmt::format("[{}, {}] N", st.lambda_lo ? fmt::format("{:.9g}", *st.lambda_lo) : "-∞",
+                    st.lambda_hi ? fmt::format("{:.9g}", *st.lambda_hi) : "+∞"));
+  else
+    row("λ interval", "empty");
   if (st.support_interval)
     row("CoM support interval (x)",
-        fmt::format("[{}, {}] m", st.support_interval->lo ? fmt::format("{:.9g}", *st.support_interval->lo) : "-∞",
-                    st.support_interval->hi ? fmt::format("{:.9g}", *st.support_interval->hi) : "+∞"));
-  else row("CoM support interval (x)", "empty");
-  row("margin of x_G", st.margin ? (std::isinf(*st.margin) ? std::string("unbounded") : val(st.margin, "m")) : "none");
+        fmt::format(
+            "[{}, {}] m",
+            st.support_interval->lo ? fmt::format("{:.9g}", *st.support_interval->lo) : "-∞",
+            st.support_interval->hi ? fmt::format("{:.9g}", *st.support_interval->hi) : "+∞"));
+  else
+    row("CoM support interval (x)", "empty");
+  row("margin of x_G",
+      st.margin ? (std::isinf(*st.margin) ? std::string("unbounded") : val(st.margin, "m"))
+                : "none");
   if (st.legs)
     for (int i = 0; i < 2; ++i)
       row(i == 0 ? "leg A: axial, lateral, hip moment" : "leg B: axial, lateral, hip moment",
-          fmt::format("{:+.6f} N, {:+.6f} N, {:+.6f} N·m", (*st.legs)[i].axial, (*st.legs)[i].lateral,
-                      (*st.legs)[i].hip_moment));
-  row("V′, V″ along q", a.dV ? fmt::format("{:+.9g} N, {:+.9g} N/m", *a.dV, *a.d2V) : "none (not differentiable here)");
+          fmt::format("{:+.6f} N, {:+.6f} N, {:+.6f} N·m", (*st.legs)[i].axial,
+                      (*st.legs)[i].lateral, (*st.legs)[i].hip_moment));
+  row("V′, V″ along q", a.dV ? fmt::format("{:+.9g} N, {:+.9g} N/m", *a.dV, *a.d2V)
+                             : "none (not differentiable here)");
   const auto tilt = [&](const std::optional<double>& t) {
     return t ? fmt::format("{:.6f}°", *t * kDeg) : std::string(st.feasible ? "beyond 90°" : "-");
   };
@@ -245,8 +268,12 @@ ojson to_json(const Simulation& sim) {
   j["message"] = sim.message;
   ojson samples = ojson::array();
   for (const SimulationSample& s : sim.samples)
-    samples.push_back({{"t", s.t}, {"q", s.q}, {"v", s.v}, {"normal_forces", {s.normal_forces[0], s.normal_forces[1]}},
-                       {"energy", s.energy}, {"stuck", s.stuck}});
+    samples.push_back({{"t", s.t},
+                       {"q", s.q},
+                       {"v", s.v},
+                       {"normal_forces", {s.normal_forces[0], s.normal_forces[1]}},
+                       {"energy", s.energy},
+                       {"stuck", s.stuck}});
   j["samples"] = samples;
   ojson events = ojson::array();
   for (const SimulationEvent& e : sim.events)
@@ -272,27 +299,57 @@ constexpr std::string_view kNpyDouble = std::endian::native == std::endian::litt
 // bytes, or a flag, and the part of the analysis that fills it. CSV and .npy write the same cells
 // from this one table.
 enum class Kind : unsigned char { number, word, flag };
-enum class Part : unsigned char { pose, mu_star, lambda_interval, support, derivatives, critical_tilt };
+enum class Part : unsigned char {
+  pose,
+  mu_star,
+  lambda_interval,
+  support,
+  derivatives,
+  critical_tilt
+};
 struct ColumnSpec {
   std::string_view name;
   Kind kind;
-  int width = 0;  // bytes of a word's field in a .npy record
+  int width = 0;           // bytes of a word's field in a .npy record
   Part part = Part::pose;  // the pose, or the statics' line of equilibria and vertical solution
 };
 constexpr Kind N = Kind::number, W = Kind::word, F = Kind::flag;
 constexpr Part kMu = Part::mu_star, kInterval = Part::lambda_interval, kSupport = Part::support,
                kDerivatives = Part::derivatives, kTilt = Part::critical_tilt;
-constexpr std::array<ColumnSpec, 34> kColumns = {{
-    {"q", N}, {"status", W, 7}, {"pitch", N}, {"com_x", N}, {"com_y", N},
-    {"foot_A_x", N}, {"foot_A_y", N}, {"contact_B_feature", W, 5}, {"contact_B_x", N},
-    {"contact_B_y", N}, {"body_contact", F}, {"seed_case", W, 9}, {"vertical_N_A", N},
-    {"vertical_f_A", N}, {"vertical_N_B", N}, {"vertical_f_B", N},
-    {"vertical_mu_required", N}, {"mu_star_A", N, 0, kMu}, {"mu_star_B", N, 0, kMu},
-    {"lambda_at_mu_star", N, 0, kMu}, {"mu_star_N_A", N, 0, kMu}, {"mu_star_f_A", N, 0, kMu},
-    {"mu_star_N_B", N, 0, kMu}, {"mu_star_f_B", N, 0, kMu}, {"feasible", F, 0, kInterval},
-    {"lambda_lo", N, 0, kInterval}, {"lambda_hi", N, 0, kInterval}, {"support_lo", N, 0, kSupport},
-    {"support_hi", N, 0, kSupport}, {"margin", N, 0, kSupport}, {"dV", N, 0, kDerivatives},
-    {"d2V", N, 0, kDerivatives}, {"tilt_down", N, 0, kTilt}, {"tilt_up", N, 0, kTilt}}};
+constexpr std::array<ColumnSpec, 34> kColumns = {{{"q", N},
+                                                  {"status", W, 7},
+                                                  {"pitch", N},
+                                                  {"com_x", N},
+                                                  {"com_y", N},
+                                                  {"foot_A_x", N},
+                                                  {"foot_A_y", N},
+                                                  {"contact_B_feature", W, 5},
+                                                  {"contact_B_x", N},
+                                                  {"contact_B_y", N},
+                                                  {"body_contact", F},
+                                                  {"seed_case", W, 9},
+                                                  {"vertical_N_A", N},
+                                                  {"vertical_f_A", N},
+                                                  {"vertical_N_B", N},
+                                                  {"vertical_f_B", N},
+                                                  {"vertical_mu_required", N},
+                                                  {"mu_star_A", N, 0, kMu},
+                                                  {"mu_star_B", N, 0, kMu},
+                                                  {"lambda_at_mu_star", N, 0, kMu},
+                                                  {"mu_star_N_A", N, 0, kMu},
+                                                  {"mu_star_f_A", N, 0, kMu},
+                                                  {"mu_star_N_B", N, 0, kMu},
+                                                  {"mu_star_f_B", N, 0, kMu},
+                                                  {"feasible", F, 0, kInterval},
+                                                  {"lambda_lo", N, 0, kInterval},
+                                                  {"lambda_hi", N, 0, kInterval},
+                                                  {"support_lo", N, 0, kSupport},
+                                                  {"support_hi", N, 0, kSupport},
+                                                  {"margin", N, 0, kSupport},
+                                                  {"dV", N, 0, kDerivatives},
+                                                  {"d2V", N, 0, kDerivatives},
+                                                  {"tilt_down", N, 0, kTilt},
+                                                  {"tilt_up", N, 0, kTilt}}};
 constexpr std::size_t kColumnCount = kColumns.size();
 
 // One analysis's cells, by column. A missing cell: NaN, an empty word, flag −1.
@@ -316,7 +373,8 @@ class CellWriter {
     for (; k_ < kColumnCount; ++k_) c_.number[k_] = kNaN, c_.word[k_] = {}, c_.flag[k_] = -1;
   }
   void finish() const {
-    if (k_ != kColumnCount) throw std::logic_error(fmt::format("sweep row: {} cells for {} columns", k_, kColumnCount));
+    if (k_ != kColumnCount)
+      throw std::logic_error(fmt::format("sweep row: {} cells for {} columns", k_, kColumnCount));
   }
 
  private:
@@ -353,7 +411,8 @@ void fill_cells(const Analysis& a, Cells& cells) {
   w.flag(p.body_contact);
   w.word(to_string(p.seed_case));
   const Statics& s = *a.statics;
-  const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f) __attribute__((always_inline)) {
+  const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f)
+      __attribute__((always_inline)) {
     for (int i = 0; i < 2; ++i) {
       const auto nt = f ? std::optional(components(p.contacts[i], (*f)[i])) : std::nullopt;
       w.number(nt ? std::optional(nt->first) : std::nullopt);
@@ -409,7 +468,9 @@ std::string names_of(const SweepColumns& columns) {
 
 // Bytes of a column's field in a .npy record, and where each field of a whole record starts.
 constexpr std::size_t field_size(const ColumnSpec& c) {
-  return c.kind == Kind::number ? sizeof(double) : c.kind == Kind::word ? static_cast<std::size_t>(c.width) : 1;
+  return c.kind == Kind::number ? sizeof(double)
+         : c.kind == Kind::word ? static_cast<std::size_t>(c.width)
+                                : 1;
 }
 constexpr auto kFieldOffset = [] {
   std::array<std::size_t, kColumnCount + 1> at{};
@@ -426,8 +487,10 @@ void put_field(const Cells& c, char* p) {
     std::memcpy(p, &c.number[K], sizeof(double));
   } else if constexpr (kColumns[K].kind == Kind::word) {
     if (c.word[K].size() > static_cast<std::size_t>(kColumns[K].width)) [[unlikely]]
-      throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", kColumns[K].name, c.word[K]));
-    if (!c.word[K].empty()) std::memcpy(p, c.word[K].data(), c.word[K].size());  // a missing word's data is null
+      throw std::logic_error(
+          fmt::format("npy field {} is narrower than '{}'", kColumns[K].name, c.word[K]));
+    if (!c.word[K].empty())
+      std::memcpy(p, c.word[K].data(), c.word[K].size());  // a missing word's data is null
   } else {
     *p = c.flag[K] == 1 ? 1 : 0;
   }
@@ -440,9 +503,12 @@ void put_record(const Cells& c, char* p, std::index_sequence<K...>) {
 // The .npy field type of a column: native doubles, byte strings, one-byte booleans.
 std::string npy_type(const ColumnSpec& c) {
   switch (c.kind) {
-    case Kind::number: return std::string(kNpyDouble);
-    case Kind::word: return fmt::format("|S{}", c.width);
-    case Kind::flag: return "|b1";
+    case Kind::number:
+      return std::string(kNpyDouble);
+    case Kind::word:
+      return fmt::format("|S{}", c.width);
+    case Kind::flag:
+      return "|b1";
   }
   return "";
 }
@@ -454,11 +520,13 @@ SweepColumns parse_sweep_columns(const std::string& names) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = names.find(',', start);
-    const std::string_view name =
-        std::string_view(names).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto it = std::find_if(kColumns.begin(), kColumns.end(), [&](const ColumnSpec& s) { return s.name == name; });
+    const std::string_view name = std::string_view(names).substr(
+        start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto it = std::find_if(kColumns.begin(), kColumns.end(),
+                                 [&](const ColumnSpec& s) { return s.name == name; });
     if (it == kColumns.end())
-      throw std::invalid_argument(fmt::format("has no column '{}'; the columns are {}", name, names_of({})));
+      throw std::invalid_argument(
+          fmt::format("has no column '{}'; the columns are {}", name, names_of({})));
     c.index.push_back(static_cast<int>(it - kColumns.begin()));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -471,14 +539,29 @@ AnalysisOptions analysis_for_columns(const SweepColumns& columns) {
   o.derivatives = false;
   StaticsParts& p = o.statics.parts;
   // No sweep column holds a leg load.
-  p = {.mu_star = false, .lambda_interval = false, .support = false, .leg_loads = false, .critical_tilt = false};
+  p = {.mu_star = false,
+       .lambda_interval = false,
+       .support = false,
+       .leg_loads = false,
+       .critical_tilt = false};
   for (int k : chosen(columns)) switch (kColumns[static_cast<std::size_t>(k)].part) {
-      case Part::pose: break;
-      case Part::mu_star: p.mu_star = true; break;
-      case Part::lambda_interval: p.lambda_interval = true; break;
-      case Part::support: p.support = true; break;
-      case Part::derivatives: o.derivatives = true; break;
-      case Part::critical_tilt: p.critical_tilt = true; break;
+      case Part::pose:
+        break;
+      case Part::mu_star:
+        p.mu_star = true;
+        break;
+      case Part::lambda_interval:
+        p.lambda_interval = true;
+        break;
+      case Part::support:
+        p.support = true;
+        break;
+      case Part::derivatives:
+        o.derivatives = true;
+        break;
+      case Part::critical_tilt:
+        p.critical_tilt = true;
+        break;
     }
   return o;
 }
@@ -497,7 +580,9 @@ void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& col
       case Kind::number:
         if (std::isfinite(cells.number[k])) append_shortest(cells.number[k], out);
         break;
-      case Kind::word: out += cells.word[k]; break;
+      case Kind::word:
+        out += cells.word[k];
+        break;
       case Kind::flag:
         if (cells.flag[k] >= 0) out += cells.flag[k] ? "true" : "false";
         break;
@@ -511,13 +596,16 @@ namespace {
 // NumPy's format 1.0: magic, version, the header's length (two bytes, little-endian), then a
 // Python dict literal padded with spaces and ended by a newline to a multiple of 64 bytes. `fields`
 // lists the structured array's fields, ('name', 'type') each.
-std::string npy_header_of(const std::vector<std::pair<std::string, std::string>>& fields, long rows) {
+std::string npy_header_of(const std::vector<std::pair<std::string, std::string>>& fields,
+                          long rows) {
   std::string descr;
   for (const auto& [name, type] : fields) {
-    if (name.find_first_of("'\\") != std::string::npos) throw std::invalid_argument("a field name with a quote or backslash");
+    if (name.find_first_of("'\\") != std::string::npos)
+      throw std::invalid_argument("a field name with a quote or backslash");
     descr += fmt::format("{}('{}', '{}')", descr.empty() ? "" : ", ", name, type);
   }
-  std::string dict = fmt::format("{{'descr': [{}], 'fortran_order': False, 'shape': ({},), }}", descr, rows);
+  std::string dict =
+      fmt::format("{{'descr': [{}], 'fortran_order': False, 'shape': ({},), }}", descr, rows);
   constexpr std::size_t kPrefix = 10;  // magic (6), version (2), length (2)
   dict.append(63 - (kPrefix + dict.size()) % 64, ' ');
   dict += '\n';
@@ -560,7 +648,9 @@ void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& 
   char full[kRecordSize] = {};
   put_record(cells, full, std::make_index_sequence<kColumnCount>{});
   std::size_t size = 0;
-  for (int k : columns.index) size += kFieldOffset[static_cast<std::size_t>(k) + 1] - kFieldOffset[static_cast<std::size_t>(k)];
+  for (int k : columns.index)
+    size +=
+        kFieldOffset[static_cast<std::size_t>(k) + 1] - kFieldOffset[static_cast<std::size_t>(k)];
   out.resize(at + size);
   char* p = out.data() + at;
   for (int i : columns.index) {
@@ -580,7 +670,10 @@ AnalysisOptions analysis_for_map() {
 AnalysisOptions analysis_for_mu_star() {
   AnalysisOptions o;
   o.derivatives = false;
-  o.statics.parts = {.mu_star = true, .lambda_interval = false, .support = false, .leg_loads = false,
+  o.statics.parts = {.mu_star = true,
+                     .lambda_interval = false,
+                     .support = false,
+                     .leg_loads = false,
                      .critical_tilt = false};
   return o;
 }
@@ -592,7 +685,9 @@ MapPoint map_point(double value, const Analysis& a) {
   p.status = a.pose.status;
   if (!a.statics) return p;
   const Statics& s = *a.statics;
-  const auto or_nan = [](const std::optional<double>& v) { return v ? *v : std::numeric_limits<double>::quiet_NaN(); };
+  const auto or_nan = [](const std::optional<double>& v) {
+    return v ? *v : std::numeric_limits<double>::quiet_NaN();
+  };
   p.mu_star = or_nan(s.mu_star_factor);
   p.margin = or_nan(s.margin);
   p.vertical_mu_required = or_nan(s.vertical_mu_required);
@@ -638,8 +733,12 @@ void append_map_csv_row(const MapPoint& p, std::string& out) {
       case Kind::number:  // a missing value is an empty cell
         if (std::isfinite(c.number)) append_shortest(c.number, out);
         break;
-      case Kind::word: out += c.word; break;
-      case Kind::flag: out += c.flag ? "true" : "false"; break;
+      case Kind::word:
+        out += c.word;
+        break;
+      case Kind::flag:
+        out += c.flag ? "true" : "false";
+        break;
     }
   }
   out += '\n';
@@ -650,9 +749,15 @@ nlohmann::ordered_json to_json(const MapPoint& p) {
   for (const MapCell& c : map_cells(p)) {
     ojson& v = j[std::string(c.column.name)];
     switch (c.column.kind) {
-      case Kind::number: v = std::isfinite(c.number) ? ojson(c.number) : ojson(); break;
-      case Kind::word: v = c.word; break;
-      case Kind::flag: v = c.flag; break;
+      case Kind::number:
+        v = std::isfinite(c.number) ? ojson(c.number) : ojson();
+        break;
+      case Kind::word:
+        v = c.word;
+        break;
+      case Kind::flag:
+        v = c.flag;
+        break;
     }
   }
   return j;
@@ -660,7 +765,8 @@ nlohmann::ordered_json to_json(const MapPoint& p) {
 
 std::string map_npy_header(const std::string& key, long rows) {
   std::vector<std::pair<std::string, std::string>> fields = {{key, std::string(kNpyDouble)}};
-  for (const MapCell& c : map_cells({})) fields.emplace_back(std::string(c.column.name), npy_type(c.column));
+  for (const MapCell& c : map_cells({}))
+    fields.emplace_back(std::string(c.column.name), npy_type(c.column));
   return npy_header_of(fields, rows);
 }
 
@@ -668,14 +774,19 @@ void append_map_npy_record(const MapPoint& p, std::string& out) {
   append_bytes(p.value, out);
   for (const MapCell& c : map_cells(p)) {
     switch (c.column.kind) {
-      case Kind::number: append_bytes(c.number, out); break;
+      case Kind::number:
+        append_bytes(c.number, out);
+        break;
       case Kind::word:
         if (c.word.size() > static_cast<std::size_t>(c.column.width)) [[unlikely]]
-          throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", c.column.name, c.word));
+          throw std::logic_error(
+              fmt::format("npy field {} is narrower than '{}'", c.column.name, c.word));
         out += c.word;
         out.append(static_cast<std::size_t>(c.column.width) - c.word.size(), '\0');
         break;
-      case Kind::flag: out += c.flag ? '\x01' : '\x00'; break;
+      case Kind::flag:
+        out += c.flag ? '\x01' : '\x00';
+        break;
     }
   }
 }

@@ -40,7 +40,9 @@ struct Reader {
   const Given& g;
   const std::filesystem::path& dir;
 
-  [[noreturn]] void fail(const std::string& rule) const { throw InputError(g.source, g.line, key, rule); }
+  [[noreturn]] void fail(const std::string& rule) const {
+    throw InputError(g.source, g.line, key, rule);
+  }
   double number() const {
     if (!g.node.IsScalar()) fail("must be a number");
     try {
@@ -72,7 +74,8 @@ struct Reader {
       const double v = number();
       return {v, v};
     }
-    if (!g.node.IsSequence() || g.node.size() != 2) fail("must be a number or a pair [foot A, foot B]");
+    if (!g.node.IsSequence() || g.node.size() != 2)
+      fail("must be a number or a pair [foot A, foot B]");
     const char* what = "must be a number or a pair of numbers [foot A, foot B]";
     return {number_in(g.node[0], *this, what), number_in(g.node[1], *this, what)};
   }
@@ -139,38 +142,49 @@ const std::vector<Field>& fields() {
       f.push_back({std::move(d), std::move(types), apply, {}});
     };
     const auto add_pair = [&](FieldDoc d, std::array<double, 2> RobotSpec::*member) {
-      f.push_back({std::move(d), {}, [member](ModelSpec& m, const Reader& v) { m.robot.*member = v.pair(); },
+      f.push_back({std::move(d),
+                   {},
+                   [member](ModelSpec& m, const Reader& v) { m.robot.*member = v.pair(); },
                    [member](ModelSpec& m) -> std::array<double, 2>& { return m.robot.*member; }});
     };
     add({"q", "number", "m", "0", "",
          "Where foot A stands (its x) when the command line gives no --q."},
         {}, [](ModelSpec&, const Reader&) {});
     const DynamicsOptions dyn;
-    add({"dynamics.rtol", "number", "", num(dyn.rtol), "", "Relative tolerance of the integrator (simulate)."}, {},
-        [](ModelSpec&, const Reader&) {});
-    add({"dynamics.atol", "number", "m, m/s", num(dyn.atol), "", "Absolute tolerance of the integrator (simulate)."},
+    add({"dynamics.rtol", "number", "", num(dyn.rtol), "",
+         "Relative tolerance of the integrator (simulate)."},
         {}, [](ModelSpec&, const Reader&) {});
-    add({"dynamics.max_step", "number", "s", num(dyn.max_step), "", "Largest integration step (simulate)."}, {},
-        [](ModelSpec&, const Reader&) {});
-    add({"dynamics.t_end", "number", "s", "0", "", "How long the report simulates this case from the rest pose at q (0: no simulation)."},
+    add({"dynamics.atol", "number", "m, m/s", num(dyn.atol), "",
+         "Absolute tolerance of the integrator (simulate)."},
+        {}, [](ModelSpec&, const Reader&) {});
+    add({"dynamics.max_step", "number", "s", num(dyn.max_step), "",
+         "Largest integration step (simulate)."},
+        {}, [](ModelSpec&, const Reader&) {});
+    add({"dynamics.t_end", "number", "s", "0", "",
+         "How long the report simulates this case from the rest pose at q (0: no simulation)."},
         {}, [](ModelSpec&, const Reader&) {});
     add({"dynamics.v0", "number", "m/s", "0", "", "q̇ at the start of the report's simulation."}, {},
         [](ModelSpec&, const Reader&) {});
-    add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."}, {},
-        [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
+    add({"gravity", "number", "m/s²", "9.81", "", "Gravitational acceleration g, acting along −y."},
+        {}, [](ModelSpec& m, const Reader& v) { m.gravity = v.number(); });
     add({"robot.spine_length", "number", "m", num(r.spine_length), "", "Ls: hip H1 to hip H2."}, {},
         [](ModelSpec& m, const Reader& v) { m.robot.spine_length = v.number(); });
-    add_pair({"robot.leg_lengths", "pair", "m", fmt::format("[{}, {}]", r.leg_lengths[0], r.leg_lengths[1]), "",
+    add_pair({"robot.leg_lengths", "pair", "m",
+              fmt::format("[{}, {}]", r.leg_lengths[0], r.leg_lengths[1]), "",
               "L1 (rear leg, foot A) and L2 (front leg, foot B), hip to tip."},
              &RobotSpec::leg_lengths);
-    add_pair({"robot.leg_min", "pair", "m", num(r.leg_min[0]), "", "Shortest length of each leg."}, &RobotSpec::leg_min);
-    add_pair({"robot.leg_max", "pair", "m", num(r.leg_max[0]), "", "Longest length of each leg."}, &RobotSpec::leg_max);
+    add_pair({"robot.leg_min", "pair", "m", num(r.leg_min[0]), "", "Shortest length of each leg."},
+             &RobotSpec::leg_min);
+    add_pair({"robot.leg_max", "pair", "m", num(r.leg_max[0]), "", "Longest length of each leg."},
+             &RobotSpec::leg_max);
     add({"robot.mass", "number", "kg", num(r.mass), "", "Total mass m."}, {},
         [](ModelSpec& m, const Reader& v) { m.robot.mass = v.number(); });
     add_pair({"robot.com_offset", "pair", "m", "[0, 0]", "",
-              "Centre of mass from the spine's middle: along the spine, along the spine normal (the seed's d)."},
+              "Centre of mass from the spine's middle: along the spine, along the spine normal "
+              "(the seed's d)."},
              &RobotSpec::com_offset);
-    add({"robot.inertia", "number", "kg·m²", "m·Ls²/12", "", "Moment of inertia I_G about the centre of mass."},
+    add({"robot.inertia", "number", "kg·m²", "m·Ls²/12", "",
+         "Moment of inertia I_G about the centre of mass."},
         {}, [](ModelSpec& m, const Reader& v) { m.robot.inertia = v.number(); });
     add_pair({"robot.friction.static", "pair", "", num(r.mu_static[0]), "",
               "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
@@ -184,42 +198,51 @@ const std::vector<Field>& fields() {
     const auto angle = [](auto& t, double v) {
       if constexpr (requires { t.angle; }) t.angle = v;
     };
-    add({"terrain.angle_deg", "number", "deg", fmt::format("{} (slope), {} (zigzag)", deg(sl.angle), deg(z.angle)),
-         "slope, zigzag, zigzag_fourier", "θ: the slope's angle, or the zig-zag faces' angle. Or `angle` in rad."},
+    add({"terrain.angle_deg", "number", "deg",
+         fmt::format("{} (slope), {} (zigzag)", deg(sl.angle), deg(z.angle)),
+         "slope, zigzag, zigzag_fourier",
+         "θ: the slope's angle, or the zig-zag faces' angle. Or `angle` in rad."},
         {"slope", "zigzag", "zigzag_fourier"},
         on_terrain([angle](auto& t, const Reader& v) { angle(t, v.number() * kDeg); }));
-    add({"terrain.angle", "number", "rad", "", "slope, zigzag, zigzag_fourier", "θ in radians (instead of angle_deg)."},
-        {"slope", "zigzag", "zigzag_fourier"}, on_terrain([angle](auto& t, const Reader& v) { angle(t, v.number()); }));
+    add({"terrain.angle", "number", "rad", "", "slope, zigzag, zigzag_fourier",
+         "θ in radians (instead of angle_deg)."},
+        {"slope", "zigzag", "zigzag_fourier"},
+        on_terrain([angle](auto& t, const Reader& v) { angle(t, v.number()); }));
     add({"terrain.half_base", "number", "m", num(z.half_base), "zigzag, zigzag_fourier",
          "r: half the base of each triangle."},
         {"zigzag", "zigzag_fourier"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.half_base; }) t.half_base = v.number();
         }));
     add({"terrain.gap", "number", "m", fmt::format("{} (zigzag), {} (cylinders)", z.gap, c.gap),
-         "zigzag, zigzag_fourier, cylinders", "d: flat ground between neighbouring triangles or discs."},
+         "zigzag, zigzag_fourier, cylinders",
+         "d: flat ground between neighbouring triangles or discs."},
         {"zigzag", "zigzag_fourier", "cylinders"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.gap; }) t.gap = v.number();
         }));
-    add({"terrain.harmonics", "integer", "", num(zf.harmonics), "zigzag_fourier", "N: the last harmonic kept."},
+    add({"terrain.harmonics", "integer", "", num(zf.harmonics), "zigzag_fourier",
+         "N: the last harmonic kept."},
         {"zigzag_fourier"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.harmonics; }) t.harmonics = v.integer();
         }));
-    add({"terrain.amplitude", "number", "m", num(s.amplitude), "sinusoid", "A in h = A·sin(2πx/T + φ) + B."},
+    add({"terrain.amplitude", "number", "m", num(s.amplitude), "sinusoid",
+         "A in h = A·sin(2πx/T + φ) + B."},
         {"sinusoid"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.amplitude; }) t.amplitude = v.number();
         }));
-    add({"terrain.period", "number", "m", num(s.period), "sinusoid", "T, the wavelength."}, {"sinusoid"},
-        on_terrain([](auto& t, const Reader& v) {
+    add({"terrain.period", "number", "m", num(s.period), "sinusoid", "T, the wavelength."},
+        {"sinusoid"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.period; }) t.period = v.number();
         }));
     const auto phase = [](auto& t, double v) {
       if constexpr (requires { t.phase; }) t.phase = v;
     };
-    add({"terrain.phase_deg", "number", "deg", "0", "sinusoid", "φ. Or `phase` in rad."}, {"sinusoid"},
+    add({"terrain.phase_deg", "number", "deg", "0", "sinusoid", "φ. Or `phase` in rad."},
+        {"sinusoid"},
         on_terrain([phase](auto& t, const Reader& v) { phase(t, v.number() * kDeg); }));
-    add({"terrain.phase", "number", "rad", "", "sinusoid", "φ in radians (instead of phase_deg)."}, {"sinusoid"},
-        on_terrain([phase](auto& t, const Reader& v) { phase(t, v.number()); }));
-    add({"terrain.offset", "number", "m", num(s.offset), "sinusoid", "B, the mean height (the seed: A/2)."},
+    add({"terrain.phase", "number", "rad", "", "sinusoid", "φ in radians (instead of phase_deg)."},
+        {"sinusoid"}, on_terrain([phase](auto& t, const Reader& v) { phase(t, v.number()); }));
+    add({"terrain.offset", "number", "m", num(s.offset), "sinusoid",
+         "B, the mean height (the seed: A/2)."},
         {"sinusoid"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.offset; }) t.offset = v.number();
         }));
@@ -233,13 +256,15 @@ const std::vector<Field>& fields() {
         {"cylinders"}, on_terrain([](auto& t, const Reader& v) {
           if constexpr (requires { t.discs; }) {
             t.discs.clear();
-            for (const Vec2& p : v.pairs("must be a list of [centre, radius] pairs")) t.discs.push_back({p.x(), p.y()});
+            for (const Vec2& p : v.pairs("must be a list of [centre, radius] pairs"))
+              t.discs.push_back({p.x(), p.y()});
           }
         }));
     add({"terrain.points", "points", "m", "a step", "polyline",
          "[[x, y], ...] with x non-decreasing; equal x make a vertical face."},
         {"polyline"}, on_terrain([](auto& t, const Reader& v) {
-          if constexpr (requires { t.points; }) t.points = v.pairs("must be a list of [x, y] pairs");
+          if constexpr (requires { t.points; })
+            t.points = v.pairs("must be a list of [x, y] pairs");
         }));
     add({"terrain.file", "path", "", "none", "polyline",
          "A CSV file of x, y lines (instead of points), relative to the scenario file."},
@@ -291,7 +316,8 @@ std::string nearest_key(const std::string& key) {
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
              std::map<std::string, Given>& out) {
   for (const auto& kv : node) {
-    const std::string key = prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>();
+    const std::string key =
+        prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>();
     const int line = kv.first.Mark().line + 1;
     if (kv.second.IsMap() && key != "gravity") {
       flatten(kv.second, key, source, out);
@@ -315,7 +341,8 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   return load_scenario_text("", "built-in default", {}, overrides);
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& source, const std::filesystem::path& directory,
+Scenario load_scenario_text(const std::string& text, const std::string& source,
+                            const std::filesystem::path& directory,
                             const std::vector<std::string>& overrides) {
   Scenario sc;
   std::map<std::string, Given> given;
@@ -329,7 +356,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
       throw InputError(sc.source, e.mark.line + 1, "yaml", e.msg);
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap()) throw InputError(sc.source, 1, "file", "must be a YAML map of keys (gravity, robot, terrain)");
+    if (!root.IsMap())
+      throw InputError(sc.source, 1, "file",
+                       "must be a YAML map of keys (gravity, robot, terrain)");
     flatten(root, "", sc.source, given);
   }
   for (const std::string& o : overrides) {
@@ -349,7 +378,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
   for (auto it = given.begin(); it != given.end();) {
     const std::string& key = it->first;
     const auto& fs = fields();
-    const auto found = std::find_if(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == key; });
+    const auto found =
+        std::find_if(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == key; });
     if (found != fs.end()) {
       ++it;
       continue;
@@ -357,9 +387,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     const bool indexed = key.size() > 3 && key[key.size() - 3] == '[' && key.back() == ']' &&
                          (key[key.size() - 2] == '0' || key[key.size() - 2] == '1');
     const std::string base = indexed ? key.substr(0, key.size() - 3) : key;
-    const auto pf = std::find_if(fs.begin(), fs.end(), [&](const Field& f) { return f.doc.key == base && f.pair; });
+    const auto pf = std::find_if(fs.begin(), fs.end(),
+                                 [&](const Field& f) { return f.doc.key == base && f.pair; });
     if (!indexed || pf == fs.end())
-      throw InputError(it->second.source, it->second.line, key, fmt::format("unknown key; did you mean '{}'?", nearest_key(base)));
+      throw InputError(it->second.source, it->second.line, key,
+                       fmt::format("unknown key; did you mean '{}'?", nearest_key(base)));
     elements.emplace_back(&*pf, key[key.size() - 2] - '0', it->second);
     it = given.erase(it);
   }
@@ -380,9 +412,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     try {
       sc.model.terrain = default_terrain(type);
     } catch (const std::invalid_argument&) {
-      r.fail(fmt::format("unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
-                         "cylinders, polyline",
-                         type));
+      r.fail(fmt::format(
+          "unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
+          "cylinders, polyline",
+          type));
     }
   }
   for (const Field& f : fields()) {
@@ -390,7 +423,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     if (it == given.end()) continue;
     const Reader r{it->first, it->second, sc.directory};
     if (!f.types.empty() && std::find(f.types.begin(), f.types.end(), type) == f.types.end())
-      r.fail(fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
+      r.fail(
+          fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
     f.apply(sc.model, r);
   }
   for (const auto& [field, index, g] : elements) {
@@ -399,7 +433,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
     field->pair(sc.model)[index] = r.number();
     given[key] = g;
   }
-  for (auto [key, target] : {std::pair{"dynamics.rtol", &sc.dynamics.rtol}, std::pair{"dynamics.atol", &sc.dynamics.atol},
+  for (auto [key, target] : {std::pair{"dynamics.rtol", &sc.dynamics.rtol},
+                             std::pair{"dynamics.atol", &sc.dynamics.atol},
                              std::pair{"dynamics.max_step", &sc.dynamics.max_step}}) {
     if (auto it = given.find(key); it != given.end()) {
       const Reader r{it->first, it->second, sc.directory};
@@ -407,11 +442,13 @@ Scenario load_scenario_text(const std::string& text, const std::string& source, 
       if (!(*target > 0) || !std::isfinite(*target)) r.fail("must be a finite number > 0");
     }
   }
-  for (auto [key, target] : {std::pair{"dynamics.t_end", &sc.t_end}, std::pair{"dynamics.v0", &sc.v0}}) {
+  for (auto [key, target] :
+       {std::pair{"dynamics.t_end", &sc.t_end}, std::pair{"dynamics.v0", &sc.v0}}) {
     if (auto it = given.find(key); it != given.end()) {
       const Reader r{it->first, it->second, sc.directory};
       *target = r.number();
-      if (!std::isfinite(*target) || (target == &sc.t_end && *target < 0)) r.fail("must be a finite number (t_end >= 0)");
+      if (!std::isfinite(*target) || (target == &sc.t_end && *target < 0))
+        r.fail("must be a finite number (t_end >= 0)");
     }
   }
   if (auto it = given.find("q"); it != given.end()) {
@@ -447,21 +484,27 @@ const std::vector<FieldDoc>& scenario_fields() {
 std::string scenario_reference_markdown() {
   std::string s =
       "# Scenario files\n\n"
-      "A scenario is a YAML file in SI units; keys ending in `_deg` take degrees. Every key is optional:\n"
-      "a missing key takes the default below, and with no file at all the built-in default is used.\n"
+      "A scenario is a YAML file in SI units; keys ending in `_deg` take degrees. Every key is "
+      "optional:\n"
+      "a missing key takes the default below, and with no file at all the built-in default is "
+      "used.\n"
       "`--set KEY=VALUE` overrides any key by its dotted path, VALUE in YAML syntax\n"
       "(`--set robot.leg_lengths=[0.1,0.15]`, `--set terrain.type=sinusoid`).\n"
       "Relative paths (`terrain.file`) are resolved from the scenario file's folder.\n\n"
-      "This page is generated from the list of fields the parser uses (`footing scenario-keys`).\n\n"
-      "| key | type | unit | default | terrain types | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
+      "This page is generated from the list of fields the parser uses (`footing "
+      "scenario-keys`).\n\n"
+      "| key | type | unit | default | terrain types | meaning |\n| --- | --- | --- | --- | --- | "
+      "--- |\n";
   for (const FieldDoc& f : scenario_fields())
     s += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", f.key, f.type, f.unit, f.fallback,
                      f.applies.empty() ? "all" : f.applies, f.doc);
-  s +=
-      "\nA `pair` is one number for both feet or `[foot A, foot B]`; `KEY[0]` or `KEY[1]` sets one foot's\n"
-      "value alone (`--set robot.leg_lengths[1]=0.15`, `--vary robot.leg_lengths[1]=0.1:0.2:11`); `points` is `[[x, y], ...]`;\n"
-      "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line; a first line\n"
-      "that is not numbers is taken as a header, and lines starting with `#` are skipped.\n";
+  s += "\nA `pair` is one number for both feet or `[foot A, foot B]`; `KEY[0]` or `KEY[1]` sets "
+       "one foot's\n"
+       "value alone (`--set robot.leg_lengths[1]=0.15`, `--vary robot.leg_lengths[1]=0.1:0.2:11`); "
+       "`points` is `[[x, y], ...]`;\n"
+       "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line; a "
+       "first line\n"
+       "that is not numbers is taken as a header, and lines starting with `#` are skipped.\n";
   return s;
 }
 

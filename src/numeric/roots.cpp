@@ -14,7 +14,9 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi) {
   if (glo == 0.0) return lo;
   if (ghi == 0.0) return hi;
   std::uintmax_t iters = 200;
-  const auto tol = [](double x, double y) { return std::abs(x - y) <= 4e-16 * std::max(1.0, std::abs(x)); };
+  const auto tol = [](double x, double y) {
+    return std::abs(x - y) <= 4e-16 * std::max(1.0, std::abs(x));
+  };
   const auto r = boost::math::tools::toms748_solve(g, lo, hi, glo, ghi, tol, iters);
   const double a = r.first, b = r.second;
   return std::abs(g(a)) <= std::abs(g(b)) ? a : b;
@@ -39,12 +41,12 @@ void monotone_slope_cell_roots(const Function& f, double x0, double x1, ValueSlo
                                ValueSlope s1, std::vector<double>& out, double floor) {
   const auto fval = [&](double x) { return f(x).f; };
   if (opposite(s0.df, s1.df)) {
-    const double xe =
-        bracketed_root([&](double x) { return f(x).df; }, x0, x1, s0.df, s1.df);
+    const double xe = bracketed_root([&](double x) { return f(x).df; }, x0, x1, s0.df, s1.df);
     const double fe = f(xe).f;
     // A tangency: the extremum touches zero to rounding.
     const double scale = std::max({std::abs(s0.f), std::abs(s1.f), 1e-300});
-    if (std::abs(fe) <= std::max(1e-14 * scale, floor) && !opposite(s0.f, fe) && !opposite(fe, s1.f)) {
+    if (std::abs(fe) <= std::max(1e-14 * scale, floor) && !opposite(s0.f, fe) &&
+        !opposite(fe, s1.f)) {
       out.push_back(xe);
       return;
     }
@@ -68,7 +70,6 @@ void cell_roots(const Function& f, double x0, double x1, ValueSlope s0, ValueSlo
   monotone_slope_cell_roots(f, x0, x1, s0, s1, out, floor);
 }
 
-
 }  // namespace
 
 void detail::undecided_cell_roots(const Function& f, double a, double b, const ValueSlope& fa,
@@ -81,7 +82,6 @@ void detail::sort_unique(std::vector<double>& out, std::size_t first) {
   std::sort(begin, out.end());
   out.erase(std::unique(begin, out.end()), out.end());
 }
-
 
 void find_roots(const Function& f, double a, double b, double step, std::vector<double>& out) {
   if (!(b > a)) return;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <type_traits>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace footing::numeric {
@@ -43,11 +43,12 @@ struct ValueSlope {
 /// theorem, |f(x) − f(c) − f′(c)(x − c)| ≤ |f″(c)|·w²/2 + m3·w³/6, far tighter than m2·w²/2 on
 /// small cells where f″ is small; the tighter of the two is used.
 struct Certificate {
-  double m2;                                               ///< |f″| ≤ m2
-  double m3 = std::numeric_limits<double>::infinity();     ///< |f‴| ≤ m3
-  std::array<double, 2> guard_slope{0.0, 0.0};  ///< |guard[i]′| ≤ guard_slope[i]
-  std::array<double, 2> guard_m2{std::numeric_limits<double>::infinity(),
-                                 std::numeric_limits<double>::infinity()};  ///< |guard[i]″| ≤ guard_m2[i]
+  double m2;                                            ///< |f″| ≤ m2
+  double m3 = std::numeric_limits<double>::infinity();  ///< |f‴| ≤ m3
+  std::array<double, 2> guard_slope{0.0, 0.0};          ///< |guard[i]′| ≤ guard_slope[i]
+  std::array<double, 2> guard_m2{
+      std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity()};  ///< |guard[i]″| ≤ guard_m2[i]
 };
 
 /// A non-owning reference to a callable x ↦ ValueSlope (no allocation, unlike std::function):
@@ -55,9 +56,10 @@ struct Certificate {
 class Function {
  public:
   template <class F>
-    requires(!std::is_same_v<std::remove_cvref_t<F>, Function>)
-  Function(const F& f)  // NOLINT: implicit, so that lambdas pass straight in
-      : object_(&f), call_([](const void* o, double x) { return (*static_cast<const F*>(o))(x); }) {}
+  requires(!std::is_same_v<std::remove_cvref_t<F>, Function>)
+      Function(const F& f)  // NOLINT: implicit, so that lambdas pass straight in
+      : object_(&f),
+        call_([](const void* o, double x) { return (*static_cast<const F*>(o))(x); }) {}
   ValueSlope operator()(double x) const { return call_(object_, x); }
 
  private:
@@ -115,7 +117,8 @@ inline bool clear_of_roots(const Certificate& cert, const ValueSlope& fx, double
 
 // Whether f stays at or above `threshold` within w of x.
 inline bool stays_above(const Certificate& cert, const ValueSlope& fx, double w, double threshold) {
-  return fx.f - std::abs(fx.df) * w * (1 + kBoundSlack) - CellBounds(cert, fx, w).value >= threshold;
+  return fx.f - std::abs(fx.df) * w * (1 + kBoundSlack) - CellBounds(cert, fx, w).value >=
+         threshold;
 }
 
 // Root of f in [a, b], where f(a), f(b) have opposite signs and f′ keeps its sign: Newton's
@@ -125,21 +128,26 @@ inline bool stays_above(const Certificate& cert, const ValueSlope& fx, double w,
 // m3/(6|f′|) + (f″/(2f′))² (|f‴| ≤ m3): once that is a tenth of double precision at x, the
 // step's result is the root, and f is not evaluated there again to find its next step negligible.
 template <class F>
-double newton_in_bracket(const F& f, double a, double b, double fa, double x, ValueSlope fx, double m3) {
+double newton_in_bracket(const F& f, double a, double b, double fa, double x, ValueSlope fx,
+                         double m3) {
   const bool negative_at_a = fa < 0;
   for (int i = 0; i < 200; ++i) {
     if (fx.f == 0.0) return x;
-    if ((fx.f < 0) == negative_at_a) a = x;
-    else b = x;
+    if ((fx.f < 0) == negative_at_a)
+      a = x;
+    else
+      b = x;
     const bool halley = fx.d2f == fx.d2f;
-    const double step = halley ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f) : fx.f / fx.df;
+    const double step =
+        halley ? fx.f * fx.df / (fx.df * fx.df - 0.5 * fx.f * fx.d2f) : fx.f / fx.df;
     double next = x - step;
     const double scale = std::max(1.0, std::abs(x));
     if (!(next > a && next < b)) {
       next = 0.5 * (a + b);
     } else if (halley && std::abs(step) <= 1e-4 * scale) {
       const double half_curvature = 0.5 * fx.d2f / fx.df;
-      const double e = std::abs(step), k = m3 / (6 * std::abs(fx.df)) + half_curvature * half_curvature;
+      const double e = std::abs(step),
+                   k = m3 / (6 * std::abs(fx.df)) + half_curvature * half_curvature;
       if (k * e * e * e <= 1e-17 * scale) return next;
     }
     if (std::abs(next - x) <= 4e-16 * scale || !(b > a)) return next;
@@ -151,8 +159,8 @@ double newton_in_bracket(const F& f, double a, double b, double fa, double x, Va
 
 // A cell too narrow to split that bounds could not decide (a double root, a tangency): searched
 // where f′ and f″ change sign. Rare, so it takes f type-erased.
-void undecided_cell_roots(const Function& f, double a, double b, const ValueSlope& fa, const ValueSlope& fb,
-                          std::vector<double>& out, double floor);
+void undecided_cell_roots(const Function& f, double a, double b, const ValueSlope& fa,
+                          const ValueSlope& fb, std::vector<double>& out, double floor);
 
 // Appends the roots in increasing order and drops repeats from `first` on.
 void sort_unique(std::vector<double>& out, std::size_t first);
@@ -185,8 +193,10 @@ struct Isolator {
     if (slope > cb.slope) {
       // f′ keeps its sign: at most one root, bracketed by the ends (a root at b belongs to the
       // next cell, or to the caller at the last end).
-      if (fa.f == 0.0) out.push_back(a);
-      else if (opposite(fa.f, fb.f)) out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc, cert.m3));
+      if (fa.f == 0.0)
+        out.push_back(a);
+      else if (opposite(fa.f, fb.f))
+        out.push_back(newton_in_bracket(f, a, b, fa.f, c, fc, cert.m3));
       return;
     }
     if (b - a <= min_width) {
@@ -202,7 +212,8 @@ struct Isolator {
 
 /// Where a search's roots are wanted: cells of the search wholly outside are dropped.
 struct Within {
-  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double lo = -std::numeric_limits<double>::infinity(),
+         hi = std::numeric_limits<double>::infinity();
 };
 
 /// Every root of f in [a, b], certified by `cert` over [a, b]. A cell is dropped when |f| at its
@@ -256,7 +267,8 @@ struct Dipper {
 /// below it: there f stays within (|f′| + m2·w)·w of the threshold. f is any callable
 /// x ↦ ValueSlope, inlined into the search.
 template <class F>
-bool dips_below(const F& f, double a, double b, const Certificate& cert, double threshold, double min_width) {
+bool dips_below(const F& f, double a, double b, const Certificate& cert, double threshold,
+                double min_width) {
   if (!(b >= a)) return false;
   const ValueSlope fa = f(a), fb = f(b);
   if (fa.f < threshold || fb.f < threshold) return true;
@@ -285,7 +297,9 @@ struct Clearer {
     const ValueSlope fc = f(c);
     if (clear_by(cert, fc, w, margin)) return true;
     // Within the margin at a point no guard excludes, or too narrow to decide: give up.
-    if ((std::abs(fc.f) <= margin && !(fc.guard[0] > 0) && !(fc.guard[1] > 0)) || b - a <= min_width) return false;
+    if ((std::abs(fc.f) <= margin && !(fc.guard[0] > 0) && !(fc.guard[1] > 0)) ||
+        b - a <= min_width)
+      return false;
     return this->cell(a, fa, c, fc) && this->cell(c, fc, b, fb);
   }
 };
@@ -297,8 +311,9 @@ struct Clearer {
 /// guard is positive. False where that cannot be shown down to cells of `min_width`, and at once
 /// where |f| ≤ margin at a point no guard excludes (it gives up early where f comes near zero).
 template <class F>
-bool clear_of(const F& f, double a, double b, const Certificate& cert, double margin, double min_width) {
-  if (a > b) return true;      // nothing to show
+bool clear_of(const F& f, double a, double b, const Certificate& cert, double margin,
+              double min_width) {
+  if (a > b) return true;       // nothing to show
   if (!(a <= b)) return false;  // NaN: nothing shown
   const ValueSlope fa = f(a), fb = f(b);
   return detail::Clearer<F>{f, cert, margin, min_width}.cell(a, fa, b, fb);

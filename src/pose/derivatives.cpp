@@ -11,7 +11,6 @@
 namespace footing {
 namespace {
 
-
 // The pieces within 1e-9 of x, in a per-thread buffer: no allocation per pose.
 std::span<const Piece> pieces_at(const Terrain& t, double x) {
   thread_local std::vector<Piece> ps;
@@ -27,7 +26,8 @@ std::optional<Jet> jet_at_point(const Terrain& t, std::span<const Piece> near, c
   for (const Piece& pc : near.empty() ? pieces_at(t, p.x()) : near) {
     if (piece::vertical(pc) || p.x() < piece::x_lo(pc) || p.x() > piece::x_hi(pc)) continue;
     for (const detail::JetAt& k : known)
-      if (k.terrain == &t && k.x == p.x() && k.piece == pc.index && pc.kind == PieceKind::smooth) return k.jet;
+      if (k.terrain == &t && k.x == p.x() && k.piece == pc.index && pc.kind == PieceKind::smooth)
+        return k.jet;
     return piece::jet_at(t, pc, p.x());
   }
   return std::nullopt;
@@ -42,7 +42,8 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
   return derivatives(m, {}, {}, pose);
 }
 
-std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Workspace& ws, const Pose& pose) {
+std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Workspace& ws,
+                                                const Pose& pose) {
   return derivatives(m, ws.pieces, ws.contact_jets, pose);
 }
 
@@ -58,7 +59,8 @@ std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece
   const Contact& c = pose.contacts[1];
   // The rigid point at body offset `rel` from tip A is w = R(β)·rel, dw/dβ = perp(w),
   // d²w/dβ² = −w; R(β) read off the spine, x_b = (H_B − H_A)/Ls, without trigonometry.
-  const Rotation to_world = Rotation::between(Vec2::UnitX(), (pose.hips_W[1] - pose.hips_W[0]).normalized());
+  const Rotation to_world =
+      Rotation::between(Vec2::UnitX(), (pose.hips_W[1] - pose.hips_W[0]).normalized());
   const auto jA = jet_at_point(t, near, pose.feet_W[0], known);
   if (!jA) return std::nullopt;
   const Vec2 dpA(1.0, jA->dh), d2pA(0.0, jA->d2h);
@@ -71,8 +73,11 @@ std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece
                                        (c.point_W - pose.hips_W[1]).norm() < 1e-9))) {
     // A robot point P on the terrain: F = h(q) + w_y − h(q + w_x).
     if (c.on_vertex) return std::nullopt;
-    if (c.feature == Feature::B_tip) rel_contact = r.tip_B(kFootB) - tipA;
-    else rel_contact = ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
+    if (c.feature == Feature::B_tip)
+      rel_contact = r.tip_B(kFootB) - tipA;
+    else
+      rel_contact =
+          ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
     const Vec2 w = to_world(rel_contact);
     const auto jP = jet_at_point(t, near, c.point_W, known);
     if (!jP) return std::nullopt;

@@ -23,18 +23,24 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kTouchTol = 1e-10;    // a robot point this far inside the solid still touches, m
-constexpr double kVertexSnap = 1e-12;  // q this close to a vertex's x stands on the vertex, m
-constexpr double kOnVertexTol = 1e-10; // a contact point this close to a vertex is on it, m
-constexpr double kMergeTol = 1e-11;    // events this close in pitch happen together, rad
-constexpr double kEndTol = 1e-12;      // a segment parameter this close to 0 or 1 is its end
+constexpr double kTouchTol = 1e-10;     // a robot point this far inside the solid still touches, m
+constexpr double kVertexSnap = 1e-12;   // q this close to a vertex's x stands on the vertex, m
+constexpr double kOnVertexTol = 1e-10;  // a contact point this close to a vertex is on it, m
+constexpr double kMergeTol = 1e-11;     // events this close in pitch happen together, rad
+constexpr double kEndTol = 1e-12;       // a segment parameter this close to 0 or 1 is its end
 constexpr std::size_t kPiecesForExtent = 4;  // x extents pay from this many pieces within reach
-constexpr double kDirectionSlack = 2e-9;     // a robot point's directions over a range, widened by this, rad
-constexpr double kMaxCoordinate = 1e9; // |q| beyond this is outside every terrain, m (periodic indices stay exact)
-constexpr double kRangeTol = 1e-9;     // pitch ranges searched for deferred events overlap by this, rad
-constexpr double kSplitSteps = 32;     // a tangency search over more of the terrain's sample steps is made in halves
-constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances from the pivot may still touch it
-constexpr double kWitnessGap = 1e-4;   // the interval under the rest pitch is tested this far under it, rad
+constexpr double kDirectionSlack =
+    2e-9;  // a robot point's directions over a range, widened by this, rad
+constexpr double kMaxCoordinate =
+    1e9;  // |q| beyond this is outside every terrain, m (periodic indices stay exact)
+constexpr double kRangeTol =
+    1e-9;  // pitch ranges searched for deferred events overlap by this, rad
+constexpr double kSplitSteps =
+    32;  // a tangency search over more of the terrain's sample steps is made in halves
+constexpr double kReachMargin = 1e-9;  // relative: terrain this much beyond a segment's distances
+                                       // from the pivot may still touch it
+constexpr double kWitnessGap =
+    1e-4;  // the interval under the rest pitch is tested this far under it, rad
 // A fine sweep's tangency searches on analytic terrain are shown clear with room for the next
 // poses (smooth_tangencies): χ by this much of the segment's reach, m/m; the pitch range widened
 // by this turn, rad; the x region by the margin; a sweep is fine where the pivot moved χ by under
@@ -83,8 +89,8 @@ bool same_lines_and_arcs(const std::vector<Piece>& a, const std::vector<Piece>& 
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Piece &u = a[i], &v = b[i];
-    if (u.kind == PieceKind::smooth || u.kind != v.kind || u.index != v.index || u.p0 != v.p0 || u.p1 != v.p1 ||
-        u.centre != v.centre || u.radius != v.radius)
+    if (u.kind == PieceKind::smooth || u.kind != v.kind || u.index != v.index || u.p0 != v.p0 ||
+        u.p1 != v.p1 || u.centre != v.centre || u.radius != v.radius)
       return false;
   }
   return true;
@@ -100,11 +106,16 @@ Feature feature_on_segment(int k, double s) {
 
 int priority(Feature f) {
   switch (f) {
-    case Feature::B_tip: return 0;
-    case Feature::B_leg: return 1;
-    case Feature::A_leg: return 2;
-    case Feature::spine: return 3;
-    case Feature::A_tip: return 4;
+    case Feature::B_tip:
+      return 0;
+    case Feature::B_leg:
+      return 1;
+    case Feature::A_leg:
+      return 2;
+    case Feature::spine:
+      return 3;
+    case Feature::A_tip:
+      return 4;
   }
   return 5;
 }
@@ -122,7 +133,8 @@ struct Cone {
 
   // The directions of a body sector (unit mid, turn (bc, bs)) over the pitches within the turn
   // (rc, rs) of the rotation `to_mid`.
-  static Cone swept(const Rotation& to_mid, double rc, double rs, const Vec2& body_mid, double bc, double bs) {
+  static Cone swept(const Rotation& to_mid, double rc, double rs, const Vec2& body_mid, double bc,
+                    double bs) {
     Cone k;
     k.mid = to_mid(body_mid);
     k.s = rs * bc + rc * bs;
@@ -154,14 +166,17 @@ struct Cone {
 // heights in [y0, y1]: a compact region whose extremes in x are among its corners and its arcs'
 // leftmost and rightmost points. Empty when lo > hi. Inlined into the hot tangency search, as it
 // was when it had one caller.
-[[gnu::always_inline]] inline std::pair<double, double> sector_band_extent(const Vec2& c, double r0, double r1, const Cone& cone, double y0,
-                                             double y1) {
+[[gnu::always_inline]] inline std::pair<double, double> sector_band_extent(const Vec2& c, double r0,
+                                                                           double r1,
+                                                                           const Cone& cone,
+                                                                           double y0, double y1) {
   const auto [u0, u1] = cone.edges();
   const bool wide = cone.c < 0;  // over a half-turn between the edges
   // v at distance r from c (every point tested is): the tolerance needs no square root.
   const auto in_angles = [&](const Vec2& v, double r) {
     const double tol = 1e-12 * r;
-    return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol) : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
+    return wide ? !(cross(u1, v) > tol && cross(v, u0) > tol)
+                : cross(u0, v) >= -tol && cross(v, u1) >= -tol;
   };
   const auto in_band = [&](double y) { return y >= y0 && y <= y1; };
   double lo = kInf, hi = -kInf;
@@ -215,7 +230,8 @@ std::pair<double, double> arc_x_extent(const Vec2& c, double r, const piece::Dir
 // [x0(i), x1(i)]): as pieces and vertices run left to right, nearly all of those beside it (any
 // order would still be right, only slower).
 template <class T, class X0, class X1>
-std::pair<int, int> run_within(const std::vector<T>& items, const std::pair<double, double>& extent, X0 x0, X1 x1) {
+std::pair<int, int> run_within(const std::vector<T>& items, const std::pair<double, double>& extent,
+                               X0 x0, X1 x1) {
   int from = 0, to = static_cast<int>(items.size());
   while (from < to && x1(items[from]) < extent.first) ++from;
   while (to > from && x0(items[to - 1]) > extent.second) --to;
@@ -224,7 +240,8 @@ std::pair<int, int> run_within(const std::vector<T>& items, const std::pair<doub
 
 class Solver {
  public:
-  Solver(const Model& m, Workspace& ws) : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
+  Solver(const Model& m, Workspace& ws)
+      : m_(m), t_(*m.terrain), ws_(ws), rel_(relative_points(m.robot)) {}
 
   Pose solve(double q);
 
@@ -239,14 +256,16 @@ class Solver {
   void add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece);
   void set_range(double lo, double hi, const Vec2* lo_direction = nullptr);
   void set_extents();
-  std::pair<int, int> pieces_within(const std::pair<double, double>& extent) const;  // run_within, where extents_
+  std::pair<int, int> pieces_within(
+      const std::pair<double, double>& extent) const;  // run_within, where extents_
   void point_events(bool deferred);
   void vertex_events();
   void tangency_events(PieceKind kind);
   template <class Inner>
   void smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
                          const Inner& inner);
-  bool covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max, double d_lo) const;
+  bool covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max,
+              double d_lo) const;
   bool covers(const detail::HipClear& clear, const Vec2& p) const;
   bool hip_room(detail::HipClear& clear, const Vec2& p, double rho, const Vec2& ahead);
   // A fine sweep's rooms (SweepRoom): the range widened by kSweepTurn, as a turn from its middle;
@@ -271,7 +290,7 @@ class Solver {
   Relative rel_;
   Vec2 p_A_ = Vec2::Zero();
   double theta_A_ = 0, lo_ = 0, hi_ = 0;
-  Rotation to_window_{0.0};  // by θ_A
+  Rotation to_window_{0.0};             // by θ_A
   double range_lo_ = 0, range_hi_ = 0;  // events are kept with pitches in (range_lo_, range_hi_]
   // The range's pitches within the window: within the turn range_half_ of range_mid_, widened by
   // kRangeTol (a quarter turn about θ_A: the whole window). range_cone_: their directions.
@@ -296,12 +315,12 @@ class Solver {
   // range: where their events can be (set_extents).
   std::array<std::pair<double, double>, 3> point_extent_, segment_extent_;
   std::pair<double, double> robot_extent_;  // the three segments' together
-  std::array<Vec2, 3> point_ahead_;  // each point's direction at the range's middle pitch
-  bool extents_ = false;  // else every piece and vertex is within
+  std::array<Vec2, 3> point_ahead_;         // each point's direction at the range's middle pitch
+  bool extents_ = false;                    // else every piece and vertex is within
   bool has_arcs_ = false, has_smooth_ = false;
   bool first_pass_ = false;  // the first range of deferred events, from the top of the window
   Vec2 previous_pivot_ = Vec2::Zero();  // the workspace's last pose's, set by solve (NaN: none)
-  double top_ = kInf;  // no piece within reach rises above this
+  double top_ = kInf;                   // no piece within reach rises above this
   Cone point_cone(const Vec2& p_unit) const;
   // The walk's clearance tests of this pose: a second walk, after the deferred events, repeats
   // the tests of the intervals those did not split, at the same pitches.
@@ -313,8 +332,8 @@ class Solver {
   std::array<Tested, 32> tested_;
   int n_tested_ = 0;
   int vertex_A_ = -1;
-  long piece_A_ = -1;  // the piece foot A stands on (off a vertex)
-  Jet jet_A_;          // and the terrain's jet there
+  long piece_A_ = -1;      // the piece foot A stands on (off a vertex)
+  Jet jet_A_;              // and the terrain's jet there
   bool smooth_A_ = false;  // that piece is analytic
 };
 
@@ -354,7 +373,8 @@ bool Solver::place_foot_a(double q, Pose& pose) {
     p_A_ = {q, jet_A_.h};
     // On an analytic piece the tangent from the jet's slope: the bits tangent_at gives, without
     // evaluating the terrain again.
-    const Vec2 tg = smooth_A_ ? Vec2(Vec2(1.0, jet_A_.dh).normalized()) : piece::tangent_at(t_, pc, p_A_);
+    const Vec2 tg =
+        smooth_A_ ? Vec2(Vec2(1.0, jet_A_.dh).normalized()) : piece::tangent_at(t_, pc, p_A_);
     c.point_W = p_A_;
     c.normal_count = 1;
     c.normal_W = perp(tg);
@@ -376,8 +396,10 @@ bool Solver::place_foot_a(double q, Pose& pose) {
 void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
   range_lo_ = lo;
   range_hi_ = hi;
-  const double p_lo = std::max(lo_, lo), p_hi = std::min(hi_, hi), half = 0.5 * (p_hi - p_lo) + kRangeTol;
-  const Vec2 sum = lo_direction ? Vec2(*lo_direction + Vec2(-to_window_.s, to_window_.c)) : Vec2::Zero();
+  const double p_lo = std::max(lo_, lo), p_hi = std::min(hi_, hi),
+               half = 0.5 * (p_hi - p_lo) + kRangeTol;
+  const Vec2 sum =
+      lo_direction ? Vec2(*lo_direction + Vec2(-to_window_.s, to_window_.c)) : Vec2::Zero();
   // The whole window, or nearly (ends almost opposite): no trigonometry.
   if (half >= kPi / 2 || (lo_direction && sum.squaredNorm() < 1e-6)) {
     range_mid_ = to_window_;
@@ -398,7 +420,8 @@ void Solver::set_range(double lo, double hi, const Vec2* lo_direction) {
   if (ws_.vertices.empty() && !has_arcs_ && !has_smooth_) return;
   for (int k = 0; k < 3; ++k) {
     const auto& d = m_.robot.from_tip_A().directions[k];
-    segment_cone_[k] = Cone::swept(range_mid_, range_half_.c, range_half_.s, d.mid, d.cos_half, d.sin_half);
+    segment_cone_[k] =
+        Cone::swept(range_mid_, range_half_.c, range_half_.s, d.mid, d.cos_half, d.sin_half);
   }
 }
 
@@ -414,20 +437,23 @@ void Solver::set_extents() {
   extents_ = !has_smooth_ && ws_.pieces.size() >= kPiecesForExtent;
   if (!extents_) return;
   for (int n = 0; n < 3; ++n)
-    point_extent_[n] = arc_x_extent(p_A_, rho[n], piece::Directions::around(point_ahead_[n], range_half_, kDirectionSlack));
+    point_extent_[n] = arc_x_extent(
+        p_A_, rho[n], piece::Directions::around(point_ahead_[n], range_half_, kDirectionSlack));
   // A point of a segment is a convex combination of its ends, turned alike: between theirs.
   const auto hull = [](const std::pair<double, double>& a, const std::pair<double, double>& b) {
     return std::pair(std::min(a.first, b.first), std::max(a.second, b.second));
   };
-  segment_extent_ = {hull({p_A_.x(), p_A_.x()}, point_extent_[0]), hull(point_extent_[0], point_extent_[1]),
+  segment_extent_ = {hull({p_A_.x(), p_A_.x()}, point_extent_[0]),
+                     hull(point_extent_[0], point_extent_[1]),
                      hull(point_extent_[1], point_extent_[2])};
   robot_extent_ = hull(segment_extent_[0], hull(segment_extent_[1], segment_extent_[2]));
 }
 
 std::pair<int, int> Solver::pieces_within(const std::pair<double, double>& extent) const {
   if (!extents_) return {0, static_cast<int>(ws_.pieces.size())};
-  return run_within(ws_.pieces, extent, [](const Piece& pc) { return piece::x_lo(pc); },
-                    [](const Piece& pc) { return piece::x_hi(pc); });
+  return run_within(
+      ws_.pieces, extent, [](const Piece& pc) { return piece::x_lo(pc); },
+      [](const Piece& pc) { return piece::x_hi(pc); });
 }
 
 // The directions of the robot point whose body direction is p_unit, over the range.
@@ -437,7 +463,8 @@ Cone Solver::point_cone(const Vec2& p_unit) const {
 
 // Out of line: inlined into the arc tangencies' loop it costs the cylinders 1 % more
 // instructions than the call (bench/instructions.sh).
-[[gnu::noinline]] void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex, int piece) {
+[[gnu::noinline]] void Solver::add(double pitch_raw, Feature f, const Vec2& point, int vertex,
+                                   int piece) {
   const double b = wrap_near(pitch_raw, theta_A_);
   if (!(b > lo_ && b < hi_ && b > range_lo_ && b <= range_hi_)) return;
   ws_.events.push_back({b, f, point, vertex, piece});
@@ -501,20 +528,24 @@ void Solver::vertex_events() {
     if (vi == vertex_A_) continue;
     const Vec2 v = ws_.vertices[vi].point, d = v - p_A_;
     const double rho2 = d.squaredNorm();
-    if (std::none_of(reach2.begin(), reach2.end(), [&](const auto& r) { return rho2 >= r.first && rho2 <= r.second; }))
+    if (std::none_of(reach2.begin(), reach2.end(),
+                     [&](const auto& r) { return rho2 >= r.first && rho2 <= r.second; }))
       continue;
     const double rho = d.norm();
     if (rho <= kVertexSnap) continue;
     for (int k = 0; k < 3; ++k) {
-      if (rho2 < reach2[k].first || rho2 > reach2[k].second || !segment_cone_[k].contains(d)) continue;
+      if (rho2 < reach2[k].first || rho2 > reach2[k].second || !segment_cone_[k].contains(d))
+        continue;
       const Vec2 q0 = segs[k].a, e = segs[k].b - segs[k].a;
       std::array<double, 2> roots;
-      const int n = numeric::quadratic_roots(e.squaredNorm(), 2 * e.dot(q0), q0.squaredNorm() - rho * rho, roots);
+      const int n = numeric::quadratic_roots(e.squaredNorm(), 2 * e.dot(q0),
+                                             q0.squaredNorm() - rho * rho, roots);
       for (int j = 0; j < n; ++j) {
         const double s = roots[j];
         if (s < -kEndTol || s > 1 + kEndTol) continue;
         const Vec2 w = q0 + s * e;
-        if (range_cone_.contains({w.dot(d), cross(w, d)})) add(angle_between(w, d), feature_on_segment(k, s), v, vi, -1);
+        if (range_cone_.contains({w.dot(d), cross(w, d)}))
+          add(angle_between(w, d), feature_on_segment(k, s), v, vi, -1);
       }
     }
   }
@@ -523,7 +554,8 @@ void Solver::vertex_events() {
 // A robot segment's side tangent to a curved piece of the kind given (arc or analytic) at an
 // inner point of both.
 void Solver::tangency_events(PieceKind kind) {
-  if (std::none_of(ws_.pieces.begin(), ws_.pieces.end(), [&](const Piece& pc) { return pc.kind == kind; }))
+  if (std::none_of(ws_.pieces.begin(), ws_.pieces.end(),
+                   [&](const Piece& pc) { return pc.kind == kind; }))
     return;
   const auto segs = relative_segments(rel_);
   const auto& from_A = m_.robot.from_tip_A();
@@ -549,7 +581,8 @@ void Solver::tangency_events(PieceKind kind) {
         const double delta = D.norm();
         if (delta == 0) continue;
         // The arc's points lie within r of its centre: none at the segment's distances.
-        if (delta - pc.radius > r_max * (1 + kReachMargin) || delta + pc.radius < r_min * (1 - kReachMargin) ||
+        if (delta - pc.radius > r_max * (1 + kReachMargin) ||
+            delta + pc.radius < r_min * (1 - kReachMargin) ||
             !segment_cone_[k].meets_disc(D, delta, pc.radius))
           continue;
         const Vec2 u = D / delta;
@@ -584,8 +617,8 @@ void Solver::tangency_events(PieceKind kind) {
 // (|h′| ≤ D, D ≥ 1) certify the search. Only pitches in (range_lo_, range_hi_] are wanted: the
 // pitch is atan h′ plus a constant, so that bounds h′, a second guard.
 template <class Inner>
-void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max, int piece_i,
-                               const Inner& inner) {
+void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, double r_max,
+                               int piece_i, const Inner& inner) {
   const Piece& pc = ws_.pieces[piece_i];
   const auto& from_A = m_.robot.from_tip_A();
   const double phi_e = from_A.line_angle[k];
@@ -654,7 +687,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     if (room_lo <= room_hi) return;
     const Rotation wide_half = wider_half();
     const auto& d = from_A.directions[k];
-    const Cone wider = Cone::swept(range_mid_, wide_half.c, wide_half.s, d.mid, d.cos_half, d.sin_half);
+    const Cone wider =
+        Cone::swept(range_mid_, wide_half.c, wide_half.s, d.mid, d.cos_half, d.sin_half);
     room_lo = p_A_.x() - X - margin;
     room_hi = p_A_.x() + X + margin;
     if (!wider.all) {
@@ -675,7 +709,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
   double x_lo = std::max(pc.p0.x(), p_A_.x() - X), x_hi = std::min(pc.p1.x(), p_A_.x() + X);
   // At a pitch in the range the segment's points lie in its cone of directions about the pivot.
   if (!segment_cone_[k].all) {
-    const auto [e_lo, e_hi] = sector_band_extent(p_A_, r_min, r_max, segment_cone_[k], jb.h_lo, jb.h_hi);
+    const auto [e_lo, e_hi] =
+        sector_band_extent(p_A_, r_min, r_max, segment_cone_[k], jb.h_lo, jb.h_hi);
     x_lo = std::max(x_lo, e_lo);
     x_hi = std::min(x_hi, e_hi);
     if (!(x_lo < x_hi)) {
@@ -724,7 +759,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     for (int h = 0; h < 2; ++h) {
       const double sine = h == 0 ? -hs : hs;  // the half's middle, turned from the range's
       const Rotation to_mid = Rotation::between(
-          Vec2::UnitX(), Vec2(range_mid_.c * hc - range_mid_.s * sine, range_mid_.s * hc + range_mid_.c * sine));
+          Vec2::UnitX(),
+          Vec2(range_mid_.c * hc - range_mid_.s * sine, range_mid_.s * hc + range_mid_.c * sine));
       const Cone cone = Cone::swept(to_mid, hc, hs, d.mid, d.cos_half, d.sin_half);
       Half& half_range = halves[h];
       half_range.x_lo = x_lo, half_range.x_hi = x_hi;
@@ -745,7 +781,8 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     // of its ends turned by the segment's (turned a half-turn more on side −1): ±∞ where an end
     // is a quarter turn or more from the centre.
     const auto slope = [&](const Vec2& end, double unbounded) {
-      const Vec2 v = sign * Vec2(end.x() * e.x() - end.y() * e.y(), end.x() * e.y() + end.y() * e.x());
+      const Vec2 v =
+          sign * Vec2(end.x() * e.x() - end.y() * e.y(), end.x() * e.y() + end.y() * e.x());
       return v.x() > 0 ? v.y() / v.x() : unbounded;
     };
     const double u_lo = range_cone_.all ? -kInf : slope(pitch_edges.first, -kInf);
@@ -757,8 +794,9 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     const auto chi = [&](double x) {
       const Jet j = t_.smooth_jet(x);
       const double D = std::sqrt(1 + j.dh * j.dh), dx = x - p_A_.x(), sc = sign * c_s;
-      numeric::ValueSlope v{(j.h - p_A_.y()) - j.dh * dx - sc * D, -j.d2h * dx - sc * j.dh * j.d2h / D,
-                            -j.d3h * dx - j.d2h - sc * (j.d2h * j.d2h / (D * D * D) + j.dh * j.d3h / D)};
+      numeric::ValueSlope v{
+          (j.h - p_A_.y()) - j.dh * dx - sc * D, -j.d2h * dx - sc * j.dh * j.d2h / D,
+          -j.d3h * dx - j.d2h - sc * (j.d2h * j.d2h / (D * D * D) + j.dh * j.d3h / D)};
       v.guard = {j.d2h, std::max(want_lo - j.dh, j.dh - want_hi)};
       v.dguard = {j.d3h, j.d2h};
       return v;
@@ -791,9 +829,10 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
         };
         want_lo = u_lo == -kInf ? -kInf : slope(turn.inverse(pitch_edges.first), -kInf);
         want_hi = u_hi == kInf ? kInf : slope(turn(pitch_edges.second), kInf);
-        const bool shown = room_gap > 0 ? shown_over(room_lo, std::min(room_hi, p_A_.x() - room_gap)) &&
-                                              shown_over(std::max(room_lo, p_A_.x() + room_gap), room_hi)
-                                        : shown_over(room_lo, room_hi);
+        const bool shown = room_gap > 0
+                               ? shown_over(room_lo, std::min(room_hi, p_A_.x() - room_gap)) &&
+                                     shown_over(std::max(room_lo, p_A_.x() + room_gap), room_hi)
+                               : shown_over(room_lo, room_hi);
         want_lo = u_lo, want_hi = u_hi;
         return shown;
       };
@@ -811,8 +850,10 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
     // Over the cells of [x_lo, x_hi] whatever is wanted, so that each root has one bracket.
     const auto search = [&](numeric::Within within) {
       if (d_lo > 0) {
-        numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width, ws_.samples, within);
-        numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, cert, min_width, ws_.samples, within);
+        numeric::isolate_roots(chi, x_lo, std::min(x_hi, p_A_.x() - d_lo), cert, min_width,
+                               ws_.samples, within);
+        numeric::isolate_roots(chi, std::max(x_lo, p_A_.x() + d_lo), x_hi, cert, min_width,
+                               ws_.samples, within);
       } else {
         numeric::isolate_roots(chi, x_lo, x_hi, cert, min_width, ws_.samples, within);
       }
@@ -852,17 +893,18 @@ void Solver::smooth_tangencies(int k, const Vec2& e, double c_s, double r_min, d
 //   left out there, which this pose's gap covers;
 // - χ differs from the one shown clear by (y_A′ − y_A) − h′·(x_A′ − x_A), at most
 //   |Δy_A| + d1·|Δx_A|, under half the margin, so it cannot vanish there.
-bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, double r_min, double r_max,
-                    double d_lo) const {
+bool Solver::covers(const detail::TangencyClear& clear, int k, double c_s, double r_min,
+                    double r_max, double d_lo) const {
   if (!range_within(clear)) return false;
   const auto& d = m_.robot.from_tip_A().directions[k];
   const double dx = std::abs(p_A_.x() - clear.x_A), dy = std::abs(p_A_.y() - clear.y_A);
   return clear.c_s == c_s && clear.r_min == r_min && clear.r_max == r_max &&
          clear.line_angle == m_.robot.from_tip_A().line_angle[k] &&
          clear.body == std::array<double, 4>{d.mid.x(), d.mid.y(), d.cos_half, d.sin_half} &&
-         dx < clear.margin && dy < clear.margin && dy + smooth_bounds_.d1 * dx < 0.5 * clear.margin &&
-         (clear.gap <= 0 ||
-          (d_lo > 0 && p_A_.x() - d_lo <= clear.x_A - clear.gap && p_A_.x() + d_lo >= clear.x_A + clear.gap));
+         dx < clear.margin && dy < clear.margin &&
+         dy + smooth_bounds_.d1 * dx < 0.5 * clear.margin &&
+         (clear.gap <= 0 || (d_lo > 0 && p_A_.x() - d_lo <= clear.x_A - clear.gap &&
+                             p_A_.x() + d_lo >= clear.x_A + clear.gap));
 }
 
 Rotation Solver::wider_half() const {
@@ -873,8 +915,10 @@ Rotation Solver::wider_half() const {
 // Whether this pose's pitch range (its middle and half-width) lies within the room's, on the
 // room's terrain: the middles closer than the difference of the half-widths.
 bool Solver::range_within(const detail::SweepRoom& room) const {
-  return room.terrain.get() == m_.terrain.get() && !range_cone_.all && range_half_.c >= room.half_c &&
-         range_mid_.c * room.mid_c + range_mid_.s * room.mid_s >= room.half_c * range_half_.c + room.half_s * range_half_.s;
+  return room.terrain.get() == m_.terrain.get() && !range_cone_.all &&
+         range_half_.c >= room.half_c &&
+         range_mid_.c * room.mid_c + range_mid_.s * room.mid_s >=
+             room.half_c * range_half_.c + room.half_s * range_half_.s;
 }
 
 // The room kept is 10⁻⁶ rad inside the range widened by kSweepTurn that was shown clear, against
@@ -906,7 +950,8 @@ void Solver::wait_after_failure(detail::SweepRoom& room) {
 bool Solver::hip_room(detail::HipClear& clear, const Vec2& p, double rho, const Vec2& ahead) {
   if (covers(clear, p)) return ++ws_.hip_searches_spared, true;
   const double step = (p_A_ - previous_pivot_).norm();  // NaN on a first pose: not fine
-  if (!(first_pass_ && !range_cone_.all && range_cone_.c > 0.01 && kSweepPoses * step <= kSweepMarginLimit * rho))
+  if (!(first_pass_ && !range_cone_.all && range_cone_.c > 0.01 &&
+        kSweepPoses * step <= kSweepMarginLimit * rho))
     return false;
   if (clear.wait > 0) return --clear.wait, false;
   const double margin = std::max(kSweepMargin * rho, kSweepPoses * step);
@@ -915,8 +960,8 @@ bool Solver::hip_room(detail::HipClear& clear, const Vec2& p, double rho, const 
   // analytic piece (as for the tangencies).
   const double reach = rho + 2 * margin;
   t_.pieces(p_A_.x() - reach, p_A_.x() + reach, ws_.room_pieces);
-  if (ws_.room_pieces.size() != 1 ||
-      !piece::circle_clear(t_, ws_.room_pieces[0], p_A_, rho, wanted, margin, (2 * rho + margin) * margin)) {
+  if (ws_.room_pieces.size() != 1 || !piece::circle_clear(t_, ws_.room_pieces[0], p_A_, rho, wanted,
+                                                          margin, (2 * rho + margin) * margin)) {
     wait_after_failure(clear);
     return false;
   }
@@ -994,7 +1039,8 @@ bool Solver::rest_on_one_line(Pose& pose, double reach) {
       ws_.events.push_back({behind, f, p_A_ - rho * t, -1, 0});
     }
   }
-  if (std::abs(lower - upper) <= kEdge || (edge && (!held || lower > hi_ - 2 * kEdge))) return false;
+  if (std::abs(lower - upper) <= kEdge || (edge && (!held || lower > hi_ - 2 * kEdge)))
+    return false;
   if (lower > upper || !held) {
     pose.reason = lower > upper ? NoPoseReason::body_inside : NoPoseReason::out_of_reach;
     return true;
@@ -1022,7 +1068,8 @@ bool Solver::free_at(double pitch) const {
   // A segment wholly above every piece within reach (the spine, most often) is not inside.
   const auto segs = placed_segments(rel_, p_A_, Rotation(pitch));
   for (int k : {2, 0, 1})
-    if (std::min(segs[k].a.y(), segs[k].b.y()) <= top_ && piece::enters_solid(t_, ws_.pieces, segs[k], kTouchTol))
+    if (std::min(segs[k].a.y(), segs[k].b.y()) <= top_ &&
+        piece::enters_solid(t_, ws_.pieces, segs[k], kTouchTol))
       return false;
   return true;
 }
@@ -1061,7 +1108,7 @@ Contact Solver::terrain_contact(Feature f, const Vec2& point, int piece_i) {
   c.piece = pc.index;
   // On the straight piece foot A stands on, the tangent is foot A's: its angle is known.
   const bool on_A_line = pc.kind == PieceKind::line && vertex_A_ < 0 && pc.index == piece_A_;
-  c.tangent_angle = on_A_line                     ? theta_A_
+  c.tangent_angle = on_A_line                      ? theta_A_
                     : pc.kind == PieceKind::smooth ? angle_of(tg)
                                                    : memo_angle_of(ws_.tangent_angles[1], tg);
   return c;
@@ -1075,7 +1122,9 @@ void Solver::classify(Pose& pose, double pitch) {
     if (!best || priority(ev.feature) < priority(best->feature)) best = &ev;
   }
   // The rest pitch is always an event's: anything else is a defect of the search, not an outcome.
-  if (!best) throw std::logic_error(fmt::format("rest pose at q = {}: no event at the rest pitch {}", pose.q, pitch));
+  if (!best)
+    throw std::logic_error(
+        fmt::format("rest pose at q = {}: no event at the rest pitch {}", pose.q, pitch));
   // Only leg A, tangent at its own tip to a curved face, holds the nose: a side contact of leg A.
   const Feature best_feature = best->feature == Feature::A_tip ? Feature::A_leg : best->feature;
   if (best_feature == Feature::A_leg) pose.body_contact = true;
@@ -1106,12 +1155,17 @@ void Solver::classify(Pose& pose, double pitch) {
       !pose.contacts[0].on_vertex) {
     const ZigzagFace fa = zigzag_face(pose.contacts[0].piece), fb = zigzag_face(c.piece);
     const bool ga = fa == ZigzagFace::gap, gb = fb == ZigzagFace::gap;
-    if (ga && gb) pose.seed_case = SeedCase::gap_gap;
-    else if (ga || gb) pose.seed_case = SeedCase::face_gap;
-    else if (fa == ZigzagFace::falling && fb == ZigzagFace::rising && pose.contacts[0].piece != c.piece)
+    if (ga && gb)
+      pose.seed_case = SeedCase::gap_gap;
+    else if (ga || gb)
+      pose.seed_case = SeedCase::face_gap;
+    else if (fa == ZigzagFace::falling && fb == ZigzagFace::rising &&
+             pose.contacts[0].piece != c.piece)
       pose.seed_case = SeedCase::valley;
-    else if (fa == ZigzagFace::rising && fb == ZigzagFace::falling) pose.seed_case = SeedCase::ridge;
-    else pose.seed_case = SeedCase::same_face;
+    else if (fa == ZigzagFace::rising && fb == ZigzagFace::falling)
+      pose.seed_case = SeedCase::ridge;
+    else
+      pose.seed_case = SeedCase::same_face;
   }
 }
 
@@ -1155,9 +1209,10 @@ Pose Solver::solve(double q) {
     has_arcs_ = has_arcs_ || pc.kind == PieceKind::arc;
     if (pc.kind == PieceKind::smooth && !has_smooth_)
       has_smooth_ = true, smooth_bounds_ = t_.smooth_bounds(), sample_step_ = t_.sample_step();
-    top_ = std::max({top_, pc.p0.y(), pc.p1.y(), pc.kind == PieceKind::arc    ? pc.centre.y() + pc.radius
-                                                  : pc.kind == PieceKind::smooth ? smooth_bounds_.h_hi
-                                                                                 : -kInf});
+    top_ = std::max({top_, pc.p0.y(), pc.p1.y(),
+                     pc.kind == PieceKind::arc      ? pc.centre.y() + pc.radius
+                     : pc.kind == PieceKind::smooth ? smooth_bounds_.h_hi
+                                                    : -kInf});
   }
   set_range(lo_, hi_);
   // Only the events above the rest pitch, and the interval under it, decide the rest pose. Tip
@@ -1308,23 +1363,34 @@ Pose rest_pose(const Model& model, Workspace& ws, double q) { return Solver(mode
 
 std::string_view to_string(Feature f) {
   switch (f) {
-    case Feature::A_tip: return "A_tip";
-    case Feature::B_tip: return "B_tip";
-    case Feature::B_leg: return "B_leg";
-    case Feature::A_leg: return "A_leg";
-    case Feature::spine: return "spine";
+    case Feature::A_tip:
+      return "A_tip";
+    case Feature::B_tip:
+      return "B_tip";
+    case Feature::B_leg:
+      return "B_leg";
+    case Feature::A_leg:
+      return "A_leg";
+    case Feature::spine:
+      return "spine";
   }
   return "?";
 }
 
 std::string_view to_string(SeedCase c) {
   switch (c) {
-    case SeedCase::none: return "";
-    case SeedCase::same_face: return "same_face";
-    case SeedCase::valley: return "valley";
-    case SeedCase::ridge: return "ridge";
-    case SeedCase::face_gap: return "face_gap";
-    case SeedCase::gap_gap: return "gap_gap";
+    case SeedCase::none:
+      return "";
+    case SeedCase::same_face:
+      return "same_face";
+    case SeedCase::valley:
+      return "valley";
+    case SeedCase::ridge:
+      return "ridge";
+    case SeedCase::face_gap:
+      return "face_gap";
+    case SeedCase::gap_gap:
+      return "gap_gap";
   }
   return "?";
 }
@@ -1333,13 +1399,17 @@ std::string_view to_string(PoseStatus s) { return s == PoseStatus::ok ? "ok" : "
 
 std::string describe(const Pose& p) {
   switch (p.reason) {
-    case NoPoseReason::none: return p.body_contact ? "ok; the body touches the terrain" : "ok";
+    case NoPoseReason::none:
+      return p.body_contact ? "ok; the body touches the terrain" : "ok";
     case NoPoseReason::outside_terrain:
       return fmt::format("foot A at q = {} is outside the terrain", p.q);
     case NoPoseReason::body_inside:
-      return fmt::format("with foot A at q = {} some part of the robot is inside the terrain at every pitch", p.q);
+      return fmt::format(
+          "with foot A at q = {} some part of the robot is inside the terrain at every pitch", p.q);
     case NoPoseReason::out_of_reach:
-      return fmt::format("with foot A at q = {} nothing is within reach: the nose can be lowered all the way", p.q);
+      return fmt::format(
+          "with foot A at q = {} nothing is within reach: the nose can be lowered all the way",
+          p.q);
   }
   return "?";
 }

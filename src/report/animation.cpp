@@ -36,7 +36,9 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
   }
   double xmin = frames[0][0].x(), xmax = xmin, ymin = frames[0][0].y(), ymax = ymin;
   for (const auto& f : frames)
-    for (const Vec2& p : f) xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x()), ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+    for (const Vec2& p : f)
+      xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x()), ymin = std::min(ymin, p.y()),
+      ymax = std::max(ymax, p.y());
   const double pad = 0.12 * std::max(xmax - xmin, ymax - ymin);
   xmin -= pad, xmax += pad, ymin -= pad, ymax += pad;
   const double scale = W / (xmax - xmin), H = std::clamp((ymax - ymin) * scale, 200.0, 520.0);
@@ -48,7 +50,8 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
   const auto outline_pts = outline(*m.terrain, xmin, xmax, (xmax - xmin) / 600);
   if (!outline_pts.empty()) {
     std::string poly = fmt::format("{:.2f},{:.2f} ", X(outline_pts.front().x()), H);
-    for (const Vec2& q : outline_pts) poly += fmt::format("{:.2f},{:.2f} ", X(q.x()), std::min(Y(q.y()), H));
+    for (const Vec2& q : outline_pts)
+      poly += fmt::format("{:.2f},{:.2f} ", X(q.x()), std::min(Y(q.y()), H));
     poly += fmt::format("{:.2f},{:.2f}", X(outline_pts.back().x()), H);
     c.polygon(poly, "#efe6d5", "#8a6d3b", 2);
   }
@@ -62,7 +65,10 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
     cx += fmt::format("{:.1f}", X(f[4].x()));
     cy += fmt::format("{:.1f}", Y(f[4].y()));
     // Key times run from exactly 0 to exactly 1.
-    const double kt = i == 0 ? 0.0 : i + 1 == frames.size() ? 1.0 : std::clamp((sim.samples[i].t - t0) / span, 0.0, 1.0);
+    const double kt = i == 0 ? 0.0
+                      : i + 1 == frames.size()
+                          ? 1.0
+                          : std::clamp((sim.samples[i].t - t0) / span, 0.0, 1.0);
     key_times += fmt::format("{:.6f}", kt);
   }
   // The path of the CoM, and the first and last poses as faint ghosts.
@@ -71,7 +77,8 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
   c.polyline(trace, "#2a9d8f", 1.5, R"(stroke-dasharray="4 3")");
   for (const auto* f : {&frames.front(), &frames.back()}) {
     std::string ghost;
-    for (int j = 0; j < 4; ++j) ghost += fmt::format("{:.1f},{:.1f} ", X((*f)[j].x()), Y((*f)[j].y()));
+    for (int j = 0; j < 4; ++j)
+      ghost += fmt::format("{:.1f},{:.1f} ", X((*f)[j].x()), Y((*f)[j].y()));
     c.polyline(ghost, "#9aa9bf", 3, R"(stroke-opacity="0.45" stroke-linejoin="round")");
   }
   const auto& f0 = frames.front();
@@ -83,8 +90,12 @@ std::string motion_animation_svg(const Model& m, const Simulation& sim, int widt
   c.raw(fmt::format(
       R"(<circle cx="{:.1f}" cy="{:.1f}" r="6" fill="#ffffff" stroke="#333" stroke-width="2"><animate attributeName="cx" dur="{:.3f}s" repeatCount="indefinite" values="{}" keyTimes="{}"/><animate attributeName="cy" dur="{:.3f}s" repeatCount="indefinite" values="{}" keyTimes="{}"/></circle>)",
       X(f0[4].x()), Y(f0[4].y()), loop, cx, key_times, loop, cy, key_times));
-  c.text(12, H + 18, fmt::format("{} · {:.3g} s of motion, looping · {} · faint: first and last pose, dashed: path of G",
-                                 to_string(sim.status), span, sim.message), 12, "#333");
+  c.text(
+      12, H + 18,
+      fmt::format(
+          "{} · {:.3g} s of motion, looping · {} · faint: first and last pose, dashed: path of G",
+          to_string(sim.status), span, sim.message),
+      12, "#333");
   return c.str();
 }
 

@@ -39,11 +39,14 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
     return c.str();
   }
   const Robot& r = model.robot;
-  const double span = std::max({r.spine_length(), r.tip_distance(), r.leg_length(kFootA), r.leg_length(kFootB)});
+  const double span =
+      std::max({r.spine_length(), r.tip_distance(), r.leg_length(kFootA), r.leg_length(kFootB)});
   // Forces are drawn at a common scale: the weight is 0.4 span long.
   const double fscale = 0.4 * span / model.weight();
-  std::vector<Vec2> pts = {p.feet_W[0], p.feet_W[1], p.hips_W[0], p.hips_W[1], p.com_W,
-                           p.com_W + Vec2(0, -model.weight() * fscale), p.contacts[1].point_W};
+  std::vector<Vec2> pts = {
+      p.feet_W[0],          p.feet_W[1], p.hips_W[0],
+      p.hips_W[1],          p.com_W,     p.com_W + Vec2(0, -model.weight() * fscale),
+      p.contacts[1].point_W};
   const Statics* st = a.statics ? &*a.statics : nullptr;
   const auto add_forces = [&](const std::optional<std::array<Vec2, 2>>& f) {
     if (!f) return;
@@ -73,7 +76,8 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
   std::string poly;
   if (!outline_pts.empty()) {
     poly += fmt::format("{:.2f},{:.2f} ", v.X(outline_pts.front().x()), H_draw);
-    for (const Vec2& q : outline_pts) poly += fmt::format("{:.2f},{:.2f} ", v.X(q.x()), std::min(v.Y(q.y()), H_draw));
+    for (const Vec2& q : outline_pts)
+      poly += fmt::format("{:.2f},{:.2f} ", v.X(q.x()), std::min(v.Y(q.y()), H_draw));
     poly += fmt::format("{:.2f},{:.2f}", v.X(outline_pts.back().x()), H_draw);
     c.polygon(poly, kTerrainFill, kTerrainLine, 2);
   }
@@ -90,8 +94,9 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
       }
       const Vec2 e1 = o + cone.lo * L, e2 = o + cone.hi * L;
       const int large = cone.opening > std::numbers::pi ? 1 : 0;
-      c.path(fmt::format("M {:.2f} {:.2f} L {:.2f} {:.2f} A {:.2f} {:.2f} 0 {} 0 {:.2f} {:.2f} Z", v.X(o.x()),
-                         v.Y(o.y()), v.X(e1.x()), v.Y(e1.y()), L * scale, L * scale, large, v.X(e2.x()), v.Y(e2.y())),
+      c.path(fmt::format("M {:.2f} {:.2f} L {:.2f} {:.2f} A {:.2f} {:.2f} 0 {} 0 {:.2f} {:.2f} Z",
+                         v.X(o.x()), v.Y(o.y()), v.X(e1.x()), v.Y(e1.y()), L * scale, L * scale,
+                         large, v.X(e2.x()), v.Y(e2.y())),
              kCone, kCone, 1, R"(fill-opacity="0.16" stroke-opacity="0.7")");
     }
   }
@@ -99,7 +104,8 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
   for (const Contact& ct : p.contacts) {
     for (int k = 0; k < ct.normal_count; ++k) {
       const Vec2 o = ct.point_W, e = o + ct.normals_W[k] * (0.16 * span);
-      c.line(v.X(o.x()), v.Y(o.y()), v.X(e.x()), v.Y(e.y()), "#6c757d", 1.2, R"(stroke-dasharray="4 3")");
+      c.line(v.X(o.x()), v.Y(o.y()), v.X(e.x()), v.Y(e.y()), "#6c757d", 1.2,
+             R"(stroke-dasharray="4 3")");
     }
   }
   // The robot.
@@ -111,8 +117,10 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
   seg(p.hips_W[0], p.hips_W[1], kSpine, 6);
   for (const Vec2& h : p.hips_W) c.circle(v.X(h.x()), v.Y(h.y()), 4.5, "#ffffff", kSpine, 2);
   for (const Vec2& f : p.feet_W) c.circle(v.X(f.x()), v.Y(f.y()), 3.5, kSpine, kSpine, 1);
-  c.text(v.X(p.feet_W[0].x()) - 8, v.Y(p.feet_W[0].y()) + 16, "A", 13, kSpine, "end", R"(font-weight="bold")");
-  c.text(v.X(p.feet_W[1].x()) + 8, v.Y(p.feet_W[1].y()) + 16, "B", 13, kSpine, "start", R"(font-weight="bold")");
+  c.text(v.X(p.feet_W[0].x()) - 8, v.Y(p.feet_W[0].y()) + 16, "A", 13, kSpine, "end",
+         R"(font-weight="bold")");
+  c.text(v.X(p.feet_W[1].x()) + 8, v.Y(p.feet_W[1].y()) + 16, "B", 13, kSpine, "start",
+         R"(font-weight="bold")");
   for (const Contact& ct : p.contacts)
     if (ct.feature != Feature::A_tip && ct.feature != Feature::B_tip)
       c.circle(v.X(ct.point_W.x()), v.Y(ct.point_W.y()), 4, kMuStar, "#ffffff", 1.5);
@@ -121,8 +129,10 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
   const Vec2 g = p.com_W, gw = g + Vec2(0, -model.weight() * fscale);
   c.arrow(v.X(g.x()), v.Y(g.y()), v.X(gw.x()), v.Y(gw.y()), kWeight, 2.2);
   c.circle(v.X(g.x()), v.Y(g.y()), 6, "#ffffff", kWeight, 1.8);
-  c.path(fmt::format("M {0:.2f} {1:.2f} L {2:.2f} {1:.2f} A 6 6 0 0 1 {0:.2f} {3:.2f} Z M {0:.2f} {1:.2f} L {4:.2f} {1:.2f} A 6 6 0 0 1 {0:.2f} {5:.2f} Z",
-                     v.X(g.x()), v.Y(g.y()), v.X(g.x()) + 6, v.Y(g.y()) + 6, v.X(g.x()) - 6, v.Y(g.y()) - 6),
+  c.path(fmt::format("M {0:.2f} {1:.2f} L {2:.2f} {1:.2f} A 6 6 0 0 1 {0:.2f} {3:.2f} Z M {0:.2f} "
+                     "{1:.2f} L {4:.2f} {1:.2f} A 6 6 0 0 1 {0:.2f} {5:.2f} Z",
+                     v.X(g.x()), v.Y(g.y()), v.X(g.x()) + 6, v.Y(g.y()) + 6, v.X(g.x()) - 6,
+                     v.Y(g.y()) - 6),
          kWeight, "none", 0);
   c.text(v.X(gw.x()) + 8, v.Y(gw.y()), fmt::format("m·g = {:.3g} N", model.weight()), 12, kWeight);
   c.text(v.X(g.x()) + 9, v.Y(g.y()) - 8, "G", 13, kWeight, "start", R"(font-weight="bold")");
@@ -132,7 +142,8 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
     for (int i = 0; i < 2; ++i) {
       const Vec2 o = p.contacts[i].point_W, e = o + f[i] * fscale;
       c.arrow(v.X(o.x()), v.Y(o.y()), v.X(e.x()), v.Y(e.y()), col, 2.6);
-      c.text(v.X(e.x()) + 6, v.Y(e.y()) + dy, fmt_force(f[i]), 12, col, "start", R"(font-weight="bold")");
+      c.text(v.X(e.x()) + 6, v.Y(e.y()) + dy, fmt_force(f[i]), 12, col, "start",
+             R"(font-weight="bold")");
     }
   };
   if (st && st->vertical_defined && st->particular) draw_forces(*st->particular, kVertical, -4);
@@ -166,29 +177,43 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
   // Caption: the numbers.
   const double cy = H_draw + 22;
   c.line(0, H_draw, W, H_draw, "#dddddd", 1);
-  c.text(12, cy, fmt::format("{}  ·  q = {:g} m  ·  β = {:.4f}°  ·  second contact: {}{}", describe(*model.terrain), p.q,
-                             p.pitch * kDeg, to_string(p.contacts[1].feature), p.body_contact ? " (body touches)" : ""),
+  c.text(12, cy,
+         fmt::format("{}  ·  q = {:g} m  ·  β = {:.4f}°  ·  second contact: {}{}",
+                     describe(*model.terrain), p.q, p.pitch * kDeg,
+                     to_string(p.contacts[1].feature), p.body_contact ? " (body touches)" : ""),
          13, "#222", "start", R"(font-weight="bold")");
   if (st) {
     const auto o = [](const std::optional<double>& x, const char* unit) {
       return x ? fmt::format("{:.4g}{}", *x, unit) : std::string("none");
     };
-    const std::string lam = st->interval_empty
-                                ? "empty"
-                                : fmt::format("[{}, {}] N", st->lambda_lo ? fmt::format("{:.4g}", *st->lambda_lo) : "−∞",
-                                              st->lambda_hi ? fmt::format("{:.4g}", *st->lambda_hi) : "+∞");
-    c.text(12, cy + 22,
-           fmt::format("μ* = {}  ·  the vertical solution needs μ ≥ {}  ·  holds at μ = {:.3g}: {}  ·  λ interval {}",
-                       st->mu_star ? fmt::format("{:.4g}", (*st->mu_star)[0]) : "none", o(st->vertical_mu_required, ""),
-                       st->mu[0], st->feasible ? "yes" : "no", lam),
-           13);
-    c.text(12, cy + 44,
-           fmt::format("margin of x_G: {}  ·  critical tilt: down {}, up {}", st->margin ? (std::isinf(*st->margin) ? "unbounded" : fmt::format("{:.4g} m", *st->margin)) : "none",
-                       st->critical_tilt_down ? fmt::format("{:.2f}°", *st->critical_tilt_down * kDeg) : "-",
-                       st->critical_tilt_up ? fmt::format("{:.2f}°", *st->critical_tilt_up * kDeg) : "-"),
-           13);
+    const std::string lam =
+        st->interval_empty
+            ? "empty"
+            : fmt::format("[{}, {}] N",
+                          st->lambda_lo ? fmt::format("{:.4g}", *st->lambda_lo) : "−∞",
+                          st->lambda_hi ? fmt::format("{:.4g}", *st->lambda_hi) : "+∞");
+    c.text(
+        12, cy + 22,
+        fmt::format("μ* = {}  ·  the vertical solution needs μ ≥ {}  ·  holds at μ = {:.3g}: {}  · "
+                    " λ interval {}",
+                    st->mu_star ? fmt::format("{:.4g}", (*st->mu_star)[0]) : "none",
+                    o(st->vertical_mu_required, ""), st->mu[0], st->feasible ? "yes" : "no", lam),
+        13);
+    c.text(
+        12, cy + 44,
+        fmt::format(
+            "margin of x_G: {}  ·  critical tilt: down {}, up {}",
+            st->margin
+                ? (std::isinf(*st->margin) ? "unbounded" : fmt::format("{:.4g} m", *st->margin))
+                : "none",
+            st->critical_tilt_down ? fmt::format("{:.2f}°", *st->critical_tilt_down * kDeg) : "-",
+            st->critical_tilt_up ? fmt::format("{:.2f}°", *st->critical_tilt_up * kDeg) : "-"),
+        13);
   }
-  c.text(12, cy + 90, "Forces are those the terrain exerts on the robot, drawn to the scale of the weight arrow; λ > 0 squeezes the robot.", 11, "#666");
+  c.text(12, cy + 90,
+         "Forces are those the terrain exerts on the robot, drawn to the scale of the weight "
+         "arrow; λ > 0 squeezes the robot.",
+         11, "#666");
   return c.str();
 }
 

@@ -36,8 +36,8 @@ struct Frame {
   double Y(double y) const { return top + height - (y - y0) / (y1 - y0) * height; }
 };
 
-void axes(svg::Canvas& c, const Frame& f, const std::string& title, const std::string& xl, const std::string& yl,
-          bool grid) {
+void axes(svg::Canvas& c, const Frame& f, const std::string& title, const std::string& xl,
+          const std::string& yl, bool grid) {
   c.text(f.left, f.top - 14, title, 14, "#222", "start", R"(font-weight="bold")");
   for (double t : nice_ticks(f.x0, f.x1)) {
     if (t < f.x0 || t > f.x1) continue;
@@ -70,7 +70,10 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
   lo = std::min(lo, yt.front());
   hi = std::max(hi, yt.back());
   const double x0 = p.x.empty() ? 0 : p.x.front(), x1 = p.x.empty() ? 1 : p.x.back();
-  Frame f{64, 34, W - 64 - 16, H - 34 - 48 - 18.0 * std::ceil(static_cast<double>(p.series.size()) / 3.0), x0, x1 > x0 ? x1 : x0 + 1, lo, hi};
+  Frame f{64,          34,
+          W - 64 - 16, H - 34 - 48 - 18.0 * std::ceil(static_cast<double>(p.series.size()) / 3.0),
+          x0,          x1 > x0 ? x1 : x0 + 1,
+          lo,          hi};
   svg::Canvas c(W, H);
   c.rect(0, 0, W, H, "#ffffff", "none", 0);
   axes(c, f, p.title, p.x_label, p.y_label, true);
@@ -78,8 +81,7 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
   for (const Series& s : p.series) {
     std::string pts;
     const auto flush = [&] {
-      if (!pts.empty())
-        c.polyline(pts, s.colour, 2, s.dashed ? R"(stroke-dasharray="6 4")" : "");
+      if (!pts.empty()) c.polyline(pts, s.colour, 2, s.dashed ? R"(stroke-dasharray="6 4")" : "");
       pts.clear();
     };
     for (std::size_t i = 0; i < p.x.size() && i < s.y.size(); ++i) {
@@ -91,10 +93,14 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
     }
     flush();
   }
-  if (p.marker_x) c.line(f.X(*p.marker_x), f.top, f.X(*p.marker_x), f.top + f.height, "#e63946", 1.5, R"(stroke-dasharray="3 3")");
+  if (p.marker_x)
+    c.line(f.X(*p.marker_x), f.top, f.X(*p.marker_x), f.top + f.height, "#e63946", 1.5,
+           R"(stroke-dasharray="3 3")");
   for (std::size_t i = 0; i < p.series.size(); ++i) {
-    const double lx = f.left + static_cast<double>(i % 3) * (f.width / 3), ly = H - 12 - 18.0 * static_cast<double>((p.series.size() - 1) / 3 - i / 3);
-    c.line(lx, ly - 4, lx + 22, ly - 4, p.series[i].colour, 3, p.series[i].dashed ? R"(stroke-dasharray="6 4")" : "");
+    const double lx = f.left + static_cast<double>(i % 3) * (f.width / 3),
+                 ly = H - 12 - 18.0 * static_cast<double>((p.series.size() - 1) / 3 - i / 3);
+    c.line(lx, ly - 4, lx + 22, ly - 4, p.series[i].colour, 3,
+           p.series[i].dashed ? R"(stroke-dasharray="6 4")" : "");
     c.text(lx + 28, ly, p.series[i].label, 11);
   }
   return c.str();
@@ -115,18 +121,23 @@ std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
   c.rect(0, 0, W, H, "#ffffff", "none", 0);
   // Viridis-like ramp through five stops.
   const auto colour = [&](double z) {
-    static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    static const double stops[5][3] = {
+        {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
     const double t = std::clamp((z - lo) / (hi - lo), 0.0, 1.0) * 4;
     const int i = std::min(3, static_cast<int>(t));
     const double u = t - i;
-    return fmt::format("rgb({:.0f},{:.0f},{:.0f})", stops[i][0] + u * (stops[i + 1][0] - stops[i][0]),
-                       stops[i][1] + u * (stops[i + 1][1] - stops[i][1]), stops[i][2] + u * (stops[i + 1][2] - stops[i][2]));
+    return fmt::format("rgb({:.0f},{:.0f},{:.0f})",
+                       stops[i][0] + u * (stops[i + 1][0] - stops[i][0]),
+                       stops[i][1] + u * (stops[i + 1][1] - stops[i][1]),
+                       stops[i][2] + u * (stops[i + 1][2] - stops[i][2]));
   };
-  const double cw = f.width / static_cast<double>(m.x.size()), ch = f.height / static_cast<double>(m.y.size());
+  const double cw = f.width / static_cast<double>(m.x.size()),
+               ch = f.height / static_cast<double>(m.y.size());
   for (std::size_t r = 0; r < m.y.size(); ++r)
     for (std::size_t k = 0; k < m.x.size(); ++k) {
       const double z = m.v[r][k];
-      c.rect(f.left + static_cast<double>(k) * cw, f.top + f.height - static_cast<double>(r + 1) * ch, cw + 0.3, ch + 0.3,
+      c.rect(f.left + static_cast<double>(k) * cw,
+             f.top + f.height - static_cast<double>(r + 1) * ch, cw + 0.3, ch + 0.3,
              std::isfinite(z) ? colour(z) : "#d9d9d9", "none", 0);
     }
   // Axes over cell centres' range.
@@ -140,7 +151,8 @@ std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
   const double bx = f.left + f.width + 18, bw = 16;
   for (int i = 0; i < 64; ++i) {
     const double z = lo + (hi - lo) * (i + 0.5) / 64;
-    c.rect(bx, f.top + f.height * (1 - (i + 1) / 64.0), bw, f.height / 64 + 0.5, colour(z), "none", 0);
+    c.rect(bx, f.top + f.height * (1 - (i + 1) / 64.0), bw, f.height / 64 + 0.5, colour(z), "none",
+           0);
   }
   c.rect(bx, f.top, bw, f.height, "none", "#444", 1);
   for (double t : nice_ticks(lo, hi, 5)) {

@@ -15,12 +15,14 @@ class Canvas {
   Canvas(double width, double height);
   void line(double x1, double y1, double x2, double y2, const std::string& stroke, double width,
             const std::string& extra = "");
-  void polyline(const std::string& points, const std::string& stroke, double width, const std::string& extra = "");
-  void polygon(const std::string& points, const std::string& fill, const std::string& stroke, double width,
-               const std::string& extra = "");
-  void circle(double cx, double cy, double r, const std::string& fill, const std::string& stroke, double width);
-  void rect(double x, double y, double w, double h, const std::string& fill, const std::string& stroke,
-            double width, const std::string& extra = "");
+  void polyline(const std::string& points, const std::string& stroke, double width,
+                const std::string& extra = "");
+  void polygon(const std::string& points, const std::string& fill, const std::string& stroke,
+               double width, const std::string& extra = "");
+  void circle(double cx, double cy, double r, const std::string& fill, const std::string& stroke,
+              double width);
+  void rect(double x, double y, double w, double h, const std::string& fill,
+            const std::string& stroke, double width, const std::string& extra = "");
   void path(const std::string& d, const std::string& fill, const std::string& stroke, double width,
             const std::string& extra = "");
   void text(double x, double y, const std::string& s, double size, const std::string& fill = "#222",

@@ -20,7 +20,8 @@ SpecError::SpecError(std::string field, std::string value, std::string rule)
 namespace validate {
 
 void finite(std::string_view field, double v) {
-  if (!std::isfinite(v)) throw SpecError(std::string(field), fmt::format("{}", v), "must be a finite number");
+  if (!std::isfinite(v))
+    throw SpecError(std::string(field), fmt::format("{}", v), "must be a finite number");
 }
 void positive(std::string_view field, double v) {
   finite(field, v);
@@ -32,7 +33,8 @@ void non_negative(std::string_view field, double v) {
 }
 void in_open(std::string_view field, double v, double lo, double hi, std::string_view what) {
   finite(field, v);
-  if (!(v > lo && v < hi)) throw SpecError(std::string(field), fmt::format("{}", v), std::string(what));
+  if (!(v > lo && v < hi))
+    throw SpecError(std::string(field), fmt::format("{}", v), std::string(what));
 }
 
 }  // namespace validate
@@ -50,8 +52,9 @@ Robot compile(const RobotSpec& s) {
                       fmt::format("must be >= robot.leg_min[{}] = {}", i, s.leg_min[i]));
     positive(idx("leg_lengths"), s.leg_lengths[i]);
     if (s.leg_lengths[i] < s.leg_min[i] || s.leg_lengths[i] > s.leg_max[i])
-      throw SpecError(idx("leg_lengths"), fmt::format("{}", s.leg_lengths[i]),
-                      fmt::format("must be within the leg's limits [{}, {}]", s.leg_min[i], s.leg_max[i]));
+      throw SpecError(
+          idx("leg_lengths"), fmt::format("{}", s.leg_lengths[i]),
+          fmt::format("must be within the leg's limits [{}, {}]", s.leg_min[i], s.leg_max[i]));
     non_negative(idx("friction.static"), s.mu_static[i]);
     non_negative(idx("friction.kinetic"), s.mu_kinetic[i]);
     if (s.mu_kinetic[i] > s.mu_static[i])
@@ -75,15 +78,19 @@ Robot compile(const RobotSpec& s) {
   r.link_angle_ = std::atan2(-dl, s.spine_length);
   const Vec2 a = r.tip_B(kFootA);
   auto& f = r.from_tip_A_;
-  f.hip_A = r.hip_B(kFootA) - a, f.hip_B = r.hip_B(kFootB) - a, f.tip_B = r.tip_B(kFootB) - a, f.com = r.com_B() - a;
+  f.hip_A = r.hip_B(kFootA) - a, f.hip_B = r.hip_B(kFootB) - a, f.tip_B = r.tip_B(kFootB) - a,
+  f.com = r.com_B() - a;
   f.angle = {angle_of(f.hip_A), angle_of(f.hip_B), angle_of(f.tip_B)};
   f.distance = {f.hip_A.norm(), f.hip_B.norm(), f.tip_B.norm()};
-  const std::array<Segment, 3> segments = {Segment{Vec2::Zero(), f.hip_A}, Segment{f.hip_A, f.hip_B}, Segment{f.hip_B, f.tip_B}};
+  const std::array<Segment, 3> segments = {Segment{Vec2::Zero(), f.hip_A},
+                                           Segment{f.hip_A, f.hip_B}, Segment{f.hip_B, f.tip_B}};
   for (int k = 0; k < 3; ++k) {
-    f.reach[k] = {distance(segments[k], Vec2::Zero()), std::max(segments[k].a.norm(), segments[k].b.norm())};
+    f.reach[k] = {distance(segments[k], Vec2::Zero()),
+                  std::max(segments[k].a.norm(), segments[k].b.norm())};
     // A segment off the pivot spans under a half-turn of polar angles, between its ends'; leg A
     // runs from the pivot, all of it at hip A's angle.
-    const Vec2 u = (k == 0 ? segments[k].b : segments[k].a).normalized(), v = segments[k].b.normalized();
+    const Vec2 u = (k == 0 ? segments[k].b : segments[k].a).normalized(),
+               v = segments[k].b.normalized();
     const Vec2 mid = (u + v).normalized();
     f.directions[k] = {mid, u.dot(mid), std::abs(cross(u, mid))};
     const Vec2 along = segments[k].b - segments[k].a;

@@ -42,17 +42,22 @@ double number(const json& j, const char* key, double fallback, double lo, double
 Scenario scenario_of(const json& j, const ViewerBase& base) {
   std::vector<std::string> sets;
   if (j.contains("set")) {
-    if (!j["set"].is_array()) throw BadRequest{"set", "set: must be a list of \"KEY=VALUE\" strings"};
+    if (!j["set"].is_array())
+      throw BadRequest{"set", "set: must be a list of \"KEY=VALUE\" strings"};
     for (const auto& s : j["set"]) {
       if (!s.is_string()) throw BadRequest{"set", "set: must be a list of \"KEY=VALUE\" strings"};
       sets.push_back(s.get<std::string>());
       // The page describes scenarios by value; the server reads no file a request names.
-      if (sets.back().rfind("terrain.file", 0) == 0) throw BadRequest{"terrain.file", "terrain.file: the viewer reads no files; give terrain.points"};
+      if (sets.back().rfind("terrain.file", 0) == 0)
+        throw BadRequest{"terrain.file",
+                         "terrain.file: the viewer reads no files; give terrain.points"};
     }
   }
   if (j.contains("base")) {
     if (j["base"] != "default" && j["base"] != "server")
-      throw BadRequest{"base", "base: must be \"server\" (the scenario the server was started with) or \"default\""};
+      throw BadRequest{
+          "base",
+          "base: must be \"server\" (the scenario the server was started with) or \"default\""};
     if (j["base"] == "default") return load_scenario_text("", "built-in default", {}, sets);
   }
   return load_scenario_text(base.yaml, base.source, base.directory, sets);
@@ -61,7 +66,9 @@ Scenario scenario_of(const json& j, const ViewerBase& base) {
 // The scenario's values of the keys the page edits (a pair as [foot A, foot B] when they differ).
 json page_values(const Scenario& sc) {
   const auto deg = [](double rad) { return std::round(rad * 180 / std::numbers::pi * 1e9) / 1e9; };
-  const auto pair = [](const std::array<double, 2>& v) { return v[0] == v[1] ? json(v[0]) : json(v); };
+  const auto pair = [](const std::array<double, 2>& v) {
+    return v[0] == v[1] ? json(v[0]) : json(v);
+  };
   json v = json::object();
   v["terrain.type"] = std::string(to_string(static_cast<TerrainKind>(sc.model.terrain.index())));
   std::visit(
@@ -89,10 +96,14 @@ json page_values(const Scenario& sc) {
   return v;
 }
 
-ApiResponse answer(const std::string& path, const json& j, const ViewerBase& base, const ApiLimits& lim) {
+ApiResponse answer(const std::string& path, const json& j, const ViewerBase& base,
+                   const ApiLimits& lim) {
   const Scenario sc = scenario_of(j, base);
   if (path == "/api/scenario") {
-    const json out = {{"source", sc.source}, {"file", !base.yaml.empty()}, {"q", sc.q}, {"values", page_values(sc)}};
+    const json out = {{"source", sc.source},
+                      {"file", !base.yaml.empty()},
+                      {"q", sc.q},
+                      {"values", page_values(sc)}};
     return {200, "application/json", out.dump()};
   }
   const Model model = compile(sc.model);
@@ -102,19 +113,23 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
     if (path == "/api/pose") return {200, "application/json", to_json(model, a).dump()};
     return {200, "image/svg+xml", free_body_diagram_svg(model, a)};
   }
-  if (path == "/api/view") {  // the page's redraw in one answer: the pose, its diagram, and μ* over a range
+  if (path ==
+      "/api/view") {  // the page's redraw in one answer: the pose, its diagram, and μ* over a range
     const Analysis a = analyze(model, ws, number(j, "q", sc.q, -1e6, 1e6));
     json out = {{"pose", to_json(model, a)}, {"svg", free_body_diagram_svg(model, a)}};
     if (j.contains("sweep")) {
       const json& s = j["sweep"];
-      if (!s.is_object()) throw BadRequest{"sweep", "sweep: must be {\"from\": X, \"to\": X, \"count\": N}"};
+      if (!s.is_object())
+        throw BadRequest{"sweep", "sweep: must be {\"from\": X, \"to\": X, \"count\": N}"};
       const double from = number(s, "from", 0, -1e6, 1e6), to = number(s, "to", 0, -1e6, 1e6);
-      const long count = static_cast<long>(number(s, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+      const long count =
+          static_cast<long>(number(s, "count", 200, 1, static_cast<double>(lim.max_sweep)));
       json rows = json::array();
       const AnalysisOptions needs = analysis_for_mu_star();
       for (long i = 0; i < count; ++i) {
-        const double q =
-            count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+        const double q = count == 1 ? from
+                                    : from + (to - from) * static_cast<double>(i) /
+                                                 static_cast<double>(count - 1);
         const auto [mu_star, mu_required] = friction_needed_json(analyze(model, ws, q, needs));
         rows.push_back({q, json(mu_star), json(mu_required)});
       }
@@ -125,10 +140,13 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
   if (path == "/api/sweep") {
     const auto [lo, hi] = period_window(model, sc.q);
     const double from = number(j, "from", lo, -1e6, 1e6), to = number(j, "to", hi, -1e6, 1e6);
-    const long count = static_cast<long>(number(j, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+    const long count =
+        static_cast<long>(number(j, "count", 200, 1, static_cast<double>(lim.max_sweep)));
     std::string out = "[";
     for (long i = 0; i < count; ++i) {
-      const double q = count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+      const double q =
+          count == 1 ? from
+                     : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
       if (i) out += ",";
       out += to_json(model, analyze(model, ws, q)).dump();
     }
@@ -136,9 +154,10 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
   }
   if (path == "/api/simulate" || path == "/api/animate") {
     const double t_end = number(j, "t_end", 2.0, 1e-6, lim.max_t_end);
-    const double every = number(j, "samples_every", t_end / 200, t_end / static_cast<double>(lim.max_samples), t_end);
-    const Simulation sim = simulate(model, number(j, "q0", sc.q, -1e6, 1e6), number(j, "v0", 0, -1e3, 1e3), t_end,
-                                    every, sc.dynamics);
+    const double every = number(j, "samples_every", t_end / 200,
+                                t_end / static_cast<double>(lim.max_samples), t_end);
+    const Simulation sim = simulate(model, number(j, "q0", sc.q, -1e6, 1e6),
+                                    number(j, "v0", 0, -1e3, 1e3), t_end, every, sc.dynamics);
     if (path == "/api/simulate") return {200, "application/json", to_json(sim).dump()};
     return {200, "image/svg+xml", motion_animation_svg(model, sim)};
   }
@@ -153,9 +172,10 @@ ApiResponse request_too_large(const ApiLimits& lim) {
 
 ApiResponse bad_request() { return error(400, "request", "bad request"); }
 
-ApiResponse handle_request(const std::string& method, const std::string& path, const std::string& body,
-                           const ViewerBase& base, const ApiLimits& lim) {
-  if (method == "GET" && (path == "/" || path == "/index.html")) return {200, "text/html; charset=utf-8", kViewerPage};
+ApiResponse handle_request(const std::string& method, const std::string& path,
+                           const std::string& body, const ViewerBase& base, const ApiLimits& lim) {
+  if (method == "GET" && (path == "/" || path == "/index.html"))
+    return {200, "text/html; charset=utf-8", kViewerPage};
   if (path.rfind("/api/", 0) != 0) return error(404, "path", "not found: " + path);
   if (method != "POST") return error(405, "method", "the API takes POST with a JSON body");
   if (body.size() > lim.max_body) return request_too_large(lim);

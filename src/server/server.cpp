@@ -2,19 +2,18 @@
 // handle_request. One io_context, a few threads; a connection reads a request, answers it, and
 // stays open while the client keeps it alive. A library compiled with TLS (cpp-httplib as Debian
 // builds it) would load OpenSSL into every run of the command line: 6 ms of its 10 ms start.
+#include "footing/server.hpp"
+
+#include <algorithm>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <thread>
 #include <vector>
-
-#include "footing/server.hpp"
 
 namespace footing {
 namespace {
@@ -39,8 +38,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_->body_limit(limits_.max_body);
     parser_->header_limit(kHeadLimit);
     stream_.expires_after(kIdle);
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
   }
 
  private:
@@ -56,7 +56,8 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::string path(target.substr(0, target.find_first_of("?#")));
     // HEAD is GET without the body: the same status and headers, the body's length included.
     const bool head = req.method() == http::verb::head;
-    write(handle_request(head ? "GET" : std::string(req.method_string()), path, req.body(), base_, limits_),
+    write(handle_request(head ? "GET" : std::string(req.method_string()), path, req.body(), base_,
+                         limits_),
           req.version(), req.keep_alive(), head);
   }
 
@@ -64,8 +65,8 @@ class Session : public std::enable_shared_from_this<Session> {
     response_ = {static_cast<http::status>(r.status), version};
     // The answers are UTF-8; a browser is told so rather than left to guess.
     response_.set(http::field::content_type, r.content_type.find(';') == std::string::npos
-                                                  ? r.content_type + "; charset=utf-8"
-                                                  : r.content_type);
+                                                 ? r.content_type + "; charset=utf-8"
+                                                 : r.content_type);
     response_.set(http::field::cache_control, "no-store");
     response_.set("X-Content-Type-Options", "nosniff");
     response_.keep_alive(keep_alive);
@@ -77,8 +78,10 @@ class Session : public std::enable_shared_from_this<Session> {
       self->read();
     };
     serializer_.emplace(response_);
-    if (head) http::async_write_header(stream_, *serializer_, then);
-    else http::async_write(stream_, *serializer_, then);
+    if (head)
+      http::async_write_header(stream_, *serializer_, then);
+    else
+      http::async_write(stream_, *serializer_, then);
   }
 
   void close() {
@@ -114,7 +117,8 @@ bool bind(tcp::acceptor& acceptor, const std::string& host, int port) {
   return false;
 }
 
-void accept(net::io_context& io, tcp::acceptor& acceptor, const ViewerBase& base, const ApiLimits& limits) {
+void accept(net::io_context& io, tcp::acceptor& acceptor, const ViewerBase& base,
+            const ApiLimits& limits) {
   acceptor.async_accept(net::make_strand(io), [&](beast::error_code ec, tcp::socket socket) {
     if (!ec) {
       beast::error_code ignored;
@@ -127,7 +131,8 @@ void accept(net::io_context& io, tcp::acceptor& acceptor, const ViewerBase& base
 
 }  // namespace
 
-bool serve(const std::string& host, int port, const ViewerBase& base, const std::function<void(int)>& on_listening,
+bool serve(const std::string& host, int port, const ViewerBase& base,
+           const std::function<void(int)>& on_listening,
            const std::function<void(std::function<void()>)>& stop) {
   net::io_context io;
   tcp::acceptor acceptor(io);

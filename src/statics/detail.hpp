@@ -29,7 +29,7 @@ struct LambdaConstraints {
   std::array<LambdaConstraint, 6> c{};
   int n = 0;
   std::array<double, 2> coefficient{};
-  std::array<double, 2> lock{};  ///< self_locking_mu of each contact
+  std::array<double, 2> lock{};      ///< self_locking_mu of each contact
   std::array<bool, 2> one_normal{};  ///< contact i on one face: its cone turns about one normal
   bool active(int contact, double k) const { return !(k * coefficient[contact] > lock[contact]); }
 };
@@ -74,8 +74,10 @@ CriticalTilt critical_tilt(const StaticsProblem& problem, const std::array<Conta
 /// The two ways support_interval decides the general case (no self-locking contact, two points):
 /// for two pointed cones, from the vertices of the polygon of balancing pairs in closed form; for
 /// any cones, by double description.
-SupportInterval support_interval_pointed(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
-SupportInterval support_interval_rays(const StaticsProblem& problem, const std::array<ContactCone, 2>& cones);
+SupportInterval support_interval_pointed(const StaticsProblem& problem,
+                                         const std::array<ContactCone, 2>& cones);
+SupportInterval support_interval_rays(const StaticsProblem& problem,
+                                      const std::array<ContactCone, 2>& cones);
 
 /// The load of a leg for a spine along x_b (the unit vector at the pitch), computed once per pose.
 LegLoad leg_load(const Vec2& force_W, const Vec2& point_W, const Vec2& hip_W, const Vec2& x_b);

@@ -264,10 +264,14 @@ std::optional<MuStar> crossing(const ForceLine& line, const LambdaConstraints& c
     T[i] = {c.a0, c.b0};
     A[i] = {c.a1, c.b1};
     const double ta = T[i].a * A[i].b, at = T[i].b * A[i].a;
-    if (std::abs(ta - at) <= 1e-12 * (std::abs(ta) + std::abs(at))) return std::nullopt;  // T_i ∝ A_i
-    if (A[i].a > 0) from = std::max(from, -A[i].b / A[i].a);
-    else if (A[i].a < 0) to = std::min(to, -A[i].b / A[i].a);
-    else if (A[i].b <= 0) return std::nullopt;
+    if (std::abs(ta - at) <= 1e-12 * (std::abs(ta) + std::abs(at)))
+      return std::nullopt;  // T_i ∝ A_i
+    if (A[i].a > 0)
+      from = std::max(from, -A[i].b / A[i].a);
+    else if (A[i].a < 0)
+      to = std::min(to, -A[i].b / A[i].a);
+    else if (A[i].b <= 0)
+      return std::nullopt;
   }
   if (!(from < to)) return std::nullopt;
   double best = kInf, best_lambda = 0;
@@ -277,8 +281,10 @@ std::optional<MuStar> crossing(const ForceLine& line, const LambdaConstraints& c
     const double d0 = T[0].b * A[1].b - s * T[1].b * A[0].b;
     std::array<double, 2> roots{};
     int n = 0;
-    if (d2 != 0) n = numeric::quadratic_roots(d2, d1, d0, roots);
-    else if (d1 != 0) roots[0] = -d0 / d1, n = 1;
+    if (d2 != 0)
+      n = numeric::quadratic_roots(d2, d1, d0, roots);
+    else if (d1 != 0)
+      roots[0] = -d0 / d1, n = 1;
     for (int j = 0; j < n; ++j) {
       const double l = roots[j], a0 = A[0](l), a1 = A[1](l);
       if (!(l > from && l < to && a0 > 0 && a1 > 0)) continue;
@@ -291,7 +297,8 @@ std::optional<MuStar> crossing(const ForceLine& line, const LambdaConstraints& c
   // The limits at infinity, where λ's range reaches it.
   const auto limit = [&](double sign) {
     double m = 0;
-    for (int i = 0; i < 2; ++i) m = std::max(m, sign * A[i].a > 0 ? std::abs(T[i].a / A[i].a) : kInf);
+    for (int i = 0; i < 2; ++i)
+      m = std::max(m, sign * A[i].a > 0 ? std::abs(T[i].a / A[i].a) : kInf);
     return m;
   };
   constexpr double kClear = 1e-9;  // relative: the crossing below the limits by more than rounding
@@ -378,7 +385,8 @@ MuStar statics_detail::mu_star_scan(const ForceLine& line, const LambdaConstrain
   return events_scan(line, cs);
 }
 
-std::optional<MuStar> statics_detail::mu_star_crossing(const ForceLine& line, const LambdaConstraints& cs) {
+std::optional<MuStar> statics_detail::mu_star_crossing(const ForceLine& line,
+                                                       const LambdaConstraints& cs) {
   if (auto m = frictionless(line, cs)) return m;
   return crossing(line, cs);
 }

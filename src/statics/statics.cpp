@@ -108,7 +108,8 @@ Statics statics(const Model& model, const Pose& pose, const StaticsOptions& opti
   }
 
   const bool want_cones = want.support || (want.critical_tilt && s.feasible);
-  const std::array<ContactCone, 2> cones = want_cones ? statics_detail::cones_of(pb) : std::array<ContactCone, 2>{};
+  const std::array<ContactCone, 2> cones =
+      want_cones ? statics_detail::cones_of(pb) : std::array<ContactCone, 2>{};
   if (want.support) {
     const SupportInterval si = statics_detail::support_interval(pb, cones);
     if (!si.empty) s.support_interval = si;

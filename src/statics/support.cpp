@@ -166,8 +166,10 @@ struct Offsets {
   bool open_lo = false, open_hi = false, any = false;
   void take(double s) { lo = std::min(lo, s), hi = std::max(hi, s), any = true; }
   void recede(double moment) {
-    if (moment > 0) open_hi = true;
-    else if (moment < 0) open_lo = true;
+    if (moment > 0)
+      open_hi = true;
+    else if (moment < 0)
+      open_lo = true;
   }
   SupportInterval interval(const Vec2& axis, double s_G) const {
     SupportInterval out;
@@ -194,7 +196,9 @@ Offsets pointed_offsets(const StaticsProblem& pb, const std::array<ContactCone, 
   const int nb = statics_detail::generators(cones[1], gb.data());
   const PlanarHull C_A{PlanarHull::Kind::pointed, cones[0].lo, cones[0].hi};
   const PlanarHull C_B{PlanarHull::Kind::pointed, cones[1].lo, cones[1].hi};
-  const auto offset = [&](const Vec2& F_A) { return (cross(r_A, F_A) + cross(r_B, Vec2(w - F_A))) / wn; };
+  const auto offset = [&](const Vec2& F_A) {
+    return (cross(r_A, F_A) + cross(r_B, Vec2(w - F_A))) / wn;
+  };
   Offsets o;
   if (statics_detail::contains(C_B, w)) o.take(offset(Vec2::Zero()));
   if (statics_detail::contains(C_A, w)) o.take(offset(w));
@@ -232,8 +236,10 @@ Offsets ray_offsets(const StaticsProblem& pb, const std::array<ContactCone, 2>& 
   for (int j = 0; j < q2.n; ++j) {
     const auto& r = q2.r[j];
     const double moment = cross(r_A, Vec2(r[0], r[1])) + cross(r_B, Vec2(r[2], r[3]));
-    if (r[4] > 0) o.take(moment / (r[4] * wn));
-    else o.recede(moment);
+    if (r[4] > 0)
+      o.take(moment / (r[4] * wn));
+    else
+      o.recede(moment);
   }
   return o;
 }

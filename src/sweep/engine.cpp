@@ -36,7 +36,8 @@ Range parse_range(const std::string& text) {
     throw std::invalid_argument("FROM and TO must be numbers (FROM:TO:COUNT)");
   if (!parse_number(std::string_view(text).substr(b + 1), r.count))
     throw std::invalid_argument("COUNT must be a whole number (FROM:TO:COUNT)");
-  if (!std::isfinite(r.from) || !std::isfinite(r.to)) throw std::invalid_argument("FROM and TO must be finite");
+  if (!std::isfinite(r.from) || !std::isfinite(r.to))
+    throw std::invalid_argument("FROM and TO must be finite");
   if (r.count <= 0) throw std::invalid_argument("COUNT must be at least 1");
   return r;
 }
@@ -44,10 +45,12 @@ Range parse_range(const std::string& text) {
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   Shard s;
-  if (slash == std::string::npos || !parse_number(std::string_view(text).substr(0, slash), s.index) ||
+  if (slash == std::string::npos ||
+      !parse_number(std::string_view(text).substr(0, slash), s.index) ||
       !parse_number(std::string_view(text).substr(slash + 1), s.count))
     throw std::invalid_argument("must be K/N, e.g. 3/8");
-  if (s.count < 1 || s.index < 1 || s.index > s.count) throw std::invalid_argument("needs 1 <= K <= N");
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw std::invalid_argument("needs 1 <= K <= N");
   return s;
 }
 
@@ -58,7 +61,9 @@ void run_ordered(long begin, long end, const RunOptions& opt,
   const long total = std::max(0L, end - begin);
   const long block = std::max(1L, opt.block);
   const long blocks = (total + block - 1) / block;
-  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = opt.threads > 0
+                    ? opt.threads
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<long>(threads, std::max(1L, blocks)));
 
   // Blocks finished but not yet written, by block number; a thread may run ahead of the writer
@@ -79,7 +84,8 @@ void run_ordered(long begin, long end, const RunOptions& opt,
         long b;
         {
           std::unique_lock lock(mu);
-          cv.wait(lock, [&] { return failure || next_block >= blocks || next_block < written + window; });
+          cv.wait(lock,
+                  [&] { return failure || next_block >= blocks || next_block < written + window; });
           if (failure || next_block >= blocks) return;
           b = next_block++;
         }

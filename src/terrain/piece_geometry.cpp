@@ -23,7 +23,8 @@ void line_circle(const Vec2& p0, const Vec2& d, const Vec2& centre, double radiu
   const double a = d.squaredNorm();
   if (a == 0.0) return;
   std::array<double, 2> roots;
-  const int n = numeric::quadratic_roots(a, 2.0 * d.dot(w), w.squaredNorm() - radius * radius, roots);
+  const int n =
+      numeric::quadratic_roots(a, 2.0 * d.dot(w), w.squaredNorm() - radius * radius, roots);
   for (int i = 0; i < n; ++i)
     if (roots[i] >= 0.0 && roots[i] <= 1.0) out.push_back(p0 + roots[i] * d);
 }
@@ -42,7 +43,8 @@ double point_arc_distance(const Piece& pc, const Vec2& p) {
 bool segments_cross(const Segment& s, const Segment& t) {
   const double d1 = cross(s.b - s.a, t.a - s.a), d2 = cross(s.b - s.a, t.b - s.a);
   const double d3 = cross(t.b - t.a, s.a - t.a), d4 = cross(t.b - t.a, s.b - t.a);
-  return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
+  return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) &&
+         ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
 }
 
 // Relative margin of the tests that a circle misses a line (ends inside it, box clear of it).
@@ -68,8 +70,10 @@ struct Ranges {
     r[j] = {lo, hi};
     int k = 0;
     for (int i = 1; i < n; ++i) {
-      if (r[i].first <= r[k].second) r[k].second = std::max(r[k].second, r[i].second);
-      else r[++k] = r[i];
+      if (r[i].first <= r[k].second)
+        r[k].second = std::max(r[k].second, r[i].second);
+      else
+        r[++k] = r[i];
     }
     n = k + 1;
   }
@@ -121,7 +125,9 @@ void circle_band_ranges(const Vec2& c, double R, const JetBounds& jb, double lo,
 // both give the same bits.
 double line_slope(const Piece& pc) { return (pc.p1.y() - pc.p0.y()) / (pc.p1.x() - pc.p0.x()); }
 double line_height(const Piece& pc, double m, double x) { return pc.p0.y() + m * (x - pc.p0.x()); }
-double arc_rise(const Piece& pc, double u) { return std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0)); }
+double arc_rise(const Piece& pc, double u) {
+  return std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0));
+}
 
 // g(x) = |X(x) − c|² − R² along an analytic piece, X(x) = (x, h(x)): zero where the circle (c, R)
 // meets it. g″ = 2(1 + h′² + (h − y_c)h″), g‴ = 2(3h′h″ + (h − y_c)h‴), bounded through the
@@ -132,12 +138,14 @@ struct CircleGap {
   double R;
   numeric::Certificate certificate(const JetBounds& jb) const {
     const double reach_y = std::max(std::abs(jb.h_hi - c.y()), std::abs(jb.h_lo - c.y()));
-    return {2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2), 2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
+    return {2.0 * (1.0 + jb.d1 * jb.d1 + reach_y * jb.d2),
+            2.0 * (3.0 * jb.d1 * jb.d2 + reach_y * jb.d3)};
   }
   numeric::ValueSlope operator()(double x) const {
     const Jet j = t.smooth_jet2(x);
     const double dx = x - c.x(), dy = j.h - c.y();
-    return {dx * dx + dy * dy - R * R, 2.0 * (dx + dy * j.dh), 2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
+    return {dx * dx + dy * dy - R * R, 2.0 * (dx + dy * j.dh),
+            2.0 * (1.0 + j.dh * j.dh + dy * j.d2h)};
   }
 };
 
@@ -155,28 +163,34 @@ Jet jet_at(const Terrain& t, const Piece& pc, double x) {
       const double r2 = pc.radius * pc.radius, s3 = s * s * s;
       return {pc.centre.y() + s, -u / s, -r2 / s3, -3 * r2 * u / (s3 * s * s)};
     }
-    case PieceKind::smooth: return t.smooth_jet(x);
+    case PieceKind::smooth:
+      return t.smooth_jet(x);
   }
   return {};
 }
 
 Vec2 tangent_at(const Terrain& t, const Piece& pc, const Vec2& p) {
   switch (pc.kind) {
-    case PieceKind::line: return (pc.p1 - pc.p0).normalized();
+    case PieceKind::line:
+      return (pc.p1 - pc.p0).normalized();
     case PieceKind::arc: {
       const Vec2 v = (p - pc.centre).normalized();
       return {v.y(), -v.x()};
     }
-    case PieceKind::smooth: return Vec2(1.0, t.smooth_jet2(p.x()).dh).normalized();
+    case PieceKind::smooth:
+      return Vec2(1.0, t.smooth_jet2(p.x()).dh).normalized();
   }
   return Vec2::UnitX();
 }
 
 double height_at(const Terrain& t, const Piece& pc, double x) {
   switch (pc.kind) {
-    case PieceKind::line: return line_height(pc, line_slope(pc), x);
-    case PieceKind::arc: return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
-    case PieceKind::smooth: return t.smooth_jet2(x).h;
+    case PieceKind::line:
+      return line_height(pc, line_slope(pc), x);
+    case PieceKind::arc:
+      return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
+    case PieceKind::smooth:
+      return t.smooth_jet2(x).h;
   }
   return 0.0;
 }
@@ -188,7 +202,8 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       // The circle misses a line with both ends inside it, or whose box lies clear of it: tests
       // without a root, kept on the safe side of rounding by a margin.
       const Vec2 d0 = pc.p0 - centre, d1 = pc.p1 - centre;
-      if (std::max(d0.squaredNorm(), d1.squaredNorm()) < radius * radius * (1 - kMissMargin)) return;
+      if (std::max(d0.squaredNorm(), d1.squaredNorm()) < radius * radius * (1 - kMissMargin))
+        return;
       const double reach = radius * (1 + kMissMargin);
       if (std::min(d0.x(), d1.x()) > reach || std::max(d0.x(), d1.x()) < -reach ||
           std::min(d0.y(), d1.y()) > reach || std::max(d0.y(), d1.y()) < -reach)
@@ -232,8 +247,8 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
   }
 }
 
-bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius, const Directions& wanted,
-                  double widen, double margin) {
+bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
+                  const Directions& wanted, double widen, double margin) {
   if (pc.kind != PieceKind::smooth) return false;
   const JetBounds jb = t.smooth_bounds();
   JetBounds band = jb;
@@ -245,7 +260,8 @@ bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double 
   circle_band_ranges(centre, radius, band, -kInf, kInf, wanted, ranges);
   for (const auto& [lo, hi] : ranges)
     if (lo - widen < pc.p0.x() || hi + widen > pc.p1.x() ||
-        !numeric::clear_of(g, lo - widen, hi + widen, cert, margin, t.sample_step() * kMinCellFraction))
+        !numeric::clear_of(g, lo - widen, hi + widen, cert, margin,
+                           t.sample_step() * kMinCellFraction))
       return false;
   return true;
 }
@@ -257,7 +273,8 @@ struct SegmentGraph {
   Vec2 p, q;
   double m;
   explicit SegmentGraph(const Segment& s)
-      : p(s.a.x() < s.b.x() ? s.a : s.b), q(s.a.x() < s.b.x() ? s.b : s.a),
+      : p(s.a.x() < s.b.x() ? s.a : s.b),
+        q(s.a.x() < s.b.x() ? s.b : s.a),
         m((q.y() - p.y()) / (q.x() - p.x())) {}
   double y(double x) const { return p.y() + m * (x - p.x()); }
 };
@@ -273,7 +290,8 @@ double vertical_segment_gap(const Terrain& t, std::span<const Piece> pieces, con
 }
 
 // Least of y_s − h over [lo, hi] on a line or an arc, in closed form; on a smooth piece the ends.
-double closed_form_gap(const Terrain& t, const Piece& pc, const SegmentGraph& sg, double lo, double hi) {
+double closed_form_gap(const Terrain& t, const Piece& pc, const SegmentGraph& sg, double lo,
+                       double hi) {
   if (pc.kind == PieceKind::line) {
     // Two lines: the least is at an end. The piece's slope is divided out once.
     const double m = line_slope(pc);
@@ -331,7 +349,8 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
     if (lo > hi) continue;
     if (pc.kind != PieceKind::smooth) {
       // A segment wholly above an arc's top cannot dip into it: no square roots.
-      if (pc.kind == PieceKind::arc && std::min(sg.p.y(), sg.q.y()) >= pc.centre.y() + pc.radius) continue;
+      if (pc.kind == PieceKind::arc && std::min(sg.p.y(), sg.q.y()) >= pc.centre.y() + pc.radius)
+        continue;
       if (closed_form_gap(t, pc, sg, lo, hi) < -depth) return true;
       continue;
     }
@@ -355,8 +374,10 @@ bool enters_solid(const Terrain& t, std::span<const Piece> pieces, const Segment
 
 double distance(const Terrain& t, const Piece& pc, const Vec2& p) {
   switch (pc.kind) {
-    case PieceKind::line: return footing::distance(Segment{pc.p0, pc.p1}, p);
-    case PieceKind::arc: return point_arc_distance(pc, p);
+    case PieceKind::line:
+      return footing::distance(Segment{pc.p0, pc.p1}, p);
+    case PieceKind::arc:
+      return point_arc_distance(pc, p);
     case PieceKind::smooth: {
       const double x = numeric::find_minimum(
           [&](double xx) {

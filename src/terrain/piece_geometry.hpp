@@ -38,8 +38,8 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
 /// each range widened by `widen` (where the circle about a centre moved by under `widen` may meet
 /// the terrain in those directions): then no function within `margin` of g has a root there.
 /// False where not shown, or where the ranges leave pc.
-bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius, const Directions& wanted,
-                  double widen, double margin);
+bool circle_clear(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
+                  const Directions& wanted, double widen, double margin);
 
 /// Least of y_s − h(x) over the part of segment s above the pieces (+inf where none is below it).
 /// Negative means s enters the solid. Vertical pieces are skipped: a segment crossing a vertical
@@ -61,7 +61,9 @@ void vertices_between(const Terrain& t, std::span<const Piece> pieces, std::vect
 /// x range of a piece.
 inline double x_lo(const Piece& pc) { return std::min(pc.p0.x(), pc.p1.x()); }
 inline double x_hi(const Piece& pc) { return std::max(pc.p0.x(), pc.p1.x()); }
-inline bool vertical(const Piece& pc) { return pc.kind == PieceKind::line && pc.p0.x() == pc.p1.x(); }
+inline bool vertical(const Piece& pc) {
+  return pc.kind == PieceKind::line && pc.p0.x() == pc.p1.x();
+}
 
 /// Height, slope and h″ of a non-vertical piece at x.
 Jet jet_at(const Terrain& t, const Piece& pc, double x);

@@ -41,7 +41,8 @@ std::optional<double> height(const Terrain& t, double x) {
   double h = -kInf;
   for (const Piece& pc : ps) {
     if (x < piece::x_lo(pc) || x > piece::x_hi(pc)) continue;
-    h = std::max(h, piece::vertical(pc) ? std::max(pc.p0.y(), pc.p1.y()) : piece::jet_at(t, pc, x).h);
+    h = std::max(h,
+                 piece::vertical(pc) ? std::max(pc.p0.y(), pc.p1.y()) : piece::jet_at(t, pc, x).h);
   }
   if (h == -kInf) return std::nullopt;
   return h;
@@ -129,7 +130,9 @@ std::vector<Vec2> outline(const Terrain& t, double x_lo, double x_hi, double max
     }
     const double a = std::max(lo, piece::x_lo(pc)), b = std::min(hi, piece::x_hi(pc));
     if (a > b) continue;
-    const int n = pc.kind == PieceKind::line ? 1 : std::max(2, static_cast<int>(std::ceil((b - a) / max_step)));
+    const int n = pc.kind == PieceKind::line
+                      ? 1
+                      : std::max(2, static_cast<int>(std::ceil((b - a) / max_step)));
     for (int i = 0; i <= n; ++i) {
       const double x = a + (b - a) * i / n;
       pts.emplace_back(x, piece::jet_at(t, pc, x).h);

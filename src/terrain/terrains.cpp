@@ -110,8 +110,8 @@ class Sinusoid : public Analytic<SinusoidSpec> {
  public:
   explicit Sinusoid(SinusoidSpec s) : Analytic(s), omega_(2 * kPi / s.period) {
     const double a = std::abs(spec_.amplitude), w = omega_;
-    bounds_ = {spec_.offset - a, spec_.offset + a, a * w, a * w * w, a * w * w * w, a * w * w * w * w,
-               std::atan(a * w)};
+    bounds_ = {spec_.offset - a, spec_.offset + a,  a * w,           a * w * w,
+               a * w * w * w,    a * w * w * w * w, std::atan(a * w)};
   }
   TerrainKind kind() const override { return TerrainKind::sinusoid; }
   Jet smooth_jet(double x) const override {
@@ -126,13 +126,15 @@ class Sinusoid : public Analytic<SinusoidSpec> {
   // g(x) = y0 + m·(x − x0) − h(x) has g″ = a·ω²·sin u (a ≥ 0): its interior minima are where
   // h′ = m, cos u = m/(a·ω), with sin u > 0: u = acos(m/(a·ω)) + 2πk. There h is the same, so g
   // grows with x like the line: the least of them is the first or the last.
-  std::optional<double> least_above_graph(double y0, double m, double x0, double lo, double hi) const override {
+  std::optional<double> least_above_graph(double y0, double m, double x0, double lo,
+                                          double hi) const override {
     const auto g = [&](double x) { return y0 + m * (x - x0) - smooth_jet(x).h; };
     double least = std::min(g(lo), g(hi));
     const double a = spec_.amplitude, w = omega_, c = m / (a * w);
     if (!(std::abs(c) < 1) || !(hi > lo)) return least;  // g monotone: least at an end
     const double u_min = std::acos(c) - spec_.phase, two_pi = 2 * kPi;
-    const double k_lo = std::ceil((w * lo - u_min) / two_pi), k_hi = std::floor((w * hi - u_min) / two_pi);
+    const double k_lo = std::ceil((w * lo - u_min) / two_pi),
+                 k_hi = std::floor((w * hi - u_min) / two_pi);
     for (const double k : {k_lo, k_hi})
       if (k_lo <= k_hi) least = std::min(least, g(std::clamp((u_min + two_pi * k) / w, lo, hi)));
     return least;
@@ -151,7 +153,8 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
     // Each harmonic's amplitude |c_n| = hypot(a_n, b_n), times (nω)^k for the k-th derivative.
     bounds_.h_lo = bounds_.h_hi = series_.a[0];
     for (std::size_t n = 1; n < series_.a.size(); ++n) {
-      const double c = std::hypot(series_.a[n], series_.b[n]), k = series_.omega * static_cast<double>(n);
+      const double c = std::hypot(series_.a[n], series_.b[n]),
+                   k = series_.omega * static_cast<double>(n);
       bounds_.h_lo -= c;
       bounds_.h_hi += c;
       bounds_.d1 += c * k;
@@ -207,9 +210,11 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
         c[k] = cn;
       }
     }
-    return {series_.a[0] + ((h[0][0] + h[0][1]) + (h[1][0] + h[1][1])), (d1[0][0] + d1[0][1]) + (d1[1][0] + d1[1][1]),
+    return {series_.a[0] + ((h[0][0] + h[0][1]) + (h[1][0] + h[1][1])),
+            (d1[0][0] + d1[0][1]) + (d1[1][0] + d1[1][1]),
             (d2[0][0] + d2[0][1]) + (d2[1][0] + d2[1][1]),
-            kThird ? (d3[0][0] + d3[0][1]) + (d3[1][0] + d3[1][1]) : std::numeric_limits<double>::quiet_NaN()};
+            kThird ? (d3[0][0] + d3[0][1]) + (d3[1][0] + d3[1][1])
+                   : std::numeric_limits<double>::quiet_NaN()};
   }
 
   // Two doubles operated on lane by lane: one packed SSE2 instruction (GCC's vector extension).
@@ -242,7 +247,8 @@ class Cylinders : public TerrainOf<CylindersSpec> {
       for (long k = k0; k <= k1; ++k) {
         const double c = static_cast<double>(k) * pitch, gap_to = c + pitch - r;
         if (overlaps(c - r, c + r, x_lo, x_hi)) out.push_back(arc(c, r, 2 * k));
-        if (spec_.gap > 0 && overlaps(c + r, gap_to, x_lo, x_hi)) out.push_back(line({c + r, 0}, {gap_to, 0}, 2 * k + 1));
+        if (spec_.gap > 0 && overlaps(c + r, gap_to, x_lo, x_hi))
+          out.push_back(line({c + r, 0}, {gap_to, 0}, 2 * k + 1));
       }
       return;
     }
@@ -290,7 +296,8 @@ class Polyline : public TerrainOf<PolylineSpec> {
     const auto& pts = spec_.points;
     const long n = static_cast<long>(pts.size());
     const auto keep = [&](const Piece& p) {
-      if (std::max(p.p0.x(), p.p1.x()) >= x_lo && std::min(p.p0.x(), p.p1.x()) <= x_hi) out.push_back(p);
+      if (std::max(p.p0.x(), p.p1.x()) >= x_lo && std::min(p.p0.x(), p.p1.x()) <= x_hi)
+        out.push_back(p);
     };
     keep(line({pts.front().x(), floor_}, pts.front(), 0));
     for (long i = 0; i + 1 < n; ++i) keep(line(pts[i], pts[i + 1], i + 1));
@@ -303,7 +310,8 @@ class Polyline : public TerrainOf<PolylineSpec> {
 
 void check_points(const PolylineSpec& s) {
   if (s.points.size() < 2)
-    throw SpecError("terrain.points", fmt::format("{} point(s)", s.points.size()), "needs at least 2 points");
+    throw SpecError("terrain.points", fmt::format("{} point(s)", s.points.size()),
+                    "needs at least 2 points");
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const std::string f = fmt::format("terrain.points[{}]", i);
     validate::finite(f, s.points[i].x());
@@ -312,8 +320,10 @@ void check_points(const PolylineSpec& s) {
       throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
                       "x must not decrease (the terrain is a profile seen from the side)");
     if (i > 0 && s.points[i] == s.points[i - 1])
-      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()), "repeats the previous point");
-    if (i > 1 && s.points[i].x() == s.points[i - 1].x() && s.points[i - 1].x() == s.points[i - 2].x())
+      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+                      "repeats the previous point");
+    if (i > 1 && s.points[i].x() == s.points[i - 1].x() &&
+        s.points[i - 1].x() == s.points[i - 2].x())
       throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
                       "three points on one vertical: merge them into one vertical face");
   }
@@ -329,13 +339,20 @@ void check_angle(double angle) {
 
 std::string_view to_string(TerrainKind k) {
   switch (k) {
-    case TerrainKind::flat: return "flat";
-    case TerrainKind::slope: return "slope";
-    case TerrainKind::zigzag: return "zigzag";
-    case TerrainKind::zigzag_fourier: return "zigzag_fourier";
-    case TerrainKind::sinusoid: return "sinusoid";
-    case TerrainKind::cylinders: return "cylinders";
-    case TerrainKind::polyline: return "polyline";
+    case TerrainKind::flat:
+      return "flat";
+    case TerrainKind::slope:
+      return "slope";
+    case TerrainKind::zigzag:
+      return "zigzag";
+    case TerrainKind::zigzag_fourier:
+      return "zigzag_fourier";
+    case TerrainKind::sinusoid:
+      return "sinusoid";
+    case TerrainKind::cylinders:
+      return "cylinders";
+    case TerrainKind::polyline:
+      return "polyline";
   }
   return "?";
 }
@@ -386,7 +403,8 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
       positive("terrain.half_base", s.half_base);
       non_negative("terrain.gap", s.gap);
       if (s.harmonics < 1 || s.harmonics > 10000)
-        throw SpecError("terrain.harmonics", fmt::format("{}", s.harmonics), "must be an integer in [1, 10000]");
+        throw SpecError("terrain.harmonics", fmt::format("{}", s.harmonics),
+                        "must be an integer in [1, 10000]");
       return std::make_shared<ZigzagFourier>(s);
     }
     std::shared_ptr<const Terrain> operator()(const SinusoidSpec& s) const {

@@ -1,5 +1,7 @@
 // The pipeline pose → pose_derivatives → statics: V′ and V″ along q against MODEL.md §7 and
 // against the rest pose itself, and equilibrium of every reported solution on every example.
+#include "footing/analysis.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -11,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "footing/analysis.hpp"
 #include "footing/scenario.hpp"
 #include "support/examples.hpp"
 #include "support/tolerances.hpp"
@@ -71,9 +72,11 @@ TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
       ASSERT_TRUE(a.d2V && a.dV);
       const double e = legs + d;  // the spine is level: G is L1 + d above the feet
       const double mg = m.weight();
-      const double expected = ridge ? 4 * mg * t * t * (t / 2 - e / L) / L : -4 * mg * t * t * (t / 2 + e / L) / L;
+      const double expected =
+          ridge ? 4 * mg * t * t * (t / 2 - e / L) / L : -4 * mg * t * t * (t / 2 + e / L) / L;
       EXPECT_NEAR(*a.dV, 0.0, 1e-12 * mg);
-      EXPECT_NEAR(*a.d2V, expected, 1e-9 * std::abs(expected)) << (ridge ? "ridge" : "valley") << " d = " << d;
+      EXPECT_NEAR(*a.d2V, expected, 1e-9 * std::abs(expected))
+          << (ridge ? "ridge" : "valley") << " d = " << d;
       // μ* = 0 in both (MODEL.md §7).
       ASSERT_TRUE(a.statics && a.statics->mu_star);
       EXPECT_NEAR((*a.statics->mu_star)[0], 0.0, 1e-12);
@@ -102,17 +105,20 @@ TEST(Potential, ExactOnASlopeAnywhereAlongIt) {
 
 // V′ and V″ against central differences of m·g·y_G of the rest pose itself on smooth terrains.
 TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
-  for (const char* name : {"sinusoid.yaml", "zigzag_fourier.yaml", "cylinders_case2.yaml", "slope_unequal_legs.yaml"}) {
+  for (const char* name : {"sinusoid.yaml", "zigzag_fourier.yaml", "cylinders_case2.yaml",
+                           "slope_unequal_legs.yaml"}) {
     const Scenario sc = load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/" + name);
     const Model m = compile(sc.model);
     Workspace ws;
     const double h = 1e-5;
     const Analysis a = analyze(m, ws, sc.q);
     ASSERT_TRUE(a.dV && a.d2V) << name;
-    const double yp = rest_pose(m, ws, sc.q + h).com_W.y(), y0 = a.pose.com_W.y(), ym = rest_pose(m, ws, sc.q - h).com_W.y();
+    const double yp = rest_pose(m, ws, sc.q + h).com_W.y(), y0 = a.pose.com_W.y(),
+                 ym = rest_pose(m, ws, sc.q - h).com_W.y();
     const double mg = m.weight();
     EXPECT_NEAR(*a.dV, mg * (yp - ym) / (2 * h), 1e-6 * mg) << name;
-    EXPECT_NEAR(*a.d2V, mg * (yp - 2 * y0 + ym) / (h * h), 1e-3 * std::max(1.0, std::abs(*a.d2V))) << name;
+    EXPECT_NEAR(*a.d2V, mg * (yp - 2 * y0 + ym) / (h * h), 1e-3 * std::max(1.0, std::abs(*a.d2V)))
+        << name;
   }
 }
 
@@ -122,7 +128,9 @@ TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
 // jets the rest pose keeps, to the bit.
 TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
   const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-13 * (1 + std::abs(a)); };
-  const auto near2 = [&](const Vec2& a, const Vec2& b) { return near(a.x(), b.x()) && near(a.y(), b.y()); };
+  const auto near2 = [&](const Vec2& a, const Vec2& b) {
+    return near(a.x(), b.x()) && near(a.y(), b.y());
+  };
   int compared = 0, analytic = 0;
   for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
     Workspace ws;
@@ -135,7 +143,8 @@ TEST(Potential, DerivativesFromTheWorkspaceArePoseDerivatives) {
       EXPECT_TRUE(near(fetched->d2pitch, reused->d2pitch)) << path << " q = " << p.q;
       EXPECT_TRUE(near2(fetched->d2com, reused->d2com)) << path << " q = " << p.q;
       EXPECT_TRUE(near2(fetched->dcontact_B, reused->dcontact_B)) << path << " q = " << p.q;
-      if (m.terrain->kind() == TerrainKind::sinusoid || m.terrain->kind() == TerrainKind::zigzag_fourier) {
+      if (m.terrain->kind() == TerrainKind::sinusoid ||
+          m.terrain->kind() == TerrainKind::zigzag_fourier) {
         EXPECT_EQ(fetched->dpitch, reused->dpitch) << path << " q = " << p.q;
         EXPECT_EQ(fetched->d2pitch, reused->d2pitch) << path << " q = " << p.q;
         EXPECT_EQ(fetched->dcontact_B, reused->dcontact_B) << path << " q = " << p.q;
@@ -194,7 +203,8 @@ TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
       const Analysis a = analyze(m, ws, q);
       if (!a.statics) continue;
       const StaticsProblem prob = statics_problem(m, a.pose, a.statics->mu);
-      for (const auto& f : {a.statics->vertical_defined ? a.statics->particular : std::nullopt, a.statics->mu_star_forces}) {
+      for (const auto& f : {a.statics->vertical_defined ? a.statics->particular : std::nullopt,
+                            a.statics->mu_star_forces}) {
         if (!f) continue;
         // Σ F + W = 0 and Σ (p − G) × F = 0, written out here.
         const Vec2 W(0, -m.weight());
@@ -202,7 +212,8 @@ TEST(Equilibrium, EveryReportedSolutionOnEveryExampleBalances) {
         const double moment = cross(a.pose.contacts[0].point_W - a.pose.com_W, (*f)[0]) +
                               cross(a.pose.contacts[1].point_W - a.pose.com_W, (*f)[1]);
         EXPECT_LE(sum.norm(), test::kEquilibriumTol * m.weight()) << path << " q = " << q;
-        EXPECT_LE(std::abs(moment), test::kEquilibriumTol * m.weight() * m.robot.spine_length()) << path;
+        EXPECT_LE(std::abs(moment), test::kEquilibriumTol * m.weight() * m.robot.spine_length())
+            << path;
         EXPECT_LE(equilibrium_residual(prob, *f), test::kEquilibriumTol);
         ++checked;
       }
@@ -241,14 +252,18 @@ struct PartCheck {
   bool (*absent)(const Analysis& part);                      // none of them computed
 };
 
-bool same_vectors(const std::optional<std::array<Vec2, 2>>& a, const std::optional<std::array<Vec2, 2>>& b) {
+bool same_vectors(const std::optional<std::array<Vec2, 2>>& a,
+                  const std::optional<std::array<Vec2, 2>>& b) {
   return a.has_value() == b.has_value() && (!a || ((*a)[0] == (*b)[0] && (*a)[1] == (*b)[1]));
 }
 
 std::vector<PartCheck> part_checks() {
   AnalysisOptions none;
   none.derivatives = false;
-  none.statics.parts = {.mu_star = false, .lambda_interval = false, .support = false, .leg_loads = false,
+  none.statics.parts = {.mu_star = false,
+                        .lambda_interval = false,
+                        .support = false,
+                        .leg_loads = false,
                         .critical_tilt = false};
   std::vector<PartCheck> checks(6, PartCheck{"", none, nullptr, nullptr});
   checks[0].name = "derivatives";
@@ -261,19 +276,21 @@ std::vector<PartCheck> part_checks() {
   checks[1].options.statics.parts.mu_star = true;
   checks[1].same = [](const Analysis& f, const Analysis& p) {
     const Statics &a = *f.statics, &b = *p.statics;
-    return a.mu_star_factor == b.mu_star_factor && a.mu_star == b.mu_star && a.mu_star_attained == b.mu_star_attained &&
-           a.lambda_at_mu_star == b.lambda_at_mu_star && same_vectors(a.mu_star_forces, b.mu_star_forces);
+    return a.mu_star_factor == b.mu_star_factor && a.mu_star == b.mu_star &&
+           a.mu_star_attained == b.mu_star_attained && a.lambda_at_mu_star == b.lambda_at_mu_star &&
+           same_vectors(a.mu_star_forces, b.mu_star_forces);
   };
   checks[1].absent = [](const Analysis& p) {
     const Statics& b = *p.statics;
-    return !b.mu_star_factor && !b.mu_star && !b.mu_star_attained && !b.lambda_at_mu_star && !b.mu_star_forces;
+    return !b.mu_star_factor && !b.mu_star && !b.mu_star_attained && !b.lambda_at_mu_star &&
+           !b.mu_star_forces;
   };
   checks[2].name = "lambda_interval";
   checks[2].options.statics.parts.lambda_interval = true;
   checks[2].same = [](const Analysis& f, const Analysis& p) {
     const Statics &a = *f.statics, &b = *p.statics;
-    return a.feasible == b.feasible && a.interval_empty == b.interval_empty && a.lambda_lo == b.lambda_lo &&
-           a.lambda_hi == b.lambda_hi;
+    return a.feasible == b.feasible && a.interval_empty == b.interval_empty &&
+           a.lambda_lo == b.lambda_lo && a.lambda_hi == b.lambda_hi;
   };
   checks[2].absent = [](const Analysis& p) {
     const Statics& b = *p.statics;
@@ -286,14 +303,17 @@ std::vector<PartCheck> part_checks() {
     return f.statics->margin == p.statics->margin && a.has_value() == b.has_value() &&
            (!a || (a->lo == b->lo && a->hi == b->hi && a->axis_W == b->axis_W));
   };
-  checks[3].absent = [](const Analysis& p) { return !p.statics->margin && !p.statics->support_interval; };
+  checks[3].absent = [](const Analysis& p) {
+    return !p.statics->margin && !p.statics->support_interval;
+  };
   checks[4].name = "leg_loads";
   checks[4].options.statics.parts.leg_loads = true;
   checks[4].same = [](const Analysis& f, const Analysis& p) {
     const auto &a = f.statics->legs, &b = p.statics->legs;
     if (a.has_value() != b.has_value()) return false;
     for (std::size_t i = 0; a && i < 2; ++i)
-      if ((*a)[i].axial != (*b)[i].axial || (*a)[i].lateral != (*b)[i].lateral || (*a)[i].hip_moment != (*b)[i].hip_moment)
+      if ((*a)[i].axial != (*b)[i].axial || (*a)[i].lateral != (*b)[i].lateral ||
+          (*a)[i].hip_moment != (*b)[i].hip_moment)
         return false;
     return true;
   };
@@ -304,15 +324,19 @@ std::vector<PartCheck> part_checks() {
     return f.statics->critical_tilt_down == p.statics->critical_tilt_down &&
            f.statics->critical_tilt_up == p.statics->critical_tilt_up;
   };
-  checks[5].absent = [](const Analysis& p) { return !p.statics->critical_tilt_down && !p.statics->critical_tilt_up; };
+  checks[5].absent = [](const Analysis& p) {
+    return !p.statics->critical_tilt_down && !p.statics->critical_tilt_up;
+  };
   return checks;
 }
 
 TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
   const std::vector<PartCheck> checks = part_checks();
-  // Leg loads read the μ* solution, the critical tilt feasibility: asking for either brings its input.
+  // Leg loads read the μ* solution, the critical tilt feasibility: asking for either brings its
+  // input.
   const auto implied = [](const std::string& asked, const std::string& other) {
-    return (asked == "leg_loads" && other == "mu_star") || (asked == "critical_tilt" && other == "lambda_interval");
+    return (asked == "leg_loads" && other == "mu_star") ||
+           (asked == "critical_tilt" && other == "lambda_interval");
   };
   int compared = 0, with_tilt = 0, with_legs = 0, with_derivatives = 0;
   for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
@@ -326,7 +350,8 @@ TEST(Parts, EachPartAloneGivesTheFullAnalysisValuesAndNothingElse) {
       with_derivatives += full.dV.has_value();
       for (const PartCheck& c : checks) {
         const Analysis part = analyze(m, ws, q, c.options);
-        const std::string where = fmt::format("{} q = {} asking for {}", path.filename().string(), q, c.name);
+        const std::string where =
+            fmt::format("{} q = {} asking for {}", path.filename().string(), q, c.name);
         ASSERT_TRUE(part.statics) << where;
         // The pose and the vertical solution are always there.
         EXPECT_EQ(part.pose.pitch, full.pose.pitch) << where;

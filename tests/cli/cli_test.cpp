@@ -2,19 +2,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
-#include <algorithm>
-#include <cmath>
-#include <numbers>
 
 namespace {
 
@@ -26,8 +26,10 @@ struct Outcome {
 };
 
 Outcome run(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("footing_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(FOOTING_BINARY_DIR) + "/footing " + args + " 2>" + err_file.string();
+  const fs::path err_file =
+      fs::temp_directory_path() / ("footing_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd =
+      std::string(FOOTING_BINARY_DIR) + "/footing " + args + " 2>" + err_file.string();
   Outcome r;
   FILE* p = ::popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
@@ -41,7 +43,9 @@ Outcome run(const std::string& args) {
   return r;
 }
 
-std::string example(const std::string& name) { return std::string(FOOTING_SOURCE_DIR) + "/examples/" + name; }
+std::string example(const std::string& name) {
+  return std::string(FOOTING_SOURCE_DIR) + "/examples/" + name;
+}
 
 fs::path temp_file(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / name;
@@ -109,12 +113,13 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
   const fs::path wrong_type = temp_file("footing_type.yaml", "robot:\n  mass: heavy\n");
   const fs::path out_of_range = temp_file("footing_range.yaml", "\nrobot:\n  mass: -1\n");
   const fs::path malformed = temp_file("footing_malformed.yaml", "robot: [1, 2\n");
-  const fs::path bad_csv_yaml = temp_file("footing_csv.yaml", "terrain:\n  type: polyline\n  file: footing_bad.csv\n");
+  const fs::path bad_csv_yaml =
+      temp_file("footing_csv.yaml", "terrain:\n  type: polyline\n  file: footing_bad.csv\n");
   temp_file("footing_bad.csv", "x,y\n0,0\n1,zero\n");
   const BadCase cases[] = {
-      {"pose " + unknown.string(), "spine_length"},                 // nearest key suggested
+      {"pose " + unknown.string(), "spine_length"},  // nearest key suggested
       {"pose " + wrong_type.string(), "robot.mass"},
-      {"pose " + out_of_range.string(), ":3: robot.mass"},          // file, line and key
+      {"pose " + out_of_range.string(), ":3: robot.mass"},  // file, line and key
       {"pose " + malformed.string(), "footing_malformed.yaml"},
       {"pose " + bad_csv_yaml.string(), "footing_bad.csv:3"},
       {"pose /nonexistent/scenario.yaml", "cannot be read"},
@@ -126,21 +131,33 @@ TEST(Cli, BadInputExitsTwoAndNamesTheProblem) {
       {"pose --set gravity=.nan", "gravity"},
       {"pose --q abc", "q"},
       {"pose --format xml", "format"},
-      {"sweep --q 0:1:0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "COUNT"},
-      {"sweep --q 0:1 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "FROM:TO:COUNT"},
-      {"sweep --q 0:1:5 --out " + (fs::temp_directory_path() / "footing_bad_sweep.txt").string(), ".csv, .npy or .json"},
-      {"sweep --q 0:1:5 --shard 3/2 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(), "K <= N"},
-      {"sweep --q 0:1:5 --set robot.mass=0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+      {"sweep --q 0:1:0 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+       "COUNT"},
+      {"sweep --q 0:1 --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+       "FROM:TO:COUNT"},
+      {"sweep --q 0:1:5 --out " + (fs::temp_directory_path() / "footing_bad_sweep.txt").string(),
+       ".csv, .npy or .json"},
+      {"sweep --q 0:1:5 --shard 3/2 --out " +
+           (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+       "K <= N"},
+      {"sweep --q 0:1:5 --set robot.mass=0 --out " +
+           (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
        "robot.mass"},
-      {"sweep --q 0:1:5 --columns q,pich --out " + (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
+      {"sweep --q 0:1:5 --columns q,pich --out " +
+           (fs::temp_directory_path() / "footing_bad_sweep.csv").string(),
        "no column 'pich'"},
-      {"sweep --q 0:1:5 --columns q --out " + (fs::temp_directory_path() / "footing_bad_sweep.json").string(),
+      {"sweep --q 0:1:5 --columns q --out " +
+           (fs::temp_directory_path() / "footing_bad_sweep.json").string(),
        "CSV and .npy output only"},
-      {"sweep --q 0:1:5 --columns q,pitch,q --out " + (fs::temp_directory_path() / "footing_bad_sweep.npy").string(),
+      {"sweep --q 0:1:5 --columns q,pitch,q --out " +
+           (fs::temp_directory_path() / "footing_bad_sweep.npy").string(),
        "names a column twice"},
-      {"map --q 0:1:5 --vary robot.mass=1:2:2 --out " + (fs::temp_directory_path() / "footing_bad_map.txt").string(),
+      {"map --q 0:1:5 --vary robot.mass=1:2:2 --out " +
+           (fs::temp_directory_path() / "footing_bad_map.txt").string(),
        ".csv, .npy, .json or .svg"},
-      {"map --q 0:1:5 --vary robot.mass --out " + (fs::temp_directory_path() / "footing_bad_map.csv").string(), "KEY=FROM:TO:M"},
+      {"map --q 0:1:5 --vary robot.mass --out " +
+           (fs::temp_directory_path() / "footing_bad_map.csv").string(),
+       "KEY=FROM:TO:M"},
       {"draw --out " + (fs::temp_directory_path() / "footing_bad.png").string(), ".svg"},
       {"frobnicate", "subcommand"},
   };
@@ -168,7 +185,8 @@ TEST(Cli, FailedRunsLeaveNoOutputFile) {
 
 TEST(Cli, SweepCsvHasOneRowPerQ) {
   const fs::path out = fs::temp_directory_path() / "footing_sweep.csv";
-  const Outcome r = run("sweep " + example("sinusoid.yaml") + " --q 0:0.4:41 --quiet --out " + out.string());
+  const Outcome r =
+      run("sweep " + example("sinusoid.yaml") + " --q 0:0.4:41 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(out);
   std::string line;
@@ -196,7 +214,9 @@ TEST(Cli, SweepIsIdenticalForAnyThreadCountAndShardsConcatenate) {
     std::string joined;
     for (int k = 1; k <= 3; ++k) {
       const fs::path part = dir / ("footing_shard" + std::to_string(k) + ext);
-      ASSERT_EQ(run(base + "--threads 2 --shard " + std::to_string(k) + "/3 --out " + part.string()).code, 0);
+      ASSERT_EQ(
+          run(base + "--threads 2 --shard " + std::to_string(k) + "/3 --out " + part.string()).code,
+          0);
       joined += slurp(part);
     }
     EXPECT_EQ(joined, whole) << ext;
@@ -210,8 +230,10 @@ TEST(Cli, SweepIsIdenticalForAnyThreadCountAndShardsConcatenate) {
 std::vector<std::string> cells_of(const std::string& line) {
   std::vector<std::string> cells(1);
   for (char c : line) {
-    if (c == ',') cells.emplace_back();
-    else cells.back() += c;
+    if (c == ',')
+      cells.emplace_back();
+    else
+      cells.back() += c;
   }
   return cells;
 }
@@ -223,14 +245,19 @@ TEST(Cli, SweepColumnsAreTheFullRowsCells) {
   // A range that leaves the polyline, so that no-pose rows are picked from too.
   const std::string base = "sweep " + example("step.yaml") + " --q -2:2:201 --quiet ";
   ASSERT_EQ(run(base + "--out " + full.string()).code, 0);
-  const std::vector<std::string> asked = {"mu_star_A", "q", "contact_B_feature", "tilt_up", "status"};
-  ASSERT_EQ(run(base + "--columns mu_star_A,q,contact_B_feature,tilt_up,status --out " + some.string()).code, 0);
+  const std::vector<std::string> asked = {"mu_star_A", "q", "contact_B_feature", "tilt_up",
+                                          "status"};
+  ASSERT_EQ(
+      run(base + "--columns mu_star_A,q,contact_B_feature,tilt_up,status --out " + some.string())
+          .code,
+      0);
   std::ifstream a(full), b(some);
   std::string la, lb;
   std::getline(a, la);
   const std::vector<std::string> header = cells_of(la);
   std::vector<std::size_t> at;
-  for (const std::string& name : asked) at.push_back(std::find(header.begin(), header.end(), name) - header.begin());
+  for (const std::string& name : asked)
+    at.push_back(std::find(header.begin(), header.end(), name) - header.begin());
   std::getline(b, lb);
   EXPECT_EQ(lb, "mu_star_A,q,contact_B_feature,tilt_up,status");
   int rows = 0, no_pose = 0;
@@ -238,7 +265,8 @@ TEST(Cli, SweepColumnsAreTheFullRowsCells) {
     ASSERT_TRUE(std::getline(b, lb));
     const auto full_cells = cells_of(la), picked = cells_of(lb);
     ASSERT_EQ(picked.size(), asked.size()) << lb;
-    for (std::size_t k = 0; k < asked.size(); ++k) EXPECT_EQ(picked[k], full_cells[at[k]]) << asked[k] << ": " << la;
+    for (std::size_t k = 0; k < asked.size(); ++k)
+      EXPECT_EQ(picked[k], full_cells[at[k]]) << asked[k] << ": " << la;
     no_pose += full_cells[1] == "no_pose";
     ++rows;
   }
@@ -262,7 +290,8 @@ NpyFile read_npy(const fs::path& path) {
   NpyFile f;
   f.bytes = slurp(path);
   EXPECT_EQ(f.bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
-  const std::size_t length = static_cast<unsigned char>(f.bytes[8]) + 256u * static_cast<unsigned char>(f.bytes[9]);
+  const std::size_t length =
+      static_cast<unsigned char>(f.bytes[8]) + 256u * static_cast<unsigned char>(f.bytes[9]);
   f.data = 10 + length;
   EXPECT_EQ(f.data % 64, 0u);
   const std::string header = f.bytes.substr(10, length);
@@ -272,11 +301,16 @@ NpyFile read_npy(const fs::path& path) {
   EXPECT_NE(shape, std::string::npos) << header;
   f.rows = std::stoul(header.substr(shape + 10));
   // descr: a list of ('name', 'type') pairs.
-  for (std::size_t at = header.find("('"); at != std::string::npos; at = header.find("('", at + 1)) {
+  for (std::size_t at = header.find("('"); at != std::string::npos;
+       at = header.find("('", at + 1)) {
     const std::size_t name_end = header.find("', '", at), type_end = header.find("')", name_end);
-    NpyFile::Field field{header.substr(at + 2, name_end - at - 2), header.substr(name_end + 4, type_end - name_end - 4)};
-    field.size = field.type == "<f8" ? 8 : field.type == "|b1" ? 1 : std::stoul(field.type.substr(2));
-    EXPECT_TRUE(field.type == "<f8" || field.type == "|b1" || field.type.rfind("|S", 0) == 0) << field.type;
+    NpyFile::Field field{header.substr(at + 2, name_end - at - 2),
+                         header.substr(name_end + 4, type_end - name_end - 4)};
+    field.size = field.type == "<f8"   ? 8
+                 : field.type == "|b1" ? 1
+                                       : std::stoul(field.type.substr(2));
+    EXPECT_TRUE(field.type == "<f8" || field.type == "|b1" || field.type.rfind("|S", 0) == 0)
+        << field.type;
     field.offset = f.record;
     f.record += field.size;
     f.fields.push_back(field);
@@ -333,9 +367,10 @@ TEST(Cli, SweepNpyHoldsTheCsvCells) {
   const fs::path dir = fs::temp_directory_path();
   // The step leaves the polyline (no-pose rows); the cylinders give body contacts and open
   // support intervals.
-  for (const std::string& args : {"sweep " + example("step.yaml") + " --q -2:2:201",
-                                  "sweep " + example("cylinders_case2.yaml") + " --q -0.3:0.5:301",
-                                  "sweep " + example("step.yaml") + " --q -2:2:51 --columns feasible,q,seed_case,margin"}) {
+  for (const std::string& args :
+       {"sweep " + example("step.yaml") + " --q -2:2:201",
+        "sweep " + example("cylinders_case2.yaml") + " --q -0.3:0.5:301",
+        "sweep " + example("step.yaml") + " --q -2:2:51 --columns feasible,q,seed_case,margin"}) {
     SCOPED_TRACE(args);
     const fs::path csv = dir / "footing_npy_check.csv", npy = dir / "footing_npy_check.npy";
     ASSERT_EQ(run(args + " --quiet --out " + csv.string()).code, 0);
@@ -346,7 +381,8 @@ TEST(Cli, SweepNpyHoldsTheCsvCells) {
 
 TEST(Cli, MapNpyHoldsTheCsvCellsAndItsShardsConcatenate) {
   const fs::path dir = fs::temp_directory_path();
-  const std::string base = "map " + example("step.yaml") + " --q -2:2:41 --vary robot.leg_lengths[1]=0.05:0.2:5 --quiet ";
+  const std::string base = "map " + example("step.yaml") +
+                           " --q -2:2:41 --vary robot.leg_lengths[1]=0.05:0.2:5 --quiet ";
   const fs::path csv = dir / "footing_map_check.csv", npy = dir / "footing_map_check.npy";
   ASSERT_EQ(run(base + "--out " + csv.string()).code, 0);
   ASSERT_EQ(run(base + "--threads 2 --out " + npy.string()).code, 0);
@@ -364,14 +400,17 @@ TEST(Cli, PoseJsonHasTheDocumentedShape) {
   const Outcome r = run("pose " + example("zigzag_valley.yaml") + " --format json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"q", "status", "message", "pose", "contacts", "body_contact", "seed_case", "statics"})
+  for (const char* k :
+       {"q", "status", "message", "pose", "contacts", "body_contact", "seed_case", "statics"})
     EXPECT_TRUE(j.contains(k)) << k;
   for (const char* k : {"pitch", "com", "hips", "feet"}) EXPECT_TRUE(j["pose"].contains(k)) << k;
   for (const auto& c : j["contacts"])
-    for (const char* k : {"feature", "point", "normal", "tangent_angle"}) EXPECT_TRUE(c.contains(k)) << k;
+    for (const char* k : {"feature", "point", "normal", "tangent_angle"})
+      EXPECT_TRUE(c.contains(k)) << k;
   const auto& s = j["statics"];
-  for (const char* k : {"vertical", "mu_star", "lambda_at_mu_star", "mu", "feasible", "lambda_interval",
-                        "support_interval", "margin", "legs", "dV", "d2V", "critical_tilt"})
+  for (const char* k :
+       {"vertical", "mu_star", "lambda_at_mu_star", "mu", "feasible", "lambda_interval",
+        "support_interval", "margin", "legs", "dV", "d2V", "critical_tilt"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_TRUE(s["vertical"].contains("forces"));
   EXPECT_TRUE(s["vertical"].contains("mu_required"));
@@ -381,7 +420,8 @@ TEST(Cli, PoseJsonHasTheDocumentedShape) {
   EXPECT_NEAR(s["vertical"]["mu_required"].get<double>(), std::tan(std::numbers::pi / 6), 1e-9);
   EXPECT_LT(s["mu_star"].get<double>(), 0.1);
   // Per-foot friction is reported as pairs.
-  const Outcome pf = run("pose " + example("zigzag_valley.yaml") + " --set robot.friction.static=[0.6,0.8] --format json");
+  const Outcome pf = run("pose " + example("zigzag_valley.yaml") +
+                         " --set robot.friction.static=[0.6,0.8] --format json");
   const auto jp = nlohmann::json::parse(pf.out);
   EXPECT_EQ(jp["statics"]["mu"].size(), 2u);
   EXPECT_EQ(jp["statics"]["mu_star"].size(), 2u);
@@ -389,9 +429,13 @@ TEST(Cli, PoseJsonHasTheDocumentedShape) {
 
 TEST(Cli, MapAndDrawWriteTheirFiles) {
   const fs::path dir = fs::temp_directory_path();
-  const fs::path csv = dir / "footing_map.csv", svg = dir / "footing_map.svg", fbd = dir / "footing_fbd.svg";
-  ASSERT_EQ(run("map " + example("slope_equal_legs.yaml") + " --q -0.1:0.1:5 --vary robot.leg_lengths=0.05:0.15:3 --quiet --out " +
-                csv.string()).code, 0);
+  const fs::path csv = dir / "footing_map.csv", svg = dir / "footing_map.svg",
+                 fbd = dir / "footing_fbd.svg";
+  ASSERT_EQ(
+      run("map " + example("slope_equal_legs.yaml") +
+          " --q -0.1:0.1:5 --vary robot.leg_lengths=0.05:0.15:3 --quiet --out " + csv.string())
+          .code,
+      0);
   std::ifstream in(csv);
   std::string line;
   int rows = 0;
@@ -402,11 +446,14 @@ TEST(Cli, MapAndDrawWriteTheirFiles) {
     // On a slope with equal legs and G between the feet, μ* = tan θ whatever the leg length.
     const auto fields = line.find(",ok,");
     ASSERT_NE(fields, std::string::npos) << line;
-    EXPECT_NEAR(std::stod(line.substr(fields + 4)), std::tan(20 * std::numbers::pi / 180), 1e-12) << line;
+    EXPECT_NEAR(std::stod(line.substr(fields + 4)), std::tan(20 * std::numbers::pi / 180), 1e-12)
+        << line;
   }
   EXPECT_EQ(rows, 15);
-  ASSERT_EQ(run("map " + example("sinusoid.yaml") + " --q 0:0.4:9 --vary terrain.amplitude=0.0:0.03:4 --quiet --out " +
-                svg.string()).code, 0);
+  ASSERT_EQ(run("map " + example("sinusoid.yaml") +
+                " --q 0:0.4:9 --vary terrain.amplitude=0.0:0.03:4 --quiet --out " + svg.string())
+                .code,
+            0);
   EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
   ASSERT_EQ(run("draw " + example("cylinders_case2.yaml") + " --out " + fbd.string()).code, 0);
   const std::string d = slurp(fbd);
@@ -419,7 +466,8 @@ TEST(Cli, ScenarioDocsAreGeneratedFromTheParsersFieldList) {
   ASSERT_EQ(r.code, 0);
   EXPECT_EQ(r.out, slurp(std::string(FOOTING_SOURCE_DIR) + "/docs/scenario.md"))
       << "regenerate: ./build/release/footing scenario-keys > docs/scenario.md";
-  for (const char* key : {"robot.spine_length", "robot.friction.static", "terrain.harmonics", "terrain.discs", "q"})
+  for (const char* key :
+       {"robot.spine_length", "robot.friction.static", "terrain.harmonics", "terrain.discs", "q"})
     EXPECT_NE(r.out.find(std::string("`") + key + "`"), std::string::npos) << key;
 }
 
@@ -429,24 +477,28 @@ TEST(Cli, OneFootsValueOfAPair) {
   const auto j = nlohmann::json::parse(r.out);
   // Foot B at distance L_AB = √(Ls² + (L2 − L1)²) from foot A.
   const auto& f = j["pose"]["feet"];
-  EXPECT_NEAR(std::hypot(f[1][0].get<double>() - f[0][0].get<double>(), f[1][1].get<double>() - f[0][1].get<double>()),
+  EXPECT_NEAR(std::hypot(f[1][0].get<double>() - f[0][0].get<double>(),
+                         f[1][1].get<double>() - f[0][1].get<double>()),
               std::hypot(0.30, 0.05), 1e-10);
 }
 
 TEST(Cli, SimulateJsonHasTheDocumentedShape) {
   const Outcome r = run("simulate " + example("slope_equal_legs.yaml") +
-                        " --set robot.friction.static=0.2 --set robot.friction.kinetic=0.1 --t-end 0.3 --samples-every 0.1 --format json");
+                        " --set robot.friction.static=0.2 --set robot.friction.kinetic=0.1 --t-end "
+                        "0.3 --samples-every 0.1 --format json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "completed");
   ASSERT_EQ(j["samples"].size(), 4u);  // t = 0, 0.1, 0.2, 0.3
   for (const auto& s : j["samples"])
-    for (const char* k : {"t", "q", "v", "normal_forces", "energy"}) EXPECT_TRUE(s.contains(k)) << k;
+    for (const char* k : {"t", "q", "v", "normal_forces", "energy"})
+      EXPECT_TRUE(s.contains(k)) << k;
   ASSERT_GE(j["events"].size(), 2u);
   EXPECT_EQ(j["events"].front()["kind"], "slide");
   EXPECT_EQ(j["events"].back()["kind"], "end_time");
   // Downhill from rest: q(t) = ½·q̈·t², q̈ = −g·(sin θ − μ_k cos θ)·cos θ (MODEL.md §7).
-  const double th = 20 * std::numbers::pi / 180, qdd = -9.81 * (std::sin(th) - 0.1 * std::cos(th)) * std::cos(th);
+  const double th = 20 * std::numbers::pi / 180,
+               qdd = -9.81 * (std::sin(th) - 0.1 * std::cos(th)) * std::cos(th);
   EXPECT_NEAR(j["samples"][3]["q"].get<double>(), 0.5 * qdd * 0.09, 1e-9);
   const fs::path csv = fs::temp_directory_path() / "footing_sim.csv";
   ASSERT_EQ(run("simulate --t-end 0.1 --out " + csv.string()).code, 0);

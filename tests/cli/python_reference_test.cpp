@@ -12,8 +12,9 @@ namespace {
 const std::string kPython = "/usr/bin/python3";
 
 std::string compare(const std::string& args, int* code) {
-  return footing::test::capture(kPython + " " + FOOTING_SOURCE_DIR + "/bench/reference/compare.py --footing " +
-                                    FOOTING_BINARY_DIR + "/footing --check-only " + args + " 2>&1",
+  return footing::test::capture(kPython + " " + FOOTING_SOURCE_DIR +
+                                    "/bench/reference/compare.py --footing " + FOOTING_BINARY_DIR +
+                                    "/footing --check-only " + args + " 2>&1",
                                 code);
 }
 
@@ -37,14 +38,13 @@ TEST(PythonReference, AgreesWithFootingSweep) {
 
 TEST(PythonReference, AWrongFootingValueFails) {
   // Each just above its tolerance: 1e-10 m or rad, 1e-9 for friction, 1e-9 m·g for forces.
-  for (const std::string perturb : {"pitch=2e-10", "contact_B_x=2e-10", "contact_B_y=-2e-10",
-                                    "vertical_mu_required=2e-9", "mu_star_A=2e-9",
-                                    "lambda_at_mu_star=2e-8", "lambda_hi=-2e-8"}) {
+  for (const std::string perturb :
+       {"pitch=2e-10", "contact_B_x=2e-10", "contact_B_y=-2e-10", "vertical_mu_required=2e-9",
+        "mu_star_A=2e-9", "lambda_at_mu_star=2e-8", "lambda_hi=-2e-8"}) {
     int code = -1;
-    const std::string out =
-        compare("--poses 21 --case " + std::string(FOOTING_SOURCE_DIR) + "/examples/sinusoid.yaml=0:0.4 --perturb " +
-                    perturb,
-                &code);
+    const std::string out = compare("--poses 21 --case " + std::string(FOOTING_SOURCE_DIR) +
+                                        "/examples/sinusoid.yaml=0:0.4 --perturb " + perturb,
+                                    &code);
     SCOPED_TRACE(perturb);
     EXPECT_EQ(code, 3) << out;
     const std::string column = perturb.substr(0, perturb.find('='));

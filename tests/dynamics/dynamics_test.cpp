@@ -1363,8 +1363,8 @@ TEST(Events, LiftOffOverACrestAtTheReferenceTime) {
 
 // The steep sinusoid on which B's branch ends while sliding from rest at q0 = 0.105.
 ModelSpec branch_end_spec() {
-  return make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01, {0.0, 0.0}, {0.0, 0.0},
-                   {0.0, 0.0});
+  return make_spec(SinusoidSpec{0.12, 0.3, 0.0, 0.06}, 0.2, {0.10, 0.20}, 1.0, 0.01, {0.0, 0.0},
+                   {0.0, 0.0}, {0.0, 0.0});
 }
 
 // The end of B's branch. On the steep sinusoid A = 0.12, T = 0.3 (slopes up to 2.5) with

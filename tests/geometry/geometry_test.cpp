@@ -27,7 +27,8 @@ TEST(PolarAngle, AgreesWithAtan2ToTwoUlpsInEveryOctant) {
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-30, 30);
   for (int i = 0; i < 200000; ++i) {
-    const double y = std::ldexp(mantissa(rng), exponent(rng)), x = std::ldexp(mantissa(rng), exponent(rng));
+    const double y = std::ldexp(mantissa(rng), exponent(rng)),
+                 x = std::ldexp(mantissa(rng), exponent(rng));
     const double want = std::atan2(y, x), got = polar_angle(y, x);
     ASSERT_LE(std::abs(got - want), kUlps * ulp(want)) << "y = " << y << ", x = " << x;
   }
@@ -35,9 +36,9 @@ TEST(PolarAngle, AgreesWithAtan2ToTwoUlpsInEveryOctant) {
 
 TEST(PolarAngle, KeepsAtan2sConventionsOnTheAxesAndAtInfinity) {
   // On the axes and the diagonals the result is the correctly rounded angle itself.
-  const double cases[][2] = {{0.0, 1.0},  {-0.0, 1.0}, {0.0, -1.0}, {-0.0, -1.0}, {1.0, 0.0},
-                             {-1.0, 0.0}, {1.0, -0.0}, {0.0, 0.0},  {-0.0, 0.0}, {0.0, -0.0},
-                             {-0.0, -0.0}, {1.0, 1.0}, {-2.0, -2.0}, {kInf, 1.0}, {1.0, -kInf},
+  const double cases[][2] = {{0.0, 1.0},   {-0.0, 1.0},    {0.0, -1.0},  {-0.0, -1.0}, {1.0, 0.0},
+                             {-1.0, 0.0},  {1.0, -0.0},    {0.0, 0.0},   {-0.0, 0.0},  {0.0, -0.0},
+                             {-0.0, -0.0}, {1.0, 1.0},     {-2.0, -2.0}, {kInf, 1.0},  {1.0, -kInf},
                              {kInf, kInf}, {-kInf, -kInf}, {3.0, kInf}};
   for (const auto& [y, x] : cases) {
     const double want = std::atan2(y, x), got = polar_angle(y, x);
@@ -67,8 +68,9 @@ constexpr double kTrigUlps = 2.0;
 // where it is smaller, so that zeros compare absolutely).
 double trig_ulps(double got, long double exact) {
   const double e = static_cast<double>(exact);
-  const double ulp = std::max(std::nextafter(std::abs(e), std::numeric_limits<double>::infinity()) - std::abs(e),
-                              std::numeric_limits<double>::denorm_min());
+  const double ulp =
+      std::max(std::nextafter(std::abs(e), std::numeric_limits<double>::infinity()) - std::abs(e),
+               std::numeric_limits<double>::denorm_min());
   return static_cast<double>(std::abs(static_cast<long double>(got) - exact)) / ulp;
 }
 
@@ -115,10 +117,12 @@ TEST(SinCos, SmallAnglesZeroAndTheFallback) {
 }
 
 TEST(SinCos, SineSquaredPlusCosineSquaredIsOne) {
-  // An invariant the terrains' jets rely on: h′ and h‴ come from the same cosine as h from the sine.
+  // An invariant the terrains' jets rely on: h′ and h‴ come from the same cosine as h from the
+  // sine.
   for (double u = -20; u <= 20; u += 0.0137) {
     const SinCos sc = sin_cos(u);
-    EXPECT_NEAR(sc.sin * sc.sin + sc.cos * sc.cos, 1.0, 4 * std::numeric_limits<double>::epsilon()) << u;
+    EXPECT_NEAR(sc.sin * sc.sin + sc.cos * sc.cos, 1.0, 4 * std::numeric_limits<double>::epsilon())
+        << u;
   }
 }
 

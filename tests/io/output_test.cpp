@@ -32,9 +32,10 @@ std::vector<std::string> every_column() {
 // Calls f(name, model, q) at 21 places of foot A around each example's own q.
 template <class F>
 void over_examples(const F& f) {
-  test::for_each_example([&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
-    for (int i = 0; i <= 20; ++i) f(path.filename().string(), m, sc.q - 0.1 + 0.01 * i);
-  });
+  test::for_each_example(
+      [&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
+        for (int i = 0; i <= 20; ++i) f(path.filename().string(), m, sc.q - 0.1 + 0.01 * i);
+      });
 }
 
 // Each column asked for alone, as CSV and as a .npy record (where +inf and NaN differ), is the

@@ -101,7 +101,8 @@ TEST(IsolateRoots, EachEndDecidesTheHalfNearerIt) {
       isolate_roots(f, 0.0, 1.0, {k * k, k * k * k}, 1e-9, got);
       EXPECT_TRUE(got.empty()) << "k = " << k << ", c = " << c;
       const long centres = centre_only_evaluations(reference, 0.0, 1.0, k * k, k * k * k);
-      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres)) << "k = " << k << ", c = " << c << ": " << centres << " centres";
+      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres))
+          << "k = " << k << ", c = " << c << ": " << centres << " centres";
     }
 }
 
@@ -116,7 +117,8 @@ TEST(IsolateRoots, HalleyStopsWhenItsErrorBoundIsBelowRounding) {
       std::vector<double> got;
       isolate_roots(f, root - 0.3 / k, root + 0.2 / k, {k * k, k * k * k}, 1e-9, got);
       ASSERT_EQ(got.size(), 1u) << "k = " << k << ", c = " << c;
-      EXPECT_NEAR(got[0], root, 4e-16 * std::max(std::abs(root), 1 / k)) << "k = " << k << ", c = " << c;
+      EXPECT_NEAR(got[0], root, 4e-16 * std::max(std::abs(root), 1 / k))
+          << "k = " << k << ", c = " << c;
       EXPECT_LE(f.calls, 5) << "k = " << k << ", c = " << c;
     }
 }
@@ -138,7 +140,8 @@ TEST(IsolateRoots, FindsADoubleRoot) {
       for (double n = -2; n <= 2; ++n)
         if (std::abs(r + n * kPi) <= 3.0) want.push_back(r + n * kPi);
       ASSERT_EQ(got.size(), want.size()) << "r = " << r;
-      for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(got[i], want[i], kDoubleRootTol) << "r = " << r;
+      for (std::size_t i = 0; i < want.size(); ++i)
+        EXPECT_NEAR(got[i], want[i], kDoubleRootTol) << "r = " << r;
     }
 }
 
@@ -154,8 +157,10 @@ TEST(IsolateRoots, KeepsEveryRootWhereTheGuardIsNotPositive) {
     std::vector<double> got;
     isolate_roots(f, 0.5, 13.0, {1.0, kInf, {1.0, 0.0}, {1.0, kInf}}, 1e-9, got);
     for (double want : {kPi, 3 * kPi}) {
-      const bool found = std::any_of(got.begin(), got.end(), [&](double x) { return std::abs(x - want) < kRootTol * want; });
-      EXPECT_TRUE(found) << "root " << want << " with the guard's " << (local ? "local" : "global") << " bound";
+      const bool found = std::any_of(
+          got.begin(), got.end(), [&](double x) { return std::abs(x - want) < kRootTol * want; });
+      EXPECT_TRUE(found) << "root " << want << " with the guard's " << (local ? "local" : "global")
+                         << " bound";
     }
     // Only roots: |sin x| within a few ulps of x.
     for (double x : got) EXPECT_LE(std::abs(std::sin(x)), 4e-16 * x) << x;
@@ -170,7 +175,8 @@ TEST(IsolateRoots, WithinKeepsTheWholeSearchsCellsAndBitsAndEvaluatesLess) {
   int with_roots = 0;
   for (double k : {7.3, 60.0})
     for (double c : {0.3, -0.77})
-      for (const auto& [lo, hi] : {std::pair{0.21, 0.83}, std::pair{-1.3, -0.9}, std::pair{2.0, 5.0}}) {
+      for (const auto& [lo, hi] :
+           {std::pair{0.21, 0.83}, std::pair{-1.3, -0.9}, std::pair{2.0, 5.0}}) {
         const double a = -1.3, b = 2.9;
         const Counted whole_f{k, c, true}, within_f{k, c, true};
         const Certificate cert{k * k, k * k * k};
@@ -181,16 +187,23 @@ TEST(IsolateRoots, WithinKeepsTheWholeSearchsCellsAndBitsAndEvaluatesLess) {
         with_roots += want.empty() ? 0 : 1;
         for (double r : want) {
           const auto near = [&](const std::vector<double>& v) {
-            return std::find_if(v.begin(), v.end(), [&](double x) { return std::abs(x - r) < kRootTol * std::max(1.0, std::abs(r)); });
+            return std::find_if(v.begin(), v.end(), [&](double x) {
+              return std::abs(x - r) < kRootTol * std::max(1.0, std::abs(r));
+            });
           };
           const auto in_whole = near(whole), in_within = near(within);
           ASSERT_NE(in_whole, whole.end()) << r;
-          ASSERT_NE(in_within, within.end()) << "root " << r << " in [" << lo << ", " << hi << "] kept";
-          EXPECT_EQ(bits(*in_within), bits(*in_whole)) << "root " << r << ": the same bracket, the same bits";
+          ASSERT_NE(in_within, within.end())
+              << "root " << r << " in [" << lo << ", " << hi << "] kept";
+          EXPECT_EQ(bits(*in_within), bits(*in_whole))
+              << "root " << r << ": the same bracket, the same bits";
         }
         for (double x : within)
-          EXPECT_TRUE(std::any_of(whole.begin(), whole.end(), [&](double y) { return bits(x) == bits(y); })) << x;
-        EXPECT_LT(within_f.calls, whole_f.calls) << "k = " << k << ", c = " << c << ", [" << lo << ", " << hi << "]";
+          EXPECT_TRUE(std::any_of(whole.begin(), whole.end(), [&](double y) {
+            return bits(x) == bits(y);
+          })) << x;
+        EXPECT_LT(within_f.calls, whole_f.calls)
+            << "k = " << k << ", c = " << c << ", [" << lo << ", " << hi << "]";
       }
   EXPECT_GE(with_roots, 10) << "of 12 windows, these hold roots";
   // A window beside [a, b] costs nothing, not even the ends.
@@ -208,9 +221,11 @@ TEST(DipsBelow, EachEndDecidesTheHalfNearerIt) {
     for (double delta : {1e-3, 1e-4}) {
       const double c = 0.3;
       const Counted f{k, c, true}, reference{k, -1 - delta, true};
-      EXPECT_FALSE(dips_below(f, 0.0, 1.0, {k * k, k * k * k}, -1 - c - delta, 1e-9)) << "k = " << k;
+      EXPECT_FALSE(dips_below(f, 0.0, 1.0, {k * k, k * k * k}, -1 - c - delta, 1e-9))
+          << "k = " << k;
       const long centres = centre_only_evaluations(reference, 0.0, 1.0, k * k, k * k * k);
-      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres)) << "k = " << k << ", delta = " << delta << ": " << centres << " centres";
+      EXPECT_LE(static_cast<double>(f.calls), 0.93 * static_cast<double>(2 + centres))
+          << "k = " << k << ", delta = " << delta << ": " << centres << " centres";
     }
 }
 
@@ -238,8 +253,10 @@ TEST(ClearOf, DecidesTheLeastOfAbsFJustAboveOrBelowTheMargin) {
     };
     const Certificate cert{1.0, local ? 1.0 : kInf};
     for (double d : {1e-3, 1e-6}) {
-      EXPECT_TRUE(clear_of(lifted, 0.0, 10.0, cert, 0.5 - d, 1e-12)) << "local " << local << ", margin 0.5 − " << d;
-      EXPECT_FALSE(clear_of(lifted, 0.0, 10.0, cert, 0.5 + d, 1e-12)) << "local " << local << ", margin 0.5 + " << d;
+      EXPECT_TRUE(clear_of(lifted, 0.0, 10.0, cert, 0.5 - d, 1e-12))
+          << "local " << local << ", margin 0.5 − " << d;
+      EXPECT_FALSE(clear_of(lifted, 0.0, 10.0, cert, 0.5 + d, 1e-12))
+          << "local " << local << ", margin 0.5 + " << d;
     }
     const auto crossing = [local](double x) {
       ValueSlope v{std::sin(x) - 0.2 * (x - 3), std::cos(x) - 0.2};
@@ -249,7 +266,8 @@ TEST(ClearOf, DecidesTheLeastOfAbsFJustAboveOrBelowTheMargin) {
     EXPECT_FALSE(clear_of(crossing, 0.0, 10.0, cert, 1e-9, 1e-12)) << "local " << local;
     // An empty interval has nothing to show; an end that is NaN shows nothing.
     EXPECT_TRUE(clear_of(crossing, 1.0, 0.0, cert, 1e-9, 1e-12));
-    EXPECT_FALSE(clear_of(lifted, std::numeric_limits<double>::quiet_NaN(), 10.0, cert, 0.1, 1e-12));
+    EXPECT_FALSE(
+        clear_of(lifted, std::numeric_limits<double>::quiet_NaN(), 10.0, cert, 0.1, 1e-12));
   }
 }
 
@@ -286,7 +304,8 @@ TEST(ClearOf, NeverClaimsWhatDenseSamplesContradict) {
       ValueSlope v{offset, 0.0, 0.0};
       for (int i = 0; i < 3; ++i) {
         const double u = freq[i] * x + phase[i];
-        v.f += amp[i] * std::sin(u), v.df += amp[i] * freq[i] * std::cos(u), v.d2f -= amp[i] * freq[i] * freq[i] * std::sin(u);
+        v.f += amp[i] * std::sin(u), v.df += amp[i] * freq[i] * std::cos(u),
+            v.d2f -= amp[i] * freq[i] * freq[i] * std::sin(u);
       }
       return v;
     };

@@ -372,7 +372,8 @@ double least_gap(const RefTerrain& ref, const Segment& s, double spacing, double
     if (g_cur < g_prev && g_cur <= g_next) {
       best = std::min(best, golden_min(g, u_at(i - 1), u_at(i + 1), iterations));
     }
-    if (std::min(g_cur, g_next) < cell) best = std::min(best, golden_min(g, u_at(i), u_at(i + 1), iterations));
+    if (std::min(g_cur, g_next) < cell)
+      best = std::min(best, golden_min(g, u_at(i), u_at(i + 1), iterations));
     g_prev = g_cur;
     g_cur = g_next;
   }
@@ -711,7 +712,8 @@ TEST(RestPoseSlope, OneLineInClosedFormAgreesWithTheEventWalk) {
   const auto U = [&](double a, double b) { return a + (b - a) * u01(rng); };
   for (int i = 0; i < 300; ++i) {
     const double th = U(-1.3, 1.3), q = U(-0.3, 0.3);
-    const RobotSpec r = robot(U(0.05, 0.4), U(0.02, 0.3), U(0.02, 0.3), Vec2(U(-0.05, 0.05), U(-0.05, 0.05)));
+    const RobotSpec r =
+        robot(U(0.05, 0.4), U(0.02, 0.3), U(0.02, 0.3), Vec2(U(-0.05, 0.05), U(-0.05, 0.05)));
     const double reach = std::hypot(r.spine_length, std::max(r.leg_lengths[0], r.leg_lengths[1]));
     // The kink-free vertex sits within the reach, ahead of or behind foot A.
     const double xv = q + (u01(rng) < 0.5 ? -1 : 1) * U(0.1, 0.9) * reach * std::cos(th);
@@ -889,8 +891,9 @@ TEST(RestPoseCylinders, SpineOnADiscBetweenTheHips) {
   const double r_big = 0.149;
   const RobotSpec rb = robot(0.451, 0.102, 0.153);
   const double theta_A = std::acos((q - c_A) / r_A) - kPi / 2;  // the tangent at angle φ is φ − 90°
-  const Pose p = solve_and_check({CylindersSpec{0.05, 0.1, {{-0.0374, 0.1059}, {c_A, r_A}, {big.x(), r_big}}}, rb, q},
-                                 theta_A);
+  const Pose p = solve_and_check(
+      {CylindersSpec{0.05, 0.1, {{-0.0374, 0.1059}, {c_A, r_A}, {big.x(), r_big}}}, rb, q},
+      theta_A);
   ASSERT_EQ(p.status, PoseStatus::ok);
   EXPECT_EQ(p.contacts[1].feature, Feature::spine);
   EXPECT_TRUE(p.body_contact);
@@ -914,7 +917,8 @@ TEST(RestPoseCylinders, HipBehindThePivotOfARobotTurnedOver) {
   const RobotSpec rb = robot(0.037, 0.158, 0.157);
   const double theta_A = std::acos((q - c_A) / r_A) - kPi / 2;
   const Pose p = solve_and_check(
-      {CylindersSpec{0.05, 0.1, {{behind.x(), r_behind}, {-0.6089, 0.025}, {c_A, r_A}}}, rb, q}, theta_A);
+      {CylindersSpec{0.05, 0.1, {{behind.x(), r_behind}, {-0.6089, 0.025}, {c_A, r_A}}}, rb, q},
+      theta_A);
   ASSERT_EQ(p.status, PoseStatus::ok);
   EXPECT_GT(p.pitch, kPi / 2) << "turned over";
   EXPECT_EQ(p.contacts[1].feature, Feature::spine);
@@ -1352,16 +1356,17 @@ TEST(RestPoseWorkspace, ReusedAcrossPosesAndTerrainsSolvesAsAFreshOne) {
   // Jumps of about a period: as many pieces, shifted.
   for (const Model& m : models)
     for (int i = 0; i <= 100; ++i)
-      for (double jump : {0.0, 0.15, 0.25, 0.4}) expect_as_fresh(m, shared, -0.2 + 0.003 * i + jump, poses);
+      for (double jump : {0.0, 0.15, 0.25, 0.4})
+        expect_as_fresh(m, shared, -0.2 + 0.003 * i + jump, poses);
   EXPECT_GT(poses, 3000);
 }
 
 TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
   // On an analytic terrain a fine sweep's tangency searches and hips' searches are shown clear
-  // with room for the next poses, which then skip them. Through a period of the seed's sinusoid, of the Fourier
-  // zig-zag, and of a steep sinusoid on which the spine and the legs' sides rest for some q (the
-  // searches then find what holds the pose, and the room must not hide it): every pose as a fresh
-  // workspace solves it, bit for bit, and most searches spared.
+  // with room for the next poses, which then skip them. Through a period of the seed's sinusoid, of
+  // the Fourier zig-zag, and of a steep sinusoid on which the spine and the legs' sides rest for
+  // some q (the searches then find what holds the pose, and the room must not hide it): every pose
+  // as a fresh workspace solves it, bit for bit, and most searches spared.
   struct Case {
     TerrainSpec terrain;
     RobotSpec robot;
@@ -1426,11 +1431,13 @@ TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
     int poses = 0, ok = 0, spared = 0, hips_spared = 0;
     for (int i = 0; i < 400; ++i) {
       const double q = 0.3 * i / 400;
-      for (double jump : {-9e-4, -6e-4, -4e-4, -3e-4, -2e-4, -1e-4, -5e-5, 5e-5, 1e-4, 2e-4, 3e-4, 4e-4, 6e-4, 9e-4}) {
+      for (double jump : {-9e-4, -6e-4, -4e-4, -3e-4, -2e-4, -1e-4, -5e-5, 5e-5, 1e-4, 2e-4, 3e-4,
+                          4e-4, 6e-4, 9e-4}) {
         Workspace shared;
         rest_pose(m, shared, q - jump - 1e-7);
         rest_pose(m, shared, q - jump);
-        const long before = shared.tangency_searches_spared, hips_before = shared.hip_searches_spared;
+        const long before = shared.tangency_searches_spared,
+                   hips_before = shared.hip_searches_spared;
         expect_as_fresh(m, shared, q, poses);
         Workspace fresh;
         ok += rest_pose(m, fresh, q).status == PoseStatus::ok;
@@ -1512,7 +1519,8 @@ TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
   const Ld a = s.amplitude, w = 2 * std::numbers::pi_v<Ld> / s.period, c = s.offset;
   const auto h = [&](Ld x) { return a * std::sin(w * x) + c; };
   const auto dh = [&](Ld x) { return a * w * std::cos(w * x); };
-  const Ld bx = Ls, by = L1 - L2;  // tip B from tip A in the body frame: the legs square to the spine
+  const Ld bx = Ls,
+           by = L1 - L2;  // tip B from tip A in the body frame: the legs square to the spine
   int checked = 0;
   for (int i = 0; i <= 1000; ++i) {
     const double q = 0.4 * i / 1000;
@@ -1527,7 +1535,8 @@ TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
       const Ld df = cb * bx - sb * by + dh(xb) * (sb * bx + cb * by);
       beta -= f / df;
     }
-    EXPECT_LE(static_cast<double>(std::abs(static_cast<Ld>(p.pitch) - beta)), kPitchRounding) << "q = " << q;
+    EXPECT_LE(static_cast<double>(std::abs(static_cast<Ld>(p.pitch) - beta)), kPitchRounding)
+        << "q = " << q;
     ++checked;
   }
   EXPECT_GT(checked, 900);
@@ -1861,7 +1870,6 @@ TEST_P(RestPoseProperty, NeverPenetratesRestsOnTheTerrainAndMatchesTheBruteForce
   RecordProperty("summary", o.str());
   std::printf("%s\n", o.str().c_str());
 }
-
 
 INSTANTIATE_TEST_SUITE_P(AllKinds, RestPoseProperty,
                          ::testing::Values(RandomKind::flat, RandomKind::slope, RandomKind::zigzag,

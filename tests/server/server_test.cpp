@@ -1,18 +1,18 @@
 // The viewer's server: its API answers with the command line's documents and messages, it serves
 // nothing but the page, it survives hostile requests, and the page works in a real browser.
+#include "footing/server.hpp"
+
 #include <arpa/inet.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
-
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,7 +25,6 @@
 #include <regex>
 #include <thread>
 
-#include "footing/server.hpp"
 #include "support/process.hpp"
 
 namespace {
@@ -37,7 +36,9 @@ using footing::test::capture;
 
 std::string cli() { return std::string(FOOTING_BINARY_DIR) + "/footing"; }
 
-std::string shell_quote(const std::string& s) { return "'" + std::regex_replace(s, std::regex("'"), "'\\''") + "'"; }
+std::string shell_quote(const std::string& s) {
+  return "'" + std::regex_replace(s, std::regex("'"), "'\\''") + "'";
+}
 
 std::string cli_sets(const std::vector<std::string>& sets) {
   std::string s;
@@ -49,7 +50,8 @@ const footing::ViewerBase kBase{};
 
 TEST(Api, PoseIsTheCommandLinesDocument) {
   const std::vector<std::string> sets = {"terrain.type=zigzag", "robot.leg_lengths[1]=0.14"};
-  const auto r = footing::handle_request("POST", "/api/pose", json{{"set", sets}, {"q", 0.07}}.dump(), kBase);
+  const auto r =
+      footing::handle_request("POST", "/api/pose", json{{"set", sets}, {"q", 0.07}}.dump(), kBase);
   ASSERT_EQ(r.status, 200) << r.body;
   const json api = json::parse(r.body);
   const json cmd = json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(sets)));
@@ -58,7 +60,9 @@ TEST(Api, PoseIsTheCommandLinesDocument) {
 
 TEST(Api, SweepIsTheCommandLinesDocument) {
   const std::vector<std::string> sets = {"terrain.type=sinusoid"};
-  const auto r = footing::handle_request("POST", "/api/sweep", json{{"set", sets}, {"from", 0.0}, {"to", 0.2}, {"count", 5}}.dump(), kBase);
+  const auto r = footing::handle_request(
+      "POST", "/api/sweep", json{{"set", sets}, {"from", 0.0}, {"to", 0.2}, {"count", 5}}.dump(),
+      kBase);
   ASSERT_EQ(r.status, 200) << r.body;
   const fs::path out = fs::temp_directory_path() / "footing_api_sweep.json";
   capture(cli() + " sweep --q 0:0.2:5 --quiet --out " + out.string() + cli_sets(sets));
@@ -69,28 +73,42 @@ TEST(Api, SweepIsTheCommandLinesDocument) {
 TEST(Api, ViewIsThePoseTheDiagramAndTheSweepInOne) {
   const std::vector<std::string> sets = {"terrain.type=zigzag", "robot.leg_lengths[1]=0.14"};
   const auto r = footing::handle_request(
-      "POST", "/api/view", json{{"set", sets}, {"q", 0.07}, {"sweep", {{"from", 0.0}, {"to", 0.25}, {"count", 6}}}}.dump(), kBase);
+      "POST", "/api/view",
+      json{{"set", sets}, {"q", 0.07}, {"sweep", {{"from", 0.0}, {"to", 0.25}, {"count", 6}}}}
+          .dump(),
+      kBase);
   ASSERT_EQ(r.status, 200) << r.body;
   const json view = json::parse(r.body);
-  EXPECT_EQ(view["pose"], json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(sets))));
-  EXPECT_EQ(view["svg"], footing::handle_request("POST", "/api/draw", json{{"set", sets}, {"q", 0.07}}.dump(), kBase).body);
-  const json docs = json::parse(
-      footing::handle_request("POST", "/api/sweep", json{{"set", sets}, {"from", 0.0}, {"to", 0.25}, {"count", 6}}.dump(), kBase).body);
+  EXPECT_EQ(view["pose"],
+            json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(sets))));
+  EXPECT_EQ(view["svg"], footing::handle_request("POST", "/api/draw",
+                                                 json{{"set", sets}, {"q", 0.07}}.dump(), kBase)
+                             .body);
+  const json docs =
+      json::parse(footing::handle_request(
+                      "POST", "/api/sweep",
+                      json{{"set", sets}, {"from", 0.0}, {"to", 0.25}, {"count", 6}}.dump(), kBase)
+                      .body);
   ASSERT_EQ(view["sweep"].size(), docs.size());
   for (std::size_t i = 0; i < docs.size(); ++i) {
     EXPECT_EQ(view["sweep"][i][0], docs[i]["q"]) << i;
     EXPECT_EQ(view["sweep"][i][1], docs[i]["statics"]["mu_star"]) << i;
     EXPECT_EQ(view["sweep"][i][2], docs[i]["statics"]["vertical"]["mu_required"]) << i;
   }
-  EXPECT_FALSE(json::parse(footing::handle_request("POST", "/api/view", R"({"q": 0.1})", kBase).body).contains("sweep"));
+  EXPECT_FALSE(
+      json::parse(footing::handle_request("POST", "/api/view", R"({"q": 0.1})", kBase).body)
+          .contains("sweep"));
   EXPECT_EQ(footing::handle_request("POST", "/api/view", R"({"sweep": 5})", kBase).status, 400);
-  EXPECT_EQ(footing::handle_request("POST", "/api/view", R"({"sweep": {"count": 100000}})", kBase).status, 400);
+  EXPECT_EQ(
+      footing::handle_request("POST", "/api/view", R"({"sweep": {"count": 100000}})", kBase).status,
+      400);
 }
 
 TEST(Api, ScenarioGivesThePageTheServersFileAndDefaultStartsAfresh) {
   const fs::path file = fs::path(FOOTING_SOURCE_DIR) / "examples" / "sinusoid.yaml";
   std::ifstream in(file);
-  const footing::ViewerBase base{std::string(std::istreambuf_iterator<char>(in), {}), file.string(), file.parent_path()};
+  const footing::ViewerBase base{std::string(std::istreambuf_iterator<char>(in), {}), file.string(),
+                                 file.parent_path()};
   const auto r = footing::handle_request("POST", "/api/scenario", "{}", base);
   ASSERT_EQ(r.status, 200) << r.body;
   const json j = json::parse(r.body);
@@ -102,23 +120,30 @@ TEST(Api, ScenarioGivesThePageTheServersFileAndDefaultStartsAfresh) {
   EXPECT_EQ(j["values"]["robot.leg_lengths[1]"], 0.12);
   EXPECT_EQ(j["values"]["robot.friction.static"], 0.6);
   EXPECT_FALSE(j["values"].contains("terrain.angle_deg"));
-  EXPECT_FALSE(json::parse(footing::handle_request("POST", "/api/scenario", "{}", kBase).body)["file"].get<bool>());
-  // The file's terrain keys do not apply to another terrain type; "base": "default" leaves them out.
+  EXPECT_FALSE(
+      json::parse(footing::handle_request("POST", "/api/scenario", "{}", kBase).body)["file"]
+          .get<bool>());
+  // The file's terrain keys do not apply to another terrain type; "base": "default" leaves them
+  // out.
   const std::vector<std::string> zigzag = {"terrain.type=zigzag", "terrain.gap=0.04"};
-  EXPECT_EQ(footing::handle_request("POST", "/api/pose", json{{"set", zigzag}}.dump(), base).status, 400);
-  const auto fresh = footing::handle_request("POST", "/api/pose", json{{"set", zigzag}, {"q", 0.07}, {"base", "default"}}.dump(), base);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", json{{"set", zigzag}}.dump(), base).status,
+            400);
+  const auto fresh = footing::handle_request(
+      "POST", "/api/pose", json{{"set", zigzag}, {"q", 0.07}, {"base", "default"}}.dump(), base);
   ASSERT_EQ(fresh.status, 200) << fresh.body;
-  EXPECT_EQ(json::parse(fresh.body), json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(zigzag))));
+  EXPECT_EQ(json::parse(fresh.body),
+            json::parse(capture(cli() + " pose --q 0.07 --format json" + cli_sets(zigzag))));
   EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"base": "mine"})", base).status, 400);
 }
 
 TEST(Api, BadValuesGetTheCommandLinesMessage) {
-  for (const std::string set : {"robot.mass=-1", "robot.leg_lengths[1]=9", "terrain.type=moon", "robot.spine_lenght=1",
-                                "terrain.period=0"}) {
+  for (const std::string set : {"robot.mass=-1", "robot.leg_lengths[1]=9", "terrain.type=moon",
+                                "robot.spine_lenght=1", "terrain.period=0"}) {
     const auto r = footing::handle_request("POST", "/api/pose", json{{"set", {set}}}.dump(), kBase);
     EXPECT_EQ(r.status, 400) << set;
     int code = 0;
-    const std::string msg = capture(cli() + " pose --set " + shell_quote(set) + " 2>&1 >/dev/null", &code);
+    const std::string msg =
+        capture(cli() + " pose --set " + shell_quote(set) + " 2>&1 >/dev/null", &code);
     EXPECT_EQ(code, 2);
     EXPECT_EQ("footing: " + json::parse(r.body)["error"].get<std::string>() + "\n", msg) << set;
   }
@@ -126,20 +151,28 @@ TEST(Api, BadValuesGetTheCommandLinesMessage) {
 
 TEST(Api, OnlyThePageAndTheApiAreServed) {
   EXPECT_EQ(footing::handle_request("GET", "/", "", kBase).status, 200);
-  EXPECT_NE(footing::handle_request("GET", "/", "", kBase).body.find("footing viewer"), std::string::npos);
-  for (const std::string path : {"/../../etc/passwd", "/etc/passwd", "/index.html/../x", "/api", "/favicon.ico", "/%2e%2e/"})
+  EXPECT_NE(footing::handle_request("GET", "/", "", kBase).body.find("footing viewer"),
+            std::string::npos);
+  for (const std::string path :
+       {"/../../etc/passwd", "/etc/passwd", "/index.html/../x", "/api", "/favicon.ico", "/%2e%2e/"})
     EXPECT_EQ(footing::handle_request("GET", path, "", kBase).status, 404) << path;
   EXPECT_EQ(footing::handle_request("GET", "/api/pose", "", kBase).status, 405);
   EXPECT_EQ(footing::handle_request("POST", "/api/pose", "{not json", kBase).status, 400);
   EXPECT_EQ(footing::handle_request("POST", "/api/pose", "[1,2]", kBase).status, 400);
-  EXPECT_EQ(footing::handle_request("POST", "/api/pose", std::string(70000, ' '), kBase).status, 413);
-  EXPECT_EQ(footing::handle_request("POST", "/api/sweep", R"({"count": 100000})", kBase).status, 400);
-  EXPECT_EQ(footing::handle_request("POST", "/api/simulate", R"({"t_end": 1e9})", kBase).status, 400);
-  EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"set": "robot.mass=2"})", kBase).status, 400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/pose", std::string(70000, ' '), kBase).status,
+            413);
+  EXPECT_EQ(footing::handle_request("POST", "/api/sweep", R"({"count": 100000})", kBase).status,
+            400);
+  EXPECT_EQ(footing::handle_request("POST", "/api/simulate", R"({"t_end": 1e9})", kBase).status,
+            400);
+  EXPECT_EQ(
+      footing::handle_request("POST", "/api/pose", R"({"set": "robot.mass=2"})", kBase).status,
+      400);
   EXPECT_EQ(footing::handle_request("POST", "/api/pose", R"({"q": "left"})", kBase).status, 400);
   // No request makes the server read a file.
   const auto file = footing::handle_request(
-      "POST", "/api/pose", R"({"set": ["terrain.type=polyline", "terrain.file=/etc/passwd"]})", kBase);
+      "POST", "/api/pose", R"({"set": ["terrain.type=polyline", "terrain.file=/etc/passwd"]})",
+      kBase);
   EXPECT_EQ(file.status, 400);
   EXPECT_EQ(json::parse(file.body)["key"], "terrain.file");
 }
@@ -151,8 +184,9 @@ class LiveServer {
     std::promise<int> bound;
     auto port = bound.get_future();
     thread_ = std::thread([this, &bound] {
-      footing::serve("127.0.0.1", 0, kBase, [&](int p) { bound.set_value(p); },
-                     [this](std::function<void()> s) { stop_ = std::move(s); });
+      footing::serve(
+          "127.0.0.1", 0, kBase, [&](int p) { bound.set_value(p); },
+          [this](std::function<void()> s) { stop_ = std::move(s); });
     });
     port_ = port.get();
   }
@@ -179,7 +213,8 @@ struct Reply {
 
 // HTTP/1.1 requests to the port over one connection, in turn: each reply, or nothing from the
 // first that got none within 5 s in all.
-std::vector<Reply> exchange(int port, const std::vector<http::request<http::string_body>>& requests) {
+std::vector<Reply> exchange(int port,
+                            const std::vector<http::request<http::string_body>>& requests) {
   net::io_context io;
   beast::tcp_stream stream(io);
   beast::flat_buffer buffer;
@@ -192,19 +227,23 @@ std::vector<Reply> exchange(int port, const std::vector<http::request<http::stri
       res = {};
       http::async_read(stream, buffer, res, [&, i](beast::error_code read_ec, std::size_t) {
         if (read_ec) return;
-        replies.push_back({static_cast<int>(res.result_int()), std::string(res[http::field::content_type]), res.body()});
+        replies.push_back({static_cast<int>(res.result_int()),
+                           std::string(res[http::field::content_type]), res.body()});
         next(i + 1);
       });
     });
   };
   stream.expires_after(std::chrono::seconds(5));
   stream.async_connect({net::ip::address_v4::loopback(), static_cast<std::uint16_t>(port)},
-                       [&](beast::error_code ec) { if (!ec) next(0); });
+                       [&](beast::error_code ec) {
+                         if (!ec) next(0);
+                       });
   io.run();
   return replies;
 }
 
-http::request<http::string_body> make_request(http::verb verb, const std::string& target, const std::string& body = "") {
+http::request<http::string_body> make_request(http::verb verb, const std::string& target,
+                                              const std::string& body = "") {
   http::request<http::string_body> req{verb, target, 11};
   req.set(http::field::host, "127.0.0.1");
   if (verb == http::verb::post) {
@@ -215,7 +254,8 @@ http::request<http::string_body> make_request(http::verb verb, const std::string
   return req;
 }
 
-std::optional<Reply> ask(int port, http::verb verb, const std::string& target, const std::string& body = "") {
+std::optional<Reply> ask(int port, http::verb verb, const std::string& target,
+                         const std::string& body = "") {
   const auto replies = exchange(port, {make_request(verb, target, body)});
   if (replies.empty()) return std::nullopt;
   return replies[0];
@@ -243,24 +283,50 @@ void send_raw(int port, const std::string& bytes) {
 TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
   LiveServer server;
   std::mt19937 rng(7);
-  const std::vector<std::string> paths = {"/", "/api/pose", "/api/draw", "/api/sweep", "/api/simulate", "/api/animate",
-                                          "/api/view", "/api/scenario",
-                                          "/api/../..", "/%00", "/" + std::string(3000, 'a')};
+  const std::vector<std::string> paths = {"/",
+                                          "/api/pose",
+                                          "/api/draw",
+                                          "/api/sweep",
+                                          "/api/simulate",
+                                          "/api/animate",
+                                          "/api/view",
+                                          "/api/scenario",
+                                          "/api/../..",
+                                          "/%00",
+                                          "/" + std::string(3000, 'a')};
   const std::vector<std::string> bodies = {
-      "", "{", "null", "[]", "{\"q\": 1e308}", "{\"q\": -1e308}", "{\"set\": [1, 2]}", "{\"set\": [\"=\"]}",
-      "{\"set\": [\"robot.mass=[1,[2]]\"]}", "{\"set\": [\"terrain.type=polyline\", \"terrain.file=/etc/passwd\"]}",
-      "{\"count\": -5}", "{\"count\": 1e300}", "{\"t_end\": -1}", "{\"samples_every\": 0}", "{\"from\": \"x\"}",
-      "{\"set\": [\"terrain.harmonics=100000000\"]}", "{\"set\": [\"robot.leg_lengths=[1e-300, 1e300]\"]}",
-      "{\"sweep\": {\"from\": 1e300, \"count\": 3}}", "{\"sweep\": []}", "{\"base\": 1}", "{\"base\": \"default\"}"};
+      "",
+      "{",
+      "null",
+      "[]",
+      "{\"q\": 1e308}",
+      "{\"q\": -1e308}",
+      "{\"set\": [1, 2]}",
+      "{\"set\": [\"=\"]}",
+      "{\"set\": [\"robot.mass=[1,[2]]\"]}",
+      "{\"set\": [\"terrain.type=polyline\", \"terrain.file=/etc/passwd\"]}",
+      "{\"count\": -5}",
+      "{\"count\": 1e300}",
+      "{\"t_end\": -1}",
+      "{\"samples_every\": 0}",
+      "{\"from\": \"x\"}",
+      "{\"set\": [\"terrain.harmonics=100000000\"]}",
+      "{\"set\": [\"robot.leg_lengths=[1e-300, 1e300]\"]}",
+      "{\"sweep\": {\"from\": 1e300, \"count\": 3}}",
+      "{\"sweep\": []}",
+      "{\"base\": 1}",
+      "{\"base\": \"default\"}"};
   int answered = 0;
   for (int i = 0; i < 1500; ++i) {
     const std::string& path = paths[rng() % paths.size()];
     std::string body = bodies[rng() % bodies.size()];
     if (rng() % 3 == 0) {  // random bytes
       body.clear();
-      for (int k = 0, n = static_cast<int>(rng() % 200); k < n; ++k) body += static_cast<char>(rng() % 256);
+      for (int k = 0, n = static_cast<int>(rng() % 200); k < n; ++k)
+        body += static_cast<char>(rng() % 256);
     }
-    const auto res = rng() % 2 ? ask(server.port(), http::verb::post, path, body) : ask(server.port(), http::verb::get, path);
+    const auto res = rng() % 2 ? ask(server.port(), http::verb::post, path, body)
+                               : ask(server.port(), http::verb::get, path);
     if (res) {
       ++answered;
       EXPECT_NE(res->status, 500) << path << " " << body;
@@ -269,10 +335,19 @@ TEST(Server, SurvivesThousandsOfMalformedAndHostileRequests) {
   for (int i = 0; i < 1500; ++i) {
     std::string bytes;
     switch (rng() % 4) {
-      case 0: for (int k = 0, n = static_cast<int>(rng() % 400); k < n; ++k) bytes += static_cast<char>(rng() % 256); break;
-      case 1: bytes = "POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n{"; break;
-      case 2: bytes = "GET /" + std::string(rng() % 20000, '/') + " HTTP/1.1\r\n\r\n"; break;
-      default: bytes = "POST /api/pose HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nZZ\r\n"; break;
+      case 0:
+        for (int k = 0, n = static_cast<int>(rng() % 400); k < n; ++k)
+          bytes += static_cast<char>(rng() % 256);
+        break;
+      case 1:
+        bytes = "POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n{";
+        break;
+      case 2:
+        bytes = "GET /" + std::string(rng() % 20000, '/') + " HTTP/1.1\r\n\r\n";
+        break;
+      default:
+        bytes = "POST /api/pose HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nZZ\r\n";
+        break;
     }
     send_raw(server.port(), bytes);
   }
@@ -299,11 +374,13 @@ TEST(Server, AnswersOverTheWireAsTheApiDoes) {
   EXPECT_EQ(pose->content_type, "application/json; charset=utf-8");
   EXPECT_EQ(pose->body, footing::handle_request("POST", "/api/pose", body, kBase).body);
   // Statuses and messages are the API's too.
-  for (const auto& [verb, target] : {std::pair{http::verb::get, "/api/pose"}, std::pair{http::verb::post, "/nothing"},
-                                     std::pair{http::verb::put, "/api/pose"}, std::pair{http::verb::delete_, "/"}}) {
+  for (const auto& [verb, target] :
+       {std::pair{http::verb::get, "/api/pose"}, std::pair{http::verb::post, "/nothing"},
+        std::pair{http::verb::put, "/api/pose"}, std::pair{http::verb::delete_, "/"}}) {
     const auto r = ask(port, verb, target);
     ASSERT_TRUE(r) << target;
-    const auto expected = footing::handle_request(std::string(http::to_string(verb)), target, "", kBase);
+    const auto expected =
+        footing::handle_request(std::string(http::to_string(verb)), target, "", kBase);
     EXPECT_EQ(r->status, expected.status) << target;
     EXPECT_EQ(r->body, expected.body) << target;
   }
@@ -315,33 +392,41 @@ TEST(Server, AnswersOverTheWireAsTheApiDoes) {
     EXPECT_EQ(big->body, footing::request_too_large(limits).body);
   }
   int code = 0;
-  const std::string raw = capture(fmt::format("printf 'POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n' | "
-                                              "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
-                                  &code);
+  const std::string raw =
+      capture(fmt::format("printf 'POST /api/pose HTTP/1.1\r\nContent-Length: 99999999\r\n\r\n' | "
+                          "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'",
+                          port),
+              &code);
   EXPECT_NE(raw.find("HTTP/1.1 413"), std::string::npos) << raw;
   EXPECT_NE(raw.find(footing::request_too_large(limits).body), std::string::npos) << raw;
   // What is not HTTP gets the JSON of a bad request.
-  const std::string junk = capture(fmt::format("printf 'NOT HTTP\r\n\r\n' | "
-                                               "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
-                                   &code);
+  const std::string junk =
+      capture(fmt::format("printf 'NOT HTTP\r\n\r\n' | "
+                          "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'",
+                          port),
+              &code);
   EXPECT_NE(junk.find("HTTP/1.1 400"), std::string::npos) << junk;
   EXPECT_NE(junk.find(footing::bad_request().body), std::string::npos) << junk;
   // HEAD is GET without the body: the page's status, type and length, and nothing after the head.
-  const std::string head = capture(fmt::format("printf 'HEAD /?selftest=1 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n' | "
-                                               "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'", port),
-                                   &code);
+  const std::string head = capture(
+      fmt::format("printf 'HEAD /?selftest=1 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n' | "
+                  "timeout 5 bash -c 'exec 3<>/dev/tcp/127.0.0.1/{0}; cat >&3; cat <&3'",
+                  port),
+      &code);
   EXPECT_EQ(head.rfind("HTTP/1.1 200 OK\r\n", 0), 0u) << head;
-  EXPECT_NE(head.find(fmt::format("Content-Length: {}\r\n", page->body.size())), std::string::npos) << head;
+  EXPECT_NE(head.find(fmt::format("Content-Length: {}\r\n", page->body.size())), std::string::npos)
+      << head;
   EXPECT_NE(head.find("Content-Type: text/html; charset=utf-8\r\n"), std::string::npos) << head;
   EXPECT_EQ(head.find("\r\n\r\n"), head.size() - 4) << head;
   // One connection answers request after request while the client keeps it alive.
-  const auto replies = exchange(port, {make_request(http::verb::post, "/api/pose", body),
-                                       make_request(http::verb::get, "/"),
-                                       make_request(http::verb::post, "/api/pose", R"({"q": 0.05})")});
+  const auto replies = exchange(
+      port, {make_request(http::verb::post, "/api/pose", body), make_request(http::verb::get, "/"),
+             make_request(http::verb::post, "/api/pose", R"({"q": 0.05})")});
   ASSERT_EQ(replies.size(), 3u);
   EXPECT_EQ(replies[0].body, pose->body);
   EXPECT_EQ(replies[1].body, page->body);
-  EXPECT_EQ(replies[2].body, footing::handle_request("POST", "/api/pose", R"({"q": 0.05})", kBase).body);
+  EXPECT_EQ(replies[2].body,
+            footing::handle_request("POST", "/api/pose", R"({"q": 0.05})", kBase).body);
 }
 
 TEST(Server, SaysSoWhenItCannotListen) {
@@ -357,15 +442,19 @@ TEST(Viewer, SlidersMoveThePoseInARealBrowser) {
   const fs::path dir = fs::path(FOOTING_BINARY_DIR) / "viewer";
   fs::create_directories(dir);
   const std::string flags =
-      "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
+      "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking "
       "--disable-component-update --disable-sync --hide-scrollbars ";
   int code = 0;
-  const std::string dom = capture(flags + "--user-data-dir=" + (dir / "profile1").string() +
-                                      " --virtual-time-budget=15000 --dump-dom '" + url + "?selftest=1' 2>/dev/null",
-                                  &code);
-  ASSERT_EQ(code, 0) << "chromium failed: is Debian's chromium installed (scripts/install-deps.sh)?";
+  const std::string dom =
+      capture(flags + "--user-data-dir=" + (dir / "profile1").string() +
+                  " --virtual-time-budget=15000 --dump-dom '" + url + "?selftest=1' 2>/dev/null",
+              &code);
+  ASSERT_EQ(code, 0)
+      << "chromium failed: is Debian's chromium installed (scripts/install-deps.sh)?";
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-selftest=\"([^\"]*)\""))) << dom.substr(0, 500);
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-selftest=\"([^\"]*)\"")))
+      << dom.substr(0, 500);
   const json j = json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\""));
   const auto& steps = j["steps"];
   ASSERT_EQ(steps.size(), 3u);
@@ -375,22 +464,27 @@ TEST(Viewer, SlidersMoveThePoseInARealBrowser) {
   for (const auto& s : steps) {
     EXPECT_GT(s["diagram"].get<int>(), 1000);
     // The value shown is the pose's pitch in degrees.
-    EXPECT_EQ(s["pitch_shown"].get<std::string>(), fmt::format("{:.3f}°", s["pitch"].get<double>() * 180 / M_PI));
+    EXPECT_EQ(s["pitch_shown"].get<std::string>(),
+              fmt::format("{:.3f}°", s["pitch"].get<double>() * 180 / M_PI));
   }
   // And each agrees with `footing pose --format json` for the page's parameters.
   std::vector<std::string> sets = j["sets"];
   for (int k = 1; k <= 2; ++k) {
     std::vector<std::string> at = sets;
     for (auto& s : at)
-      if (s.rfind("robot.leg_lengths[1]=", 0) == 0) s = fmt::format("robot.leg_lengths[1]={}", steps[k]["l2"].get<double>());
-    const json cmd = json::parse(capture(cli() + fmt::format(" pose --q {} --format json", steps[k]["q"].get<double>()) + cli_sets(at)));
+      if (s.rfind("robot.leg_lengths[1]=", 0) == 0)
+        s = fmt::format("robot.leg_lengths[1]={}", steps[k]["l2"].get<double>());
+    const json cmd = json::parse(
+        capture(cli() + fmt::format(" pose --q {} --format json", steps[k]["q"].get<double>()) +
+                cli_sets(at)));
     EXPECT_DOUBLE_EQ(cmd["pose"]["pitch"].get<double>(), steps[k]["pitch"].get<double>()) << k;
     EXPECT_EQ(cmd["statics"]["mu_star"], steps[k]["mu_star"]) << k;
   }
   const fs::path shot = dir / "viewer.png";
   fs::remove(shot);
-  capture(flags + "--user-data-dir=" + (dir / "profile2").string() + " --virtual-time-budget=8000 --window-size=1400,1100 --screenshot=" +
-          shot.string() + " '" + url + "' 2>/dev/null");
+  capture(flags + "--user-data-dir=" + (dir / "profile2").string() +
+          " --virtual-time-budget=8000 --window-size=1400,1100 --screenshot=" + shot.string() +
+          " '" + url + "' 2>/dev/null");
   EXPECT_TRUE(fs::exists(shot));
   fs::remove_all(dir / "profile1");
   fs::remove_all(dir / "profile2");

@@ -495,7 +495,8 @@ TEST(StaticsModel, PerFootFrictionScalesBothCoefficients) {
   EXPECT_NEAR((*st.mu_star)[1], k * mu[1], kClosedFormTol);
   EXPECT_NEAR(*st.lambda_at_mu_star, R_A * (k * mu[0] * c - sn), kClosedFormTol * mg);
   // Options override the robot's coefficients; equal ones make μ* a plain coefficient again.
-  const Statics eq = statics(model, pose, StaticsOptions{.mu = std::array<double, 2>{0.5, 0.5}, .parts = {}});
+  const Statics eq =
+      statics(model, pose, StaticsOptions{.mu = std::array<double, 2>{0.5, 0.5}, .parts = {}});
   EXPECT_FALSE(eq.per_foot);
   EXPECT_NEAR(*eq.mu_star_factor, std::tan(s.theta), kClosedFormTol);
 }
@@ -904,7 +905,8 @@ TEST(StaticsModel, RejectsMisuse) {
   pose = placed_pose(model.robot, {0, 0}, 0.0);
   pose.contacts = {tip_contact(Feature::A_tip, pose.feet_W[0], Vec2::UnitY()),
                    tip_contact(Feature::B_tip, pose.feet_W[1], Vec2::UnitY())};
-  EXPECT_THROW((void)statics(model, pose, StaticsOptions{.mu = std::array<double, 2>{-0.1, 0.5}, .parts = {}}),
+  EXPECT_THROW((void)statics(model, pose,
+                             StaticsOptions{.mu = std::array<double, 2>{-0.1, 0.5}, .parts = {}}),
                std::invalid_argument);
   EXPECT_NO_THROW((void)statics(model, pose));
 }
@@ -1203,10 +1205,12 @@ TEST(StaticsRandom, MuStarCrossingAgreesWithTheEventScan) {
     ++decided;
     const MuStar scan = statics_detail::mu_star_scan(line, cs);
     ASSERT_TRUE(scan.factor && crossing->factor) << "trial " << trial;
-    EXPECT_NEAR(*crossing->factor, *scan.factor, kLpTol * scale_of(*scan.factor, 1.0)) << "trial " << trial;
+    EXPECT_NEAR(*crossing->factor, *scan.factor, kLpTol * scale_of(*scan.factor, 1.0))
+        << "trial " << trial;
     ASSERT_EQ(crossing->attained, scan.attained) << "trial " << trial;
     const double mg = -tp.W.y();
-    EXPECT_NEAR(*crossing->lambda, *scan.lambda, kLpTol * scale_of(*scan.lambda, mg)) << "trial " << trial;
+    EXPECT_NEAR(*crossing->lambda, *scan.lambda, kLpTol * scale_of(*scan.lambda, mg))
+        << "trial " << trial;
     EXPECT_LT(equilibrium_residual(pb, *crossing->forces), kEquilibriumTol) << "trial " << trial;
   }
   RecordProperty("one_face", one_face);

@@ -11,7 +11,8 @@ namespace footing::test {
 /// Calls f(path, scenario, model) for every example scenario.
 template <class F>
 void for_each_example(const F& f) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(FOOTING_SOURCE_DIR) + "/examples")) {
     if (entry.path().extension() != ".yaml") continue;
     const Scenario sc = load_scenario(entry.path());
     f(entry.path(), sc, compile(sc.model));

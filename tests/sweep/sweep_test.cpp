@@ -1,12 +1,12 @@
 // The ordered parallel runner, ranges and shards: order and content for any thread count, memory
 // bounded whatever the number of items, failures carried to the caller.
+#include "footing/sweep.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <stdexcept>
 #include <string>
-
-#include "footing/sweep.hpp"
 
 namespace {
 
@@ -119,7 +119,8 @@ TEST(Shard, PartsTileTheRange) {
       EXPECT_LE(largest - smallest, 1);
     }
   EXPECT_EQ(parse_shard("3/8").index, 3);
-  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"}) EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"})
+    EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
 }
 
 }  // namespace

@@ -544,7 +544,8 @@ TEST(TerrainSinusoid, LeastHeightOfALineAboveTheGraphIsTheSampledMinimum) {
     if (best > 0 && best < kSamples) ++interior;
     const auto got = t->least_above_graph(y0, m, x0, lo, hi);
     ASSERT_TRUE(got.has_value());
-    EXPECT_NEAR(*got, want, kLeastTol) << "trial " << trial << ": A = " << A << ", T = " << T << ", m = " << m;
+    EXPECT_NEAR(*got, want, kLeastTol)
+        << "trial " << trial << ": A = " << A << ", T = " << T << ", m = " << m;
   }
   EXPECT_GT(interior, 100) << "the premise: many lines are least inside the range";
 }
@@ -830,7 +831,8 @@ namespace {
 
 // h‴ from surface() against the hand formula (the sinusoid) or the series of Fourier integrals
 // computed here by quadrature (the zig-zag's), and the published bounds of h … h⁗ against a dense
-// sampling of those independent references; smooth_jet2 against surface()'s h, h′, h″. The root isolation is only as sound as these bounds.
+// sampling of those independent references; smooth_jet2 against surface()'s h, h′, h″. The root
+// isolation is only as sound as these bounds.
 TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
   struct Derivatives {
     double d[5];  // h, h′, h″, h‴, h⁗
@@ -851,13 +853,15 @@ TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
   const double fourier[][4] = {{30, 0.1, 0.05, 15}, {40, 0.08, 0.07, 12}};
   for (const auto& f : fourier) {
     const int N = static_cast<int>(f[3]);
-    const auto q = std::make_shared<QuadratureSeries>(fourier_by_quadrature(deg(f[0]), f[1], f[2], N));
+    const auto q =
+        std::make_shared<QuadratureSeries>(fourier_by_quadrature(deg(f[0]), f[1], f[2], N));
     cases.push_back({compile(ZigzagFourierSpec{deg(f[0]), f[1], f[2], N}), [q](double x) {
                        Derivatives r{{q->a[0], 0, 0, 0, 0}};
                        for (std::size_t n = 1; n < q->a.size(); ++n) {
                          const double k = q->omega * static_cast<double>(n);
                          const double c = std::cos(k * x), s = std::sin(k * x);
-                         const double even = q->a[n] * c + q->b[n] * s, odd = q->b[n] * c - q->a[n] * s;
+                         const double even = q->a[n] * c + q->b[n] * s,
+                                      odd = q->b[n] * c - q->a[n] * s;
                          r.d[0] += even, r.d[1] += k * odd, r.d[2] -= k * k * even;
                          r.d[3] -= k * k * k * odd, r.d[4] += k * k * k * k * even;
                        }
@@ -874,7 +878,8 @@ TEST(TerrainAnalytic, ThirdDerivativeIsExactAndTheJetBoundsHold) {
       EXPECT_NEAR(j.d3h, r.d[3], 1e-9 * (1 + jb.d3)) << to_string(t.kind()) << " x = " << x;
       // The jet without h‴ is the same h, h′ and h″, to the bit.
       const Jet j2 = t.smooth_jet2(x);
-      EXPECT_TRUE(j2.h == j.h && j2.dh == j.dh && j2.d2h == j.d2h) << to_string(t.kind()) << " x = " << x;
+      EXPECT_TRUE(j2.h == j.h && j2.dh == j.dh && j2.d2h == j.d2h)
+          << to_string(t.kind()) << " x = " << x;
       h_lo = std::min(h_lo, r.d[0]), h_hi = std::max(h_hi, r.d[0]);
       for (int k = 1; k < 5; ++k) most[k] = std::max(most[k], std::abs(r.d[k]));
     }
@@ -898,7 +903,8 @@ TEST(TerrainAnalytic, ACircleShownClearMeetsTheTerrainInNoDirectionShownAfterIts
   // 0.999·δ in 8 directions. Every other circle passes within −δ to 5δ of a terrain point in a
   // direction asked about, so that the margin decides some.
   const std::vector<std::shared_ptr<const Terrain>> terrains = {
-      compile(SinusoidSpec{}), compile(SinusoidSpec{0.08, 0.3, 0.0, 0.0}), compile(ZigzagFourierSpec{})};
+      compile(SinusoidSpec{}), compile(SinusoidSpec{0.08, 0.3, 0.0, 0.0}),
+      compile(ZigzagFourierSpec{})};
   std::mt19937 rng(20261218);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   constexpr int kCircles = 600, kMoves = 8, kSamples = 4001;
@@ -909,12 +915,14 @@ TEST(TerrainAnalytic, ACircleShownClearMeetsTheTerrainInNoDirectionShownAfterIts
     for (int i = 0; i < kCircles; ++i) {
       // A circle passing within a few δ of a terrain point X0 in a direction it is asked about.
       const double x = -0.3 + 0.6 * u01(rng), rho = 0.02 + 0.28 * u01(rng);
-      const double delta = 1e-5 * std::pow(100.0, u01(rng)), mid = 2 * kPi * u01(rng), half = 0.05 + 1.5 * u01(rng);
+      const double delta = 1e-5 * std::pow(100.0, u01(rng)), mid = 2 * kPi * u01(rng),
+                   half = 0.05 + 1.5 * u01(rng);
       const double psi = mid + half * (2 * u01(rng) - 1), miss = delta * (6 * u01(rng) - 1);
       const Vec2 near = Vec2(x, *height(t, x)) - (rho + miss) * Vec2(std::cos(psi), std::sin(psi));
       // Or, every other one, about the terrain at x within 1.2ρ in height.
       const Vec2 c = i % 2 ? near : Vec2(x, *height(t, x) + rho * (2 * u01(rng) - 1) * 1.2);
-      const auto wanted = piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 2e-9);
+      const auto wanted =
+          piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 2e-9);
       t.pieces(c.x() - rho - 2 * delta, c.x() + rho + 2 * delta, pieces);
       ASSERT_EQ(pieces.size(), 1u);
       if (!piece::circle_clear(t, pieces[0], c, rho, wanted, delta, (2 * rho + delta) * delta)) {
@@ -922,18 +930,22 @@ TEST(TerrainAnalytic, ACircleShownClearMeetsTheTerrainInNoDirectionShownAfterIts
         continue;
       }
       ++shown;
-      const auto exact = piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 0.0);
+      const auto exact =
+          piece::Directions::around(Vec2(std::cos(mid), std::sin(mid)), Rotation(half), 0.0);
       for (int k = 0; k < kMoves; ++k) {
         const double phi = 2 * kPi * k / kMoves;
         const Vec2 moved = c + 0.999 * delta * Vec2(std::cos(phi), std::sin(phi));
-        const auto g = [&](double xs) { return (Vec2(xs, *height(t, xs)) - moved).squaredNorm() - rho * rho; };
+        const auto g = [&](double xs) {
+          return (Vec2(xs, *height(t, xs)) - moved).squaredNorm() - rho * rho;
+        };
         double x0 = moved.x() - rho, g0 = g(x0);
         for (int n = 1; n < kSamples; ++n) {
           const double x1 = moved.x() - rho + 2 * rho * n / (kSamples - 1), g1 = g(x1);
           if ((g0 <= 0) != (g1 <= 0)) {
             ++checked;
             const Vec2 d = Vec2(x1, *height(t, x1)) - moved;
-            EXPECT_FALSE(exact.contains(d)) << to_string(t.kind()) << " circle " << i << " moved " << k << " x = " << x1;
+            EXPECT_FALSE(exact.contains(d))
+                << to_string(t.kind()) << " circle " << i << " moved " << k << " x = " << x1;
           }
           x0 = x1, g0 = g1;
         }
