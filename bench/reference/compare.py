@@ -43,9 +43,9 @@ import numpy as np  # noqa: E402
 CASES = ("examples/sinusoid.yaml=0:0.4", "examples/slope_unequal_legs.yaml=-0.2:0.2")
 
 # Compared fields: reference name, footing CSV column, kind of tolerance.
-# Geometry to 1e-10 m or rad (footing's contact accuracy, MODEL.md section 3); friction ratios to
+# Geometry to 1e-10 m or rad (footing's contact accuracy, docs/model.md section 3); friction ratios to
 # 1e-9; forces and lambda to 1e-9 of the larger of m g and the value itself (footing's equilibrium
-# accuracy, MODEL.md section 4).
+# accuracy, docs/model.md section 4).
 TOLERANCE = {"geometry": 1e-10, "ratio": 1e-9, "force": 1e-9}
 GEOMETRY, RATIO, FORCE = "geometry", "ratio", "force"
 FIELDS = (("pitch", "pitch", GEOMETRY), ("com_x", "com_x", GEOMETRY), ("com_y", "com_y", GEOMETRY),

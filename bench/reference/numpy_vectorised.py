@@ -7,7 +7,7 @@
   exceeds 1e-14 rad (or 50 steps), then takes one more; a pose whose last step still exceeds
   1e-12 rad is reported as NaN. The hand model is assumed: tip B is the second contact and the
   body touches nothing (compare.py checks that against footing's sweep).
-- Statics in closed form (MODEL.md section 4, docs/statics.md). The lever rule gives the vertical
+- Statics in closed form (docs/model.md section 4, docs/statics.md). The lever rule gives the vertical
   solution R_A = mg (x_B - x_G)/(x_B - x_A), R_B = mg - R_A; on the contact frames
   N_i0 = R_i n_iy, f_i0 = R_i t_iy. The equilibria are F_A = F_A0 + lambda u, F_B = F_B0 - lambda u,
   so N_i and f_i are affine in lambda:
