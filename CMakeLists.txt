@@ -1,31 +1,48 @@
 cmake_minimum_required(VERSION 3.25)
-project(footing VERSION 0.1.0 LANGUAGES CXX)
+project(footing VERSION 0.2.0 LANGUAGES CXX)
 
+# For footing's own targets only (this directory scope): a project that adds footing with
+# add_subdirectory keeps its own settings; the libraries ask their users for C++20 themselves.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
-option(FOOTING_BUILD_TESTS "Build the test suite" ON)
+# Tests and benchmarks build where footing is the top-level project, or where asked for.
+option(FOOTING_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(FOOTING_BUILD_BENCH "Build the benchmarks" OFF)
 option(FOOTING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOOTING_WARNINGS_AS_ERRORS "Make footing's warnings errors" ${PROJECT_IS_TOP_LEVEL})
+option(FOOTING_INSTALL "Install the headers, libraries, command line and CMake package" ${PROJECT_IS_TOP_LEVEL})
 
-# Deterministic floating point: no contraction into FMA, so results do not depend on the build.
-set(FOOTING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
-add_compile_options(-ffp-contract=off)
+set(FOOTING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(FOOTING_WARNINGS_AS_ERRORS)
+  list(APPEND FOOTING_WARNINGS -Werror)
+endif()
+set(FOOTING_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 if(FOOTING_SANITIZE)
   # GCC 12 reports false "may be used uninitialized" in the standard library under the sanitizers.
   list(APPEND FOOTING_WARNINGS -Wno-maybe-uninitialized)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
 endif()
+# footing's compile options, on each of its own targets (libraries, command line, tests,
+# benchmarks) and on no one else's. Deterministic floating point: no contraction into FMA, so
+# results do not depend on the build; it is compiled into the libraries, so their users need not
+# share it.
+function(footing_target_options target)
+  target_compile_options(${target} PRIVATE -ffp-contract=off ${FOOTING_WARNINGS})
+  if(FOOTING_SANITIZE)
+    target_compile_options(${target} PRIVATE ${FOOTING_SANITIZE_FLAGS})
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
 
 # Release builds optimise across translation units (link-time optimisation): small functions of
 # one module inline into another (4-11 % of a rest pose's instructions, docs/performance.md). The
-# library's objects hold both LTO bytecode and ordinary code, so the command line and the
-# benchmarks link with LTO (footing_lto below) while the test executables link the ordinary code,
-# each without an LTO link of its own. The command line's tests run the LTO build.
+# libraries' objects hold both LTO bytecode and ordinary code (fat LTO objects), so the command
+# line and the benchmarks link with LTO (footing_lto below) while the test executables, and
+# programs built on the installed libraries, link the ordinary code, each without an LTO link of
+# its own. The command line's tests run the LTO build.
 option(FOOTING_LTO "Link the command line and the benchmarks with link-time optimisation in Release" ON)
 set(FOOTING_LTO_ACTIVE OFF)
 if(FOOTING_LTO AND NOT FOOTING_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
@@ -35,7 +52,8 @@ if(FOOTING_LTO AND NOT FOOTING_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
     message(STATUS "footing: link-time optimisation unavailable, building without it: ${lto_output}")
   endif()
 endif()
-# Links `target` with LTO where it is active (its objects from `footing` are fat LTO objects).
+# Links `target` with LTO where it is active (its objects from footing's libraries are fat LTO
+# objects).
 function(footing_lto target)
   if(FOOTING_LTO_ACTIVE)
     target_link_options(${target} PRIVATE -flto=auto -ffp-contract=off)
@@ -87,16 +105,21 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(apps/footing)
+if(FOOTING_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
-# footing sweep against the Python references (bench/reference/README.md): single thread, timed.
-# `cmake --build --preset release --target python_reference`; needs Debian's python3-numpy,
-# python3-scipy and python3-yaml (scripts/install-deps.sh).
-add_custom_target(python_reference
-  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/bench/reference/compare.py"
-          --footing "$<TARGET_FILE:footing_cli>"
-  DEPENDS footing_cli
-  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-  USES_TERMINAL)
+if(PROJECT_IS_TOP_LEVEL)
+  # footing sweep against the Python references (bench/reference/README.md): single thread, timed.
+  # `cmake --build --preset release --target python_reference`; needs Debian's python3-numpy,
+  # python3-scipy and python3-yaml (scripts/install-deps.sh).
+  add_custom_target(python_reference
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/bench/reference/compare.py"
+            --footing "$<TARGET_FILE:footing_cli>"
+    DEPENDS footing_cli
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+    USES_TERMINAL)
+endif()
 
 if(FOOTING_BUILD_TESTS)
   enable_testing()

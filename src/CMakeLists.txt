@@ -1,5 +1,69 @@
-# The library: one folder per module (terrain, robot, pose, statics, ...).
-file(GLOB FOOTING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
+# The library in four parts a user picks from (docs/library.md), each a static library
+# footing::<part> built from its modules' folders (every src/<module>/*.cpp) with its public
+# headers from include/footing/:
+#   core    model, terrain, pose, statics, dynamics, analysis and the sweep engine: the standard
+#           library, Eigen and Boost's headers only
+#   io      scenario YAML, JSON/CSV/.npy writers, the built-in examples
+#   report  SVG figures and the HTML report
+#   viewer  the HTTP server and its page
+set(FOOTING_PARTS core io report viewer)
+set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis sweep numeric geometry)
+set(FOOTING_core_HEADERS
+    analysis.hpp dynamics.hpp error.hpp geometry.hpp model.hpp pose.hpp robot.hpp statics.hpp
+    sweep.hpp terrain.hpp)
+set(FOOTING_io_MODULES io)
+set(FOOTING_io_HEADERS output.hpp scenario.hpp)
+set(FOOTING_report_MODULES report)
+set(FOOTING_report_HEADERS figures.hpp report.hpp)
+set(FOOTING_viewer_MODULES server)
+set(FOOTING_viewer_HEADERS server.hpp)
+
+# A module folder or public header in no part would silently be left out of the library.
+file(GLOB module_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*")
+file(GLOB public_headers RELATIVE "${PROJECT_SOURCE_DIR}/include/footing" CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/include/footing/*")
+foreach(part ${FOOTING_PARTS})
+  list(REMOVE_ITEM module_dirs ${FOOTING_${part}_MODULES})
+  list(REMOVE_ITEM public_headers ${FOOTING_${part}_HEADERS})
+endforeach()
+list(REMOVE_ITEM module_dirs CMakeLists.txt)
+if(module_dirs OR public_headers)
+  message(FATAL_ERROR "footing: ${module_dirs} ${public_headers} in none of the library's parts: "
+                      "add each to one part's list in src/CMakeLists.txt")
+endif()
+
+foreach(part ${FOOTING_PARTS})
+  set(sources "")
+  foreach(module ${FOOTING_${part}_MODULES})
+    file(GLOB module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
+    list(APPEND sources ${module_sources})
+  endforeach()
+  list(TRANSFORM FOOTING_${part}_HEADERS PREPEND "${PROJECT_SOURCE_DIR}/include/footing/"
+       OUTPUT_VARIABLE headers)
+  add_library(footing_${part} STATIC ${sources})
+  add_library(footing::${part} ALIAS footing_${part})
+  set_target_properties(footing_${part} PROPERTIES EXPORT_NAME ${part})
+  target_sources(footing_${part} PUBLIC FILE_SET HEADERS BASE_DIRS "${PROJECT_SOURCE_DIR}/include"
+                 FILES ${headers})
+  # Private headers: src/<module>/*.hpp, included as "<module>/x.hpp".
+  target_include_directories(footing_${part} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_features(footing_${part} PUBLIC cxx_std_20)
+  footing_target_options(footing_${part})
+  if(FOOTING_SANITIZE)
+    # A sanitized archive needs the sanitizers' runtimes wherever it is linked.
+    target_link_options(footing_${part} INTERFACE -fsanitize=address,undefined)
+  endif()
+  if(FOOTING_LTO_ACTIVE)
+    target_compile_options(footing_${part} PRIVATE -flto=auto -ffat-lto-objects)
+  endif()
+endforeach()
+
+# core: Eigen in its headers (Vec2); Boost.Math and Boost.Odeint (headers) and the sweep's
+# threads in its sources only.
+target_link_libraries(footing_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers Threads::Threads)
+
+# io: its headers write nlohmann::ordered_json and read core's types.
 file(GLOB FOOTING_EXAMPLES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.yaml")
 set(FOOTING_EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/builtin_examples.cpp")
 add_custom_command(
@@ -8,6 +72,24 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   DEPENDS ${FOOTING_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   COMMENT "Embedding examples/*.yaml")
+target_sources(footing_io PRIVATE "${FOOTING_EMBEDDED}")
+target_link_libraries(footing_io PUBLIC footing_core nlohmann_json::nlohmann_json
+                                 PRIVATE ${FOOTING_FMT})
+if(FOOTING_YAML STREQUAL "yaml-cpp")
+  target_link_libraries(footing_io PRIVATE yaml-cpp)
+else()
+  # Debian's libyaml-cpp.a here; the installed library asks its users for the yaml-cpp package
+  # (the same version, as a shared library).
+  set_property(TARGET footing_io APPEND PROPERTY LINK_LIBRARIES ${FOOTING_YAML})
+  set_property(TARGET footing_io APPEND PROPERTY INTERFACE_LINK_LIBRARIES
+               "$<BUILD_INTERFACE:$<LINK_ONLY:${FOOTING_YAML}>>"
+               "$<INSTALL_INTERFACE:$<LINK_ONLY:yaml-cpp>>")
+endif()
+
+# report: its header takes io's Scenario.
+target_link_libraries(footing_report PUBLIC footing_io PRIVATE ${FOOTING_FMT})
+
+# viewer: Boost.Beast over Boost.Asio, with its page carried in.
 set(FOOTING_PAGE "${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp")
 add_custom_command(
   OUTPUT "${FOOTING_PAGE}"
@@ -15,12 +97,13 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server/viewer.html ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the viewer page")
-add_library(footing STATIC ${FOOTING_SOURCES} "${FOOTING_EMBEDDED}" "${FOOTING_PAGE}")
-add_library(footing::footing ALIAS footing)
-target_include_directories(footing PUBLIC "${PROJECT_SOURCE_DIR}/include"
-                                   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(footing PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers ${FOOTING_FMT} ${FOOTING_YAML} Threads::Threads)
-target_compile_options(footing PRIVATE ${FOOTING_WARNINGS})
-if(FOOTING_LTO_ACTIVE)
-  target_compile_options(footing PRIVATE -flto=auto -ffat-lto-objects)
-endif()
+target_sources(footing_viewer PRIVATE "${FOOTING_PAGE}")
+target_link_libraries(footing_viewer PRIVATE footing_report footing_io footing_core Boost::headers
+                                             ${FOOTING_FMT} nlohmann_json::nlohmann_json Threads::Threads)
+
+# Every part, for footing's own tests and benchmarks (not installed).
+add_library(footing INTERFACE)
+target_link_libraries(footing INTERFACE footing_core footing_io footing_report footing_viewer)
+
+# For the install rules (cmake/install.cmake).
+set(FOOTING_PARTS ${FOOTING_PARTS} PARENT_SCOPE)

@@ -13,7 +13,7 @@ foreach(dir ${FOOTING_TEST_MODULES})
                             GTest::gmock GLPK::GLPK Boost::headers ${FOOTING_FMT} nlohmann_json::nlohmann_json Threads::Threads)
       # Internal modules (numeric) are tested through their own headers.
       target_include_directories(${module}_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
-      target_compile_options(${module}_test PRIVATE ${FOOTING_WARNINGS})
+      footing_target_options(${module}_test)
       target_compile_definitions(${module}_test PRIVATE
         FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FOOTING_BINARY_DIR="${PROJECT_BINARY_DIR}")
       gtest_discover_tests(${module}_test TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60)
@@ -80,3 +80,26 @@ add_test(NAME golden.Outputs.TheSameBytes
 find_program(FOOTING_CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME format.ClangFormat.EveryCppFile
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/format/check.sh" "${PROJECT_SOURCE_DIR}")
+
+# The installed package (tests/install/): cmake --install into a prefix under the build tree,
+# examples/cpp built against it and run (μ* on a slope against tan θ), and every installed header
+# compiled on its own with its part's target.
+if(FOOTING_INSTALL)
+  include(GNUInstallDirs)
+  set(install_work "${PROJECT_BINARY_DIR}/install-test")
+  set(install_dir "${CMAKE_CURRENT_SOURCE_DIR}/install")
+  add_test(NAME install.Package.InstallsHeadersLibrariesCommandAndConfig
+           COMMAND bash "${install_dir}/install.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
+                   "${install_work}/prefix" "${CMAKE_INSTALL_LIBDIR}")
+  add_test(NAME install.Consumer.ExampleFindsThePackageAndMuStarIsTanTheta
+           COMMAND bash "${install_dir}/consumer.sh" "${PROJECT_SOURCE_DIR}" "${install_work}/prefix"
+                   "${install_work}/example" "${CMAKE_GENERATOR}" "${CMAKE_CXX_COMPILER}")
+  add_test(NAME install.Headers.EachCompilesAlone
+           COMMAND bash "${install_dir}/headers.sh" "${PROJECT_SOURCE_DIR}" "${install_work}/prefix"
+                   "${install_work}/headers" "${CMAKE_GENERATOR}" "${CMAKE_CXX_COMPILER}")
+  set_tests_properties(install.Package.InstallsHeadersLibrariesCommandAndConfig PROPERTIES
+    FIXTURES_SETUP footing_installed)
+  set_tests_properties(install.Consumer.ExampleFindsThePackageAndMuStarIsTanTheta
+                       install.Headers.EachCompilesAlone PROPERTIES
+    FIXTURES_REQUIRED footing_installed TIMEOUT 600)
+endif()

@@ -2,14 +2,13 @@
 // Newton–Euler system while sliding, and the hybrid simulation with located events.
 #include "footing/dynamics.hpp"
 
-#include <fmt/format.h>
-
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <limits>
 
 #include "footing/statics.hpp"
+#include "numeric/text.hpp"
 #include "pose/implicit.hpp"
 #include "terrain/piece_geometry.hpp"
 
@@ -393,8 +392,8 @@ bool Simulator::phase(double& t, State& x, int dir) {
       if (which < 5 + 2 * nv) {
         const double xv = vertex_x_[(which - 5) / 2];
         event(t, EventKind::vertex,
-              fmt::format("tip {} reaches the vertex at x = {:.12g}", (which - 5) % 2 ? "B" : "A",
-                          xv));
+              numeric::text("tip ", (which - 5) % 2 ? "B" : "A",
+                            " reaches the vertex at x = ", numeric::general(xv, 12)));
         finish(SimulationStatus::vertex, "a tip reaches a non-smooth point of the terrain");
         return false;
       }

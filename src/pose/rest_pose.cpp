@@ -3,7 +3,6 @@
 // bracketed root (analytic pieces). Between consecutive events the robot is either free or not,
 // so one test per interval decides the free set exactly; the rest pose is the lower end of the
 // free interval that reaches the highest free pitch.
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
@@ -16,6 +15,7 @@
 
 #include "footing/pose.hpp"
 #include "numeric/roots.hpp"
+#include "numeric/text.hpp"
 #include "terrain/piece_geometry.hpp"
 
 namespace footing {
@@ -1124,7 +1124,7 @@ void Solver::classify(Pose& pose, double pitch) {
   // The rest pitch is always an event's: anything else is a defect of the search, not an outcome.
   if (!best)
     throw std::logic_error(
-        fmt::format("rest pose at q = {}: no event at the rest pitch {}", pose.q, pitch));
+        numeric::text("rest pose at q = ", pose.q, ": no event at the rest pitch ", pitch));
   // Only leg A, tangent at its own tip to a curved face, holds the nose: a side contact of leg A.
   const Feature best_feature = best->feature == Feature::A_tip ? Feature::A_leg : best->feature;
   if (best_feature == Feature::A_leg) pose.body_contact = true;
@@ -1402,14 +1402,13 @@ std::string describe(const Pose& p) {
     case NoPoseReason::none:
       return p.body_contact ? "ok; the body touches the terrain" : "ok";
     case NoPoseReason::outside_terrain:
-      return fmt::format("foot A at q = {} is outside the terrain", p.q);
+      return numeric::text("foot A at q = ", p.q, " is outside the terrain");
     case NoPoseReason::body_inside:
-      return fmt::format(
-          "with foot A at q = {} some part of the robot is inside the terrain at every pitch", p.q);
+      return numeric::text("with foot A at q = ", p.q,
+                           " some part of the robot is inside the terrain at every pitch");
     case NoPoseReason::out_of_reach:
-      return fmt::format(
-          "with foot A at q = {} nothing is within reach: the nose can be lowered all the way",
-          p.q);
+      return numeric::text("with foot A at q = ", p.q,
+                           " nothing is within reach: the nose can be lowered all the way");
   }
   return "?";
 }

@@ -1,18 +1,17 @@
 #include "footing/robot.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "footing/error.hpp"
 #include "footing/model.hpp"
+#include "numeric/text.hpp"
 #include "robot/validate.hpp"
 
 namespace footing {
 
 SpecError::SpecError(std::string field, std::string value, std::string rule)
-    : std::runtime_error(fmt::format("{} = {}: {}", field, value, rule)),
+    : std::runtime_error(numeric::text(field, " = ", value, ": ", rule)),
       field_(std::move(field)),
       value_(std::move(value)),
       rule_(std::move(rule)) {}
@@ -21,20 +20,20 @@ namespace validate {
 
 void finite(std::string_view field, double v) {
   if (!std::isfinite(v))
-    throw SpecError(std::string(field), fmt::format("{}", v), "must be a finite number");
+    throw SpecError(std::string(field), numeric::shortest(v), "must be a finite number");
 }
 void positive(std::string_view field, double v) {
   finite(field, v);
-  if (!(v > 0)) throw SpecError(std::string(field), fmt::format("{}", v), "must be > 0");
+  if (!(v > 0)) throw SpecError(std::string(field), numeric::shortest(v), "must be > 0");
 }
 void non_negative(std::string_view field, double v) {
   finite(field, v);
-  if (!(v >= 0)) throw SpecError(std::string(field), fmt::format("{}", v), "must be >= 0");
+  if (!(v >= 0)) throw SpecError(std::string(field), numeric::shortest(v), "must be >= 0");
 }
 void in_open(std::string_view field, double v, double lo, double hi, std::string_view what) {
   finite(field, v);
   if (!(v > lo && v < hi))
-    throw SpecError(std::string(field), fmt::format("{}", v), std::string(what));
+    throw SpecError(std::string(field), numeric::shortest(v), std::string(what));
 }
 
 }  // namespace validate
@@ -44,22 +43,22 @@ Robot compile(const RobotSpec& s) {
   positive("robot.spine_length", s.spine_length);
   positive("robot.mass", s.mass);
   for (int i = 0; i < 2; ++i) {
-    const auto idx = [&](std::string_view f) { return fmt::format("robot.{}[{}]", f, i); };
+    const auto idx = [&](std::string_view f) { return numeric::text("robot.", f, "[", i, "]"); };
     positive(idx("leg_min"), s.leg_min[i]);
     positive(idx("leg_max"), s.leg_max[i]);
     if (s.leg_max[i] < s.leg_min[i])
-      throw SpecError(idx("leg_max"), fmt::format("{}", s.leg_max[i]),
-                      fmt::format("must be >= robot.leg_min[{}] = {}", i, s.leg_min[i]));
+      throw SpecError(idx("leg_max"), numeric::shortest(s.leg_max[i]),
+                      numeric::text("must be >= robot.leg_min[", i, "] = ", s.leg_min[i]));
     positive(idx("leg_lengths"), s.leg_lengths[i]);
     if (s.leg_lengths[i] < s.leg_min[i] || s.leg_lengths[i] > s.leg_max[i])
-      throw SpecError(
-          idx("leg_lengths"), fmt::format("{}", s.leg_lengths[i]),
-          fmt::format("must be within the leg's limits [{}, {}]", s.leg_min[i], s.leg_max[i]));
+      throw SpecError(idx("leg_lengths"), numeric::shortest(s.leg_lengths[i]),
+                      numeric::text("must be within the leg's limits [", s.leg_min[i], ", ",
+                                    s.leg_max[i], "]"));
     non_negative(idx("friction.static"), s.mu_static[i]);
     non_negative(idx("friction.kinetic"), s.mu_kinetic[i]);
     if (s.mu_kinetic[i] > s.mu_static[i])
-      throw SpecError(idx("friction.kinetic"), fmt::format("{}", s.mu_kinetic[i]),
-                      fmt::format("must be <= the static coefficient {}", s.mu_static[i]));
+      throw SpecError(idx("friction.kinetic"), numeric::shortest(s.mu_kinetic[i]),
+                      numeric::text("must be <= the static coefficient ", s.mu_static[i]));
     finite(idx("com_offset"), s.com_offset[i]);
   }
   if (s.inertia) non_negative("robot.inertia", *s.inertia);

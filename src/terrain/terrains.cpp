@@ -1,6 +1,5 @@
 // The terrain kinds of MODEL.md §2. Each only says where its pieces are; every query is written
 // once over pieces (queries.cpp, piece_geometry.cpp).
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 
 #include "footing/error.hpp"
 #include "footing/terrain.hpp"
+#include "numeric/text.hpp"
 #include "robot/validate.hpp"
 
 namespace footing {
@@ -310,21 +310,21 @@ class Polyline : public TerrainOf<PolylineSpec> {
 
 void check_points(const PolylineSpec& s) {
   if (s.points.size() < 2)
-    throw SpecError("terrain.points", fmt::format("{} point(s)", s.points.size()),
+    throw SpecError("terrain.points", numeric::text(s.points.size(), " point(s)"),
                     "needs at least 2 points");
   for (std::size_t i = 0; i < s.points.size(); ++i) {
-    const std::string f = fmt::format("terrain.points[{}]", i);
+    const std::string f = numeric::text("terrain.points[", i, "]");
     validate::finite(f, s.points[i].x());
     validate::finite(f, s.points[i].y());
     if (i > 0 && s.points[i].x() < s.points[i - 1].x())
-      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+      throw SpecError(f, numeric::text("[", s.points[i].x(), ", ", s.points[i].y(), "]"),
                       "x must not decrease (the terrain is a profile seen from the side)");
     if (i > 0 && s.points[i] == s.points[i - 1])
-      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+      throw SpecError(f, numeric::text("[", s.points[i].x(), ", ", s.points[i].y(), "]"),
                       "repeats the previous point");
     if (i > 1 && s.points[i].x() == s.points[i - 1].x() &&
         s.points[i - 1].x() == s.points[i - 2].x())
-      throw SpecError(f, fmt::format("[{}, {}]", s.points[i].x(), s.points[i].y()),
+      throw SpecError(f, numeric::text("[", s.points[i].x(), ", ", s.points[i].y(), "]"),
                       "three points on one vertical: merge them into one vertical face");
   }
   if (s.points.front().x() == s.points.back().x())
@@ -403,7 +403,7 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
       positive("terrain.half_base", s.half_base);
       non_negative("terrain.gap", s.gap);
       if (s.harmonics < 1 || s.harmonics > 10000)
-        throw SpecError("terrain.harmonics", fmt::format("{}", s.harmonics),
+        throw SpecError("terrain.harmonics", numeric::text(s.harmonics),
                         "must be an integer in [1, 10000]");
       return std::make_shared<ZigzagFourier>(s);
     }
@@ -420,7 +420,7 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
         non_negative("terrain.gap", s.gap);
       }
       // Errors name a disc by its place in the list as written, so check before sorting.
-      const auto field = [](std::size_t i) { return fmt::format("terrain.discs[{}]", i); };
+      const auto field = [](std::size_t i) { return numeric::text("terrain.discs[", i, "]"); };
       for (std::size_t i = 0; i < s.discs.size(); ++i) {
         finite(field(i) + ".centre", s.discs[i].centre);
         positive(field(i) + ".radius", s.discs[i].radius);
@@ -435,7 +435,7 @@ std::shared_ptr<const Terrain> compile(const TerrainSpec& spec) {
         // Touching discs written in decimal may overlap by a rounding error; the pieces join
         // within kJoinTol (1e-12 m), so that much is a touch, not an overlap.
         if (prev.centre + prev.radius - (d.centre - d.radius) > 1e-12)
-          throw SpecError(field(order[k]), fmt::format("[{}, {}]", d.centre, d.radius),
+          throw SpecError(field(order[k]), numeric::text("[", d.centre, ", ", d.radius, "]"),
                           "discs must not overlap (they may touch)");
       }
       return std::make_shared<Cylinders>(s);
