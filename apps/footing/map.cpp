@@ -7,13 +7,10 @@
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
 #include "footing/sweep.hpp"
+#include "footing/table_writer.hpp"
 
 namespace footing::cli {
 namespace {
-
-struct PoseContext : ItemContext {
-  Workspace ws;
-};
 
 std::string extension(const std::string& path) {
   const auto dot = path.rfind('.');
@@ -58,61 +55,46 @@ Action add_map(CLI::App& app) {
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
     if (ext == ".svg" && shard.count != 1)
       throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");
-    // One compiled model per value of the parameter (each validated like a --set).
-    std::vector<Model> models;
-    for (long r = 0; r < vr.count; ++r) {
-      ScenarioOptions so = o->scenario;
-      so.sets.push_back(fmt::format("{}={}", key, vr.at(r)));
-      models.push_back(compile(so.load().model));
-    }
-    const long total = qr.count * vr.count;
+    const Scenario sc = o->scenario.load();
+    MapSpec spec{
+        .q = qr, .key = key, .values = vr, .analysis = analysis_for_map(), .source = "--vary"};
+    parse_option("--vary", o->vary, [&](const std::string&) { return map_points(spec); });
     OutputFile file(o->out);
     Progress progress("map", o->quiet);
     RunOptions run;
     run.threads = o->threads;
+    run.shard = shard;
     run.progress = [&](long done, long all) { progress(done, all); };
-    const auto make = [] { return std::make_unique<PoseContext>(); };
     if (ext == ".svg") {
-      const AnalysisOptions mu_star_only = analysis_for_mu_star();
-      HeatMap hm{"μ* over q and " + key, "q (m)", key, "μ*", {}, {}, {}};
-      for (long k = 0; k < qr.count; ++k) hm.x.push_back(qr.at(k));
-      for (long r = 0; r < vr.count; ++r) hm.y.push_back(vr.at(r));
-      hm.v.assign(vr.count, std::vector<double>(qr.count, std::nan("")));
-      run_ordered(
-          0, total, run, make,
-          [&](long i, ItemContext& ctx, std::string&) {
-            const long r = i / qr.count, k = i % qr.count;
-            const Analysis a =
-                analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), mu_star_only);
-            if (a.statics && a.statics->mu_star_factor) hm.v[r][k] = *a.statics->mu_star_factor;
-          },
-          [](const std::string&) {});
-      file.write(heat_map_svg(hm));
+      // μ* alone, gathered into the heat map's grid (row: the value, column: q).
+      struct Grid final : MapSink {
+        HeatMap hm;
+        long columns = 0;
+        void write(const MapBlock& b, const std::string&) override {
+          for (long j = 0; j < b.rows; ++j) {
+            const long i = b.first + j;
+            hm.v[static_cast<std::size_t>(i / columns)][static_cast<std::size_t>(i % columns)] =
+                b.points[static_cast<std::size_t>(j)].mu_star;
+          }
+        }
+      } grid;
+      grid.hm = {"μ* over q and " + key, "q (m)", key, "μ*", {}, {}, {}};
+      grid.columns = qr.count;
+      for (long k = 0; k < qr.count; ++k) grid.hm.x.push_back(qr.at(k));
+      for (long r = 0; r < vr.count; ++r) grid.hm.y.push_back(vr.at(r));
+      grid.hm.v.assign(static_cast<std::size_t>(vr.count),
+                       std::vector<double>(static_cast<std::size_t>(qr.count), std::nan("")));
+      spec.analysis = analysis_for_mu_star();
+      map(sc.model, spec, run, grid);
+      file.write(heat_map_svg(grid.hm));
       file.commit();
       return kOk;
     }
-    const bool json = ext == ".json";
-    const AnalysisOptions needs = analysis_for_map();
-    // Shard 1 carries the header (the .npy header counts the whole grid) or the opening bracket.
-    if (shard.index == 1)
-      file.write(json ? "[\n" : ext == ".npy" ? map_npy_header(key, total) : map_csv_header(key));
-    run_ordered(
-        shard.begin(total), shard.end(total), run, make,
-        [&](long i, ItemContext& ctx, std::string& text) {
-          const long r = i / qr.count, k = i % qr.count;
-          const MapPoint p = map_point(
-              vr.at(r), analyze(models[r], static_cast<PoseContext&>(ctx).ws, qr.at(k), needs));
-          if (json) {
-            if (i > 0) text += ",\n";
-            text += to_json(p).dump();
-          } else if (ext == ".npy") {
-            append_map_npy_record(p, text);
-          } else {
-            append_map_csv_row(p, text);
-          }
-        },
-        [&](const std::string& text) { file.write(text); });
-    if (json && shard.index == shard.count) file.write("\n]\n");
+    const TableFormat format = ext == ".json"  ? TableFormat::json
+                               : ext == ".npy" ? TableFormat::npy
+                                               : TableFormat::csv;
+    MapWriter writer(format, key, [&](const std::string& text) { file.write(text); });
+    map(sc.model, spec, run, writer);
     file.commit();
     return kOk;
   };

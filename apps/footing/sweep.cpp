@@ -7,13 +7,10 @@
 
 #include "cli.hpp"
 #include "footing/output.hpp"
+#include "footing/table_writer.hpp"
 
 namespace footing::cli {
 namespace {
-
-struct PoseContext : ItemContext {
-  Workspace ws;
-};
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
@@ -46,63 +43,41 @@ Action add_sweep(CLI::App& app) {
       "see docs/cli.md)");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
-    enum class Format { csv, npy, json };
-    const Format format =
-        ends_with(o->out, ".json")  ? Format::json
-        : ends_with(o->out, ".npy") ? Format::npy
+    const TableFormat format =
+        ends_with(o->out, ".json")  ? TableFormat::json
+        : ends_with(o->out, ".npy") ? TableFormat::npy
         : ends_with(o->out, ".csv")
-            ? Format::csv
+            ? TableFormat::csv
             : throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .npy or .json");
     const Range range = parse_option("--q", o->q, parse_range);
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
-    if (format == Format::json && !o->columns.empty())
+    if (format == TableFormat::json && !o->columns.empty())
       throw InputError("--columns " + o->columns, 0, "--columns",
                        "applies to CSV and .npy output only");
     const SweepColumns columns = o->columns.empty()
                                      ? SweepColumns{}
                                      : parse_option("--columns", o->columns, parse_sweep_columns);
     // A .npy record's fields need distinct names (numpy.load refuses a repeated one).
-    for (std::size_t k = 0; format == Format::npy && k < columns.index.size(); ++k)
+    for (std::size_t k = 0; format == TableFormat::npy && k < columns.index.size(); ++k)
       if (std::count(columns.index.begin(), columns.index.begin() + static_cast<std::ptrdiff_t>(k),
                      columns.index[k]) > 0)
         throw InputError("--columns " + o->columns, 0, "--columns",
                          "names a column twice; a .npy file's fields must differ");
-    // JSON holds the whole analysis; CSV and .npy only what their columns read.
-    const AnalysisOptions needs =
-        format == Format::json ? AnalysisOptions{} : analysis_for_columns(columns);
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     OutputFile file(o->out);
-    const long begin = shard.begin(range.count), end = shard.end(range.count);
-    // Shard 1 carries the header (CSV; .npy, with the whole sweep's row count) or the opening
-    // bracket (JSON), shard N the closing one: the shards concatenate to the whole output.
-    if (shard.index == 1)
-      file.write(format == Format::json  ? "[\n"
-                 : format == Format::npy ? npy_header(columns, range.count)
-                                         : csv_header(columns));
     Progress progress("sweep", o->quiet);
     RunOptions run;
     run.threads = o->threads;
+    run.shard = shard;
     run.progress = [&](long done, long total) { progress(done, total); };
-    run_ordered(
-        begin, end, run, [] { return std::make_unique<PoseContext>(); },
-        [&](long i, ItemContext& ctx, std::string& text) {
-          const Analysis a = analyze(model, static_cast<PoseContext&>(ctx).ws, range.at(i), needs);
-          switch (format) {
-            case Format::json:
-              if (i > 0) text += ",\n";
-              text += to_json(model, a).dump();
-              break;
-            case Format::npy:
-              append_npy_record(a, text, columns);
-              break;
-            case Format::csv:
-              append_csv_row(a, text, columns);
-              break;
-          }
-        },
-        [&](const std::string& text) { file.write(text); });
-    if (format == Format::json && shard.index == shard.count) file.write("\n]\n");
+    // JSON holds the whole analysis; CSV and .npy only what their columns read.
+    SweepWriter writer(format, model, columns, [&](const std::string& text) { file.write(text); });
+    SweepSpec spec;
+    spec.q = range;
+    spec.columns = columns;
+    spec.keep_analyses = format == TableFormat::json;
+    sweep(model, spec, run, writer);
     file.commit();
     return kOk;
   };

@@ -1,9 +1,11 @@
 // What users read: the JSON documents and text tables of the analysis results.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -47,6 +49,31 @@ SweepColumns parse_sweep_columns(const std::string& names);
 /// column reads are left out, so a sweep of a few columns costs less. The chosen cells are the
 /// same as a full analysis's.
 AnalysisOptions analysis_for_columns(const SweepColumns& columns);
+
+/// What a sweep cell holds: a number (a double), a word (one of a few, held as a small code) or a
+/// flag (true or false).
+enum class CellKind : unsigned char { number, word, flag };
+struct SweepColumnInfo {
+  std::string_view name;
+  CellKind kind;
+};
+/// The sweep's columns, 0 ≤ column < sweep_column_count(), in the order of the full row.
+int sweep_column_count();
+SweepColumnInfo sweep_column(int column);
+/// A word column's text of a code ("" for −1, a missing cell): status → ok, no_pose;
+/// contact_B_feature → A_tip, B_tip, B_leg, A_leg, spine; seed_case → "", same_face, ...
+std::string_view sweep_word(int column, int code);
+
+struct SweepLayout;
+struct SweepBlock;
+/// One analysis's cells of `layout` (sweep.hpp): its numbers and codes into the given rows.
+void fill_sweep_row(const Analysis& analysis, const SweepLayout& layout, double* numbers,
+                    std::int8_t* codes);
+/// A sweep block's rows as CSV lines, .npy records (as below), or JSON documents (the block's
+/// analyses, each as `footing pose --format json` writes it, after ",\n" but for row 0).
+void append_csv_rows(const SweepBlock& block, std::string& out);
+void append_npy_records(const SweepBlock& block, std::string& out);
+void append_json_rows(const Model& model, const SweepBlock& block, std::string& out);
 
 /// Sweep rows as CSV: the header line, and one line per analysis appended to `out`. Numbers are
 /// written to round-trip exactly; a missing value is an empty cell.

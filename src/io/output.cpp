@@ -13,6 +13,8 @@
 #include <string_view>
 #include <utility>
 
+#include "footing/sweep.hpp"
+
 namespace footing {
 namespace {
 
@@ -298,7 +300,7 @@ constexpr std::string_view kNpyDouble = std::endian::native == std::endian::litt
 // The sweep's columns, in file order: each a number (NaN: missing), a word of at most `width`
 // bytes, or a flag, and the part of the analysis that fills it. CSV and .npy write the same cells
 // from this one table.
-enum class Kind : unsigned char { number, word, flag };
+using Kind = CellKind;
 enum class Part : unsigned char {
   pose,
   mu_star,
@@ -307,56 +309,61 @@ enum class Part : unsigned char {
   derivatives,
   critical_tilt
 };
+// A word column's text for each code (the enum's value).
+using WordOf = std::string_view (*)(int);
+template <class Enum>
+constexpr WordOf word_of = [](int code) { return to_string(static_cast<Enum>(code)); };
 struct ColumnSpec {
   std::string_view name;
   Kind kind;
   int width = 0;           // bytes of a word's field in a .npy record
   Part part = Part::pose;  // the pose, or the statics' line of equilibria and vertical solution
+  WordOf word = nullptr;   // a word column's text of a code
 };
 constexpr Kind N = Kind::number, W = Kind::word, F = Kind::flag;
 constexpr Part kMu = Part::mu_star, kInterval = Part::lambda_interval, kSupport = Part::support,
                kDerivatives = Part::derivatives, kTilt = Part::critical_tilt;
-constexpr std::array<ColumnSpec, 34> kColumns = {{{"q", N},
-                                                  {"status", W, 7},
-                                                  {"pitch", N},
-                                                  {"com_x", N},
-                                                  {"com_y", N},
-                                                  {"foot_A_x", N},
-                                                  {"foot_A_y", N},
-                                                  {"contact_B_feature", W, 5},
-                                                  {"contact_B_x", N},
-                                                  {"contact_B_y", N},
-                                                  {"body_contact", F},
-                                                  {"seed_case", W, 9},
-                                                  {"vertical_N_A", N},
-                                                  {"vertical_f_A", N},
-                                                  {"vertical_N_B", N},
-                                                  {"vertical_f_B", N},
-                                                  {"vertical_mu_required", N},
-                                                  {"mu_star_A", N, 0, kMu},
-                                                  {"mu_star_B", N, 0, kMu},
-                                                  {"lambda_at_mu_star", N, 0, kMu},
-                                                  {"mu_star_N_A", N, 0, kMu},
-                                                  {"mu_star_f_A", N, 0, kMu},
-                                                  {"mu_star_N_B", N, 0, kMu},
-                                                  {"mu_star_f_B", N, 0, kMu},
-                                                  {"feasible", F, 0, kInterval},
-                                                  {"lambda_lo", N, 0, kInterval},
-                                                  {"lambda_hi", N, 0, kInterval},
-                                                  {"support_lo", N, 0, kSupport},
-                                                  {"support_hi", N, 0, kSupport},
-                                                  {"margin", N, 0, kSupport},
-                                                  {"dV", N, 0, kDerivatives},
-                                                  {"d2V", N, 0, kDerivatives},
-                                                  {"tilt_down", N, 0, kTilt},
-                                                  {"tilt_up", N, 0, kTilt}}};
+constexpr std::array<ColumnSpec, 34> kColumns = {
+    {{"q", N},
+     {"status", W, 7, Part::pose, word_of<PoseStatus>},
+     {"pitch", N},
+     {"com_x", N},
+     {"com_y", N},
+     {"foot_A_x", N},
+     {"foot_A_y", N},
+     {"contact_B_feature", W, 5, Part::pose, word_of<Feature>},
+     {"contact_B_x", N},
+     {"contact_B_y", N},
+     {"body_contact", F},
+     {"seed_case", W, 9, Part::pose, word_of<SeedCase>},
+     {"vertical_N_A", N},
+     {"vertical_f_A", N},
+     {"vertical_N_B", N},
+     {"vertical_f_B", N},
+     {"vertical_mu_required", N},
+     {"mu_star_A", N, 0, kMu},
+     {"mu_star_B", N, 0, kMu},
+     {"lambda_at_mu_star", N, 0, kMu},
+     {"mu_star_N_A", N, 0, kMu},
+     {"mu_star_f_A", N, 0, kMu},
+     {"mu_star_N_B", N, 0, kMu},
+     {"mu_star_f_B", N, 0, kMu},
+     {"feasible", F, 0, kInterval},
+     {"lambda_lo", N, 0, kInterval},
+     {"lambda_hi", N, 0, kInterval},
+     {"support_lo", N, 0, kSupport},
+     {"support_hi", N, 0, kSupport},
+     {"margin", N, 0, kSupport},
+     {"dV", N, 0, kDerivatives},
+     {"d2V", N, 0, kDerivatives},
+     {"tilt_down", N, 0, kTilt},
+     {"tilt_up", N, 0, kTilt}}};
 constexpr std::size_t kColumnCount = kColumns.size();
 
-// One analysis's cells, by column. A missing cell: NaN, an empty word, flag −1.
+// One analysis's cells, by column. A missing cell: NaN, code −1.
 struct Cells {
   std::array<double, kColumnCount> number;
-  std::array<std::string_view, kColumnCount> word;
-  std::array<signed char, kColumnCount> flag;
+  std::array<std::int8_t, kColumnCount> code;  // a word's enum value, a flag's 0 or 1
 };
 
 // Fills the cells in column order; each put checks the column's kind, so the table and this
@@ -366,11 +373,14 @@ class CellWriter {
   explicit CellWriter(Cells& c) : c_(c) {}
   [[gnu::always_inline]] void number(double v) { c_.number[next(Kind::number)] = v; }
   [[gnu::always_inline]] void number(const std::optional<double>& v) { number(v ? *v : kNaN); }
-  [[gnu::always_inline]] void word(std::string_view w) { c_.word[next(Kind::word)] = w; }
-  [[gnu::always_inline]] void flag(bool f) { c_.flag[next(Kind::flag)] = f ? 1 : 0; }
+  template <class Enum>
+  [[gnu::always_inline]] void word(Enum w) {
+    c_.code[next(Kind::word)] = static_cast<std::int8_t>(w);
+  }
+  [[gnu::always_inline]] void flag(bool f) { c_.code[next(Kind::flag)] = f ? 1 : 0; }
   // The remaining cells missing.
   void rest_missing() {
-    for (; k_ < kColumnCount; ++k_) c_.number[k_] = kNaN, c_.word[k_] = {}, c_.flag[k_] = -1;
+    for (; k_ < kColumnCount; ++k_) c_.number[k_] = kNaN, c_.code[k_] = -1;
   }
   void finish() const {
     if (k_ != kColumnCount)
@@ -395,7 +405,7 @@ void fill_cells(const Analysis& a, Cells& cells) {
   CellWriter w(cells);
   const Pose& p = a.pose;
   w.number(p.q);
-  w.word(to_string(p.status));
+  w.word(p.status);
   if (p.status != PoseStatus::ok) {
     w.rest_missing();
     return;
@@ -405,11 +415,11 @@ void fill_cells(const Analysis& a, Cells& cells) {
   w.number(p.com_W.y());
   w.number(p.feet_W[0].x());
   w.number(p.feet_W[0].y());
-  w.word(to_string(p.contacts[1].feature));
+  w.word(p.contacts[1].feature);
   w.number(p.contacts[1].point_W.x());
   w.number(p.contacts[1].point_W.y());
   w.flag(p.body_contact);
-  w.word(to_string(p.seed_case));
+  w.word(p.seed_case);
   const Statics& s = *a.statics;
   const auto forces = [&](const std::optional<std::array<Vec2, 2>>& f)
       __attribute__((always_inline)) {
@@ -466,38 +476,11 @@ std::string names_of(const SweepColumns& columns) {
   return s;
 }
 
-// Bytes of a column's field in a .npy record, and where each field of a whole record starts.
+// Bytes of a column's field in a .npy record.
 constexpr std::size_t field_size(const ColumnSpec& c) {
   return c.kind == Kind::number ? sizeof(double)
          : c.kind == Kind::word ? static_cast<std::size_t>(c.width)
                                 : 1;
-}
-constexpr auto kFieldOffset = [] {
-  std::array<std::size_t, kColumnCount + 1> at{};
-  for (std::size_t k = 0; k < kColumnCount; ++k) at[k + 1] = at[k] + field_size(kColumns[k]);
-  return at;
-}();
-constexpr std::size_t kRecordSize = kFieldOffset[kColumnCount];
-
-// Field K of a whole record at p (zeroed beforehand), its kind known at compile time: the record
-// is written in straight-line code.
-template <std::size_t K>
-void put_field(const Cells& c, char* p) {
-  if constexpr (kColumns[K].kind == Kind::number) {
-    std::memcpy(p, &c.number[K], sizeof(double));
-  } else if constexpr (kColumns[K].kind == Kind::word) {
-    if (c.word[K].size() > static_cast<std::size_t>(kColumns[K].width)) [[unlikely]]
-      throw std::logic_error(
-          fmt::format("npy field {} is narrower than '{}'", kColumns[K].name, c.word[K]));
-    if (!c.word[K].empty())
-      std::memcpy(p, c.word[K].data(), c.word[K].size());  // a missing word's data is null
-  } else {
-    *p = c.flag[K] == 1 ? 1 : 0;
-  }
-}
-template <std::size_t... K>
-void put_record(const Cells& c, char* p, std::index_sequence<K...>) {
-  (put_field<K>(c, p + kFieldOffset[K]), ...);
 }
 
 // The .npy field type of a column: native doubles, byte strings, one-byte booleans.
@@ -513,7 +496,24 @@ std::string npy_type(const ColumnSpec& c) {
   return "";
 }
 
+const ColumnSpec& column(int k) { return kColumns[static_cast<std::size_t>(k)]; }
+
+// A word of at most `width` bytes into a zeroed field of that width.
+void put_word(const ColumnSpec& c, std::string_view word, char* p) {
+  if (word.size() > static_cast<std::size_t>(c.width)) [[unlikely]]
+    throw std::logic_error(fmt::format("npy field {} is narrower than '{}'", c.name, word));
+  if (!word.empty()) std::memcpy(p, word.data(), word.size());
+}
+
 }  // namespace
+
+int sweep_column_count() { return static_cast<int>(kColumnCount); }
+
+SweepColumnInfo sweep_column(int k) { return {column(k).name, column(k).kind}; }
+
+std::string_view sweep_word(int k, int code) {
+  return code < 0 || !column(k).word ? std::string_view() : column(k).word(code);
+}
 
 SweepColumns parse_sweep_columns(const std::string& names) {
   SweepColumns c;
@@ -544,7 +544,7 @@ AnalysisOptions analysis_for_columns(const SweepColumns& columns) {
        .support = false,
        .leg_loads = false,
        .critical_tilt = false};
-  for (int k : chosen(columns)) switch (kColumns[static_cast<std::size_t>(k)].part) {
+  for (int k : chosen(columns)) switch (column(k).part) {
       case Part::pose:
         break;
       case Part::mu_star:
@@ -566,29 +566,51 @@ AnalysisOptions analysis_for_columns(const SweepColumns& columns) {
   return o;
 }
 
-std::string csv_header(const SweepColumns& columns) { return names_of(columns) + '\n'; }
+SweepLayout sweep_layout(const SweepColumns& columns) {
+  SweepLayout l;
+  for (int k : chosen(columns)) {
+    l.columns.push_back(k);
+    l.slot.push_back(column(k).kind == Kind::number ? l.numbers++ : l.codes++);
+  }
+  return l;
+}
 
-void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& columns) {
+void fill_sweep_row(const Analysis& a, const SweepLayout& layout, double* numbers,
+                    std::int8_t* codes) {
   Cells cells;
   fill_cells(a, cells);
-  bool first = true;
-  for (int i : chosen(columns)) {
-    const auto k = static_cast<std::size_t>(i);
-    if (!first) out += ',';
-    first = false;
-    switch (kColumns[k].kind) {
-      case Kind::number:
-        if (std::isfinite(cells.number[k])) append_shortest(cells.number[k], out);
-        break;
-      case Kind::word:
-        out += cells.word[k];
-        break;
-      case Kind::flag:
-        if (cells.flag[k] >= 0) out += cells.flag[k] ? "true" : "false";
-        break;
-    }
+  for (std::size_t j = 0; j < layout.columns.size(); ++j) {
+    const auto k = static_cast<std::size_t>(layout.columns[j]);
+    const auto slot = static_cast<std::size_t>(layout.slot[j]);
+    if (kColumns[k].kind == Kind::number)
+      numbers[slot] = cells.number[k];
+    else
+      codes[slot] = cells.code[k];
   }
-  out += '\n';
+}
+
+std::string csv_header(const SweepColumns& columns) { return names_of(columns) + '\n'; }
+
+void append_csv_rows(const SweepBlock& b, std::string& out) {
+  const SweepLayout& l = *b.layout;
+  for (long r = 0; r < b.rows; ++r) {
+    for (std::size_t j = 0; j < l.columns.size(); ++j) {
+      if (j > 0) out += ',';
+      const ColumnSpec& c = column(l.columns[j]);
+      if (c.kind == Kind::number) {
+        const double v = b.number(r, l.slot[j]);
+        if (std::isfinite(v)) append_shortest(v, out);
+        continue;
+      }
+      const int code = b.code(r, l.slot[j]);
+      if (code < 0) continue;  // a missing cell is empty
+      if (c.kind == Kind::word)
+        out += c.word(code);
+      else
+        out += code ? "true" : "false";
+    }
+    out += '\n';
+  }
 }
 
 namespace {
@@ -625,40 +647,74 @@ void append_bytes(const T& v, std::string& out) {
   out.append(bytes, sizeof bytes);
 }
 
+// Appends rows × `size` zero bytes (a word's padding) and returns where they start.
+char* append_zeros(std::string& out, std::size_t size) {
+  const std::size_t at = out.size();
+  out.resize(at + size);
+  return out.data() + at;
+}
+
 }  // namespace
 
 std::string npy_header(const SweepColumns& columns, long rows) {
   std::vector<std::pair<std::string, std::string>> fields;
-  for (int k : chosen(columns)) {
-    const ColumnSpec& c = kColumns[static_cast<std::size_t>(k)];
-    fields.emplace_back(std::string(c.name), npy_type(c));
-  }
+  for (int k : chosen(columns))
+    fields.emplace_back(std::string(column(k).name), npy_type(column(k)));
   return npy_header_of(fields, rows);
 }
 
+void append_npy_records(const SweepBlock& b, std::string& out) {
+  const SweepLayout& l = *b.layout;
+  std::size_t record = 0;
+  for (int k : l.columns) record += field_size(column(k));
+  char* p = append_zeros(out, record * static_cast<std::size_t>(b.rows));
+  for (long r = 0; r < b.rows; ++r)
+    for (std::size_t j = 0; j < l.columns.size(); ++j) {
+      const ColumnSpec& c = column(l.columns[j]);
+      if (c.kind == Kind::number) {
+        const double v = b.number(r, l.slot[j]);
+        std::memcpy(p, &v, sizeof v);
+      } else if (c.kind == Kind::word) {
+        const int code = b.code(r, l.slot[j]);
+        if (code >= 0) put_word(c, c.word(code), p);
+      } else {
+        *p = b.code(r, l.slot[j]) == 1 ? 1 : 0;
+      }
+      p += field_size(c);
+    }
+}
+
+void append_json_rows(const Model& model, const SweepBlock& b, std::string& out) {
+  for (long r = 0; r < b.rows; ++r) {
+    if (b.first + r > 0) out += ",\n";
+    out += to_json(model, b.analyses[static_cast<std::size_t>(r)]).dump();
+  }
+}
+
+namespace {
+
+// One analysis as a block of one row of `columns`, written by `append`.
+template <class Append>
+void append_one(const Analysis& a, std::string& out, const SweepColumns& columns, Append append) {
+  const SweepLayout layout = sweep_layout(columns);
+  SweepBlock b{.first = 0,
+               .rows = 1,
+               .layout = &layout,
+               .numbers = std::vector<double>(static_cast<std::size_t>(layout.numbers)),
+               .codes = std::vector<std::int8_t>(static_cast<std::size_t>(layout.codes)),
+               .analyses = {}};
+  fill_sweep_row(a, layout, b.numbers.data(), b.codes.data());
+  append(b, out);
+}
+
+}  // namespace
+
+void append_csv_row(const Analysis& a, std::string& out, const SweepColumns& columns) {
+  append_one(a, out, columns, append_csv_rows);
+}
+
 void append_npy_record(const Analysis& a, std::string& out, const SweepColumns& columns) {
-  Cells cells;
-  fill_cells(a, cells);
-  const std::size_t at = out.size();
-  if (columns.index.empty()) {
-    out.resize(at + kRecordSize);  // zero bytes: a word's padding
-    put_record(cells, out.data() + at, std::make_index_sequence<kColumnCount>{});
-    return;
-  }
-  char full[kRecordSize] = {};
-  put_record(cells, full, std::make_index_sequence<kColumnCount>{});
-  std::size_t size = 0;
-  for (int k : columns.index)
-    size +=
-        kFieldOffset[static_cast<std::size_t>(k) + 1] - kFieldOffset[static_cast<std::size_t>(k)];
-  out.resize(at + size);
-  char* p = out.data() + at;
-  for (int i : columns.index) {
-    const auto k = static_cast<std::size_t>(i);
-    const std::size_t n = kFieldOffset[k + 1] - kFieldOffset[k];
-    std::memcpy(p, full + kFieldOffset[k], n);
-    p += n;
-  }
+  append_one(a, out, columns, append_npy_records);
 }
 
 AnalysisOptions analysis_for_map() {

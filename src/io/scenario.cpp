@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "footing/error.hpp"
+#include "io/fields.hpp"
 
 namespace footing {
 
@@ -287,6 +288,19 @@ TerrainSpec default_terrain(const std::string& type) {
   throw std::invalid_argument(type);
 }
 
+// The default terrain of the type a value names.
+TerrainSpec terrain_of(const Reader& r) {
+  const std::string type = r.text();
+  try {
+    return default_terrain(type);
+  } catch (const std::invalid_argument&) {
+    r.fail(fmt::format(
+        "unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
+        "cylinders, polyline",
+        type));
+  }
+}
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -409,14 +423,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   if (auto it = given.find("terrain.type"); it != given.end()) {
     const Reader r{it->first, it->second, sc.directory};
     type = r.text();
-    try {
-      sc.model.terrain = default_terrain(type);
-    } catch (const std::invalid_argument&) {
-      r.fail(fmt::format(
-          "unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
-          "cylinders, polyline",
-          type));
-    }
+    sc.model.terrain = terrain_of(r);
   }
   for (const Field& f : fields()) {
     const auto it = given.find(f.doc.key);
@@ -471,6 +478,39 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   }
   return sc;
 }
+
+namespace detail {
+
+bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::string& text,
+                 const std::string& source) {
+  const auto& fs = fields();
+  const auto f = std::find_if(fs.begin(), fs.end(), [&](const Field& x) {
+    return x.doc.key == key && (index < 0 || x.pair);
+  });
+  if (f == fs.end()) return false;
+  const Given g{YAML::Node(text), source, 0};
+  const std::filesystem::path here;
+  if (index >= 0) {
+    const std::string element = fmt::format("{}[{}]", key, index);
+    f->pair(spec)[static_cast<std::size_t>(index)] = Reader{element, g, here}.number();
+    return true;
+  }
+  const Reader r{key, g, here};
+  if (key == "terrain.type") {
+    spec.terrain = terrain_of(r);
+    return true;
+  }
+  const std::string type(to_string(static_cast<TerrainKind>(spec.terrain.index())));
+  if (!f->types.empty() && std::find(f->types.begin(), f->types.end(), type) == f->types.end())
+    r.fail(
+        fmt::format("does not apply to terrain type {}; it applies to {}", type, f->doc.applies));
+  f->apply(spec, r);
+  return true;
+}
+
+std::string nearest_field(const std::string& key) { return nearest_key(key); }
+
+}  // namespace detail
 
 const std::vector<FieldDoc>& scenario_fields() {
   static const std::vector<FieldDoc> docs = [] {

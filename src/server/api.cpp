@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <type_traits>
@@ -13,6 +14,7 @@
 #include "footing/report.hpp"
 #include "footing/scenario.hpp"
 #include "footing/server.hpp"
+#include "footing/sweep.hpp"
 
 namespace footing {
 
@@ -61,6 +63,28 @@ Scenario scenario_of(const json& j, const ViewerBase& base) {
     if (j["base"] == "default") return load_scenario_text("", "built-in default", {}, sets);
   }
   return load_scenario_text(base.yaml, base.source, base.directory, sets);
+}
+
+// A request's sweep length: `count`, 200 by default.
+long sweep_count(const json& j, const ApiLimits& lim) {
+  return static_cast<long>(number(j, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+}
+
+// The library's sweep over `range` on this request's thread, each analysis handed to `row` in
+// order with its index.
+void sweep_analyses(const Model& model, const Range& range, const AnalysisOptions& needs,
+                    const std::function<void(long, const Analysis&)>& row) {
+  struct Rows final : SweepSink {
+    const std::function<void(long, const Analysis&)>& row;
+    explicit Rows(const std::function<void(long, const Analysis&)>& r) : row(r) {}
+    void write(const SweepBlock& b, const std::string&) override {
+      for (long r = 0; r < b.rows; ++r) row(b.first + r, b.analyses[static_cast<std::size_t>(r)]);
+    }
+  } rows(row);
+  RunOptions one_thread;
+  one_thread.threads = 1;  // the server's own threads answer other requests meanwhile
+  sweep(model, {.q = range, .columns = {}, .keep_analyses = true, .analysis = needs}, one_thread,
+        rows);
 }
 
 // The scenario's values of the keys the page edits (a pair as [foot A, foot B] when they differ).
@@ -122,17 +146,12 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
       if (!s.is_object())
         throw BadRequest{"sweep", "sweep: must be {\"from\": X, \"to\": X, \"count\": N}"};
       const double from = number(s, "from", 0, -1e6, 1e6), to = number(s, "to", 0, -1e6, 1e6);
-      const long count =
-          static_cast<long>(number(s, "count", 200, 1, static_cast<double>(lim.max_sweep)));
+      const Range range{from, to, sweep_count(s, lim)};
       json rows = json::array();
-      const AnalysisOptions needs = analysis_for_mu_star();
-      for (long i = 0; i < count; ++i) {
-        const double q = count == 1 ? from
-                                    : from + (to - from) * static_cast<double>(i) /
-                                                 static_cast<double>(count - 1);
-        const auto [mu_star, mu_required] = friction_needed_json(analyze(model, ws, q, needs));
-        rows.push_back({q, json(mu_star), json(mu_required)});
-      }
+      sweep_analyses(model, range, analysis_for_mu_star(), [&](long i, const Analysis& at) {
+        const auto [mu_star, mu_required] = friction_needed_json(at);
+        rows.push_back({range.at(i), json(mu_star), json(mu_required)});
+      });
       out["sweep"] = std::move(rows);
     }
     return {200, "application/json", out.dump()};
@@ -140,16 +159,11 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
   if (path == "/api/sweep") {
     const auto [lo, hi] = period_window(model, sc.q);
     const double from = number(j, "from", lo, -1e6, 1e6), to = number(j, "to", hi, -1e6, 1e6);
-    const long count =
-        static_cast<long>(number(j, "count", 200, 1, static_cast<double>(lim.max_sweep)));
     std::string out = "[";
-    for (long i = 0; i < count; ++i) {
-      const double q =
-          count == 1 ? from
-                     : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+    sweep_analyses(model, {from, to, sweep_count(j, lim)}, {}, [&](long i, const Analysis& a) {
       if (i) out += ",";
-      out += to_json(model, analyze(model, ws, q)).dump();
-    }
+      out += to_json(model, a).dump();
+    });
     return {200, "application/json", out + "]"};
   }
   if (path == "/api/simulate" || path == "/api/animate") {

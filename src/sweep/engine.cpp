@@ -1,16 +1,13 @@
-// The ordered parallel runner: threads take blocks of items in turn; the calling thread writes
-// finished blocks in index order, so the output does not depend on the thread count.
-#include <algorithm>
+// Ranges, shards, and the typed sweep: every q's analysis as a row of numbers and codes, handed on
+// in index order whatever the thread count.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
-#include <vector>
 
 #include "footing/sweep.hpp"
+#include "sweep/ordered.hpp"
 
 namespace footing {
 namespace {
@@ -24,7 +21,25 @@ bool parse_number(std::string_view s, long& v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// total·k/n rounded down, exact for 0 ≤ k ≤ n and every total a long holds (the product needs
+// up to 126 bits).
+long part_edge(long total, long k, long n) {
+  __extension__ using Wide = __int128;
+  return static_cast<long>(static_cast<Wide>(total) * k / n);
+}
+
 }  // namespace
+
+double Range::at(long i) const {
+  if (count == 1) return from;
+  const auto t = static_cast<double>(i), n = static_cast<double>(count - 1);
+  const double step = (to - from) * t;
+  if (std::isfinite(step)) return from + step / n;
+  // to − from, or its product with i, overflows: step from the ends' halves instead, which
+  // stays finite between two finite ends.
+  const double half = (to * 0.5 - from * 0.5) * (t / n);
+  return from + half + half;
+}
 
 Range parse_range(const std::string& text) {
   const auto a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
@@ -39,8 +54,14 @@ Range parse_range(const std::string& text) {
   if (!std::isfinite(r.from) || !std::isfinite(r.to))
     throw std::invalid_argument("FROM and TO must be finite");
   if (r.count <= 0) throw std::invalid_argument("COUNT must be at least 1");
+  if (r.count > kMaxRows)
+    throw std::invalid_argument(
+        fmt::format("COUNT must be at most {} (10^12 rows: more than a disk holds)", kMaxRows));
   return r;
 }
+
+long Shard::begin(long total) const { return part_edge(total, index - 1, count); }
+long Shard::end(long total) const { return part_edge(total, index, count); }
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
@@ -54,97 +75,40 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-void run_ordered(long begin, long end, const RunOptions& opt,
-                 const std::function<std::unique_ptr<ItemContext>()>& make_context,
-                 const std::function<void(long, ItemContext&, std::string&)>& compute,
-                 const std::function<void(const std::string&)>& write) {
-  const long total = std::max(0L, end - begin);
-  const long block = std::max(1L, opt.block);
-  const long blocks = (total + block - 1) / block;
-  int threads = opt.threads > 0
-                    ? opt.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<long>(threads, std::max(1L, blocks)));
+RunResult sweep(const Model& model, const SweepSpec& spec, const RunOptions& options,
+                SweepSink& sink) {
+  const long total = spec.q.size();
+  if (total > kMaxRows)
+    throw std::invalid_argument(fmt::format("a sweep has at most {} rows", kMaxRows));
+  const SweepLayout layout = sweep_layout(spec.columns);
+  const AnalysisOptions needs = spec.analysis        ? *spec.analysis
+                                : spec.keep_analyses ? AnalysisOptions{}
+                                                     : analysis_for_columns(spec.columns);
+  return detail::run_blocks(total, options, sink, [&](Workspace& ws, long i0, long, SweepBlock& b) {
+    b.layout = &layout;
+    b.numbers.resize(static_cast<std::size_t>(b.rows * layout.numbers));
+    b.codes.resize(static_cast<std::size_t>(b.rows * layout.codes));
+    b.analyses.clear();
+    for (long r = 0; r < b.rows; ++r) {
+      Analysis a = analyze(model, ws, spec.q.at(i0 + r), needs);
+      fill_sweep_row(a, layout, b.numbers.data() + r * layout.numbers,
+                     b.codes.data() + r * layout.codes);
+      if (spec.keep_analyses) b.analyses.push_back(std::move(a));
+    }
+  });
+}
 
-  // Blocks finished but not yet written, by block number; a thread may run ahead of the writer
-  // by at most `window` blocks, which bounds memory.
-  const long window = 2L * threads;
-  std::mutex mu;
-  std::condition_variable cv;
-  std::vector<std::string> done(static_cast<std::size_t>(window));
-  std::vector<char> ready(static_cast<std::size_t>(window), 0);
-  long next_block = 0, written = 0;
-  std::exception_ptr failure;
-
-  const auto worker = [&] {
-    try {
-      auto ctx = make_context();
-      std::string text;
-      while (true) {
-        long b;
-        {
-          std::unique_lock lock(mu);
-          cv.wait(lock,
-                  [&] { return failure || next_block >= blocks || next_block < written + window; });
-          if (failure || next_block >= blocks) return;
-          b = next_block++;
-        }
+RunResult run_ordered(long begin, long end, const RunOptions& options,
+                      const std::function<std::unique_ptr<ItemContext>()>& make_context,
+                      const std::function<void(long, ItemContext&, std::string&)>& compute,
+                      const std::function<void(const std::string&)>& write) {
+  return detail::run_in_order<std::string>(
+      begin, end, options, make_context,
+      [&](std::unique_ptr<ItemContext>& ctx, long i0, long i1, std::string& text) {
         text.clear();
-        const long i0 = begin + b * block, i1 = std::min(end, i0 + block);
         for (long i = i0; i < i1; ++i) compute(i, *ctx, text);
-        {
-          std::lock_guard lock(mu);
-          done[static_cast<std::size_t>(b % window)].swap(text);
-          ready[static_cast<std::size_t>(b % window)] = 1;
-        }
-        cv.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard lock(mu);
-      if (!failure) failure = std::current_exception();
-      cv.notify_all();
-    }
-  };
-
-  if (threads == 1) {
-    // Single thread: compute and write in turn, no synchronisation needed.
-    auto ctx = make_context();
-    std::string text;
-    for (long b = 0; b < blocks; ++b) {
-      text.clear();
-      const long i0 = begin + b * block, i1 = std::min(end, i0 + block);
-      for (long i = i0; i < i1; ++i) compute(i, *ctx, text);
-      write(text);
-      if (opt.progress) opt.progress(i1 - begin, total);
-    }
-    return;
-  }
-  // Every thread computes; this one only writes (it sleeps while waiting).
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  std::string out;
-  try {
-    while (written < blocks) {
-      {
-        std::unique_lock lock(mu);
-        const auto slot = static_cast<std::size_t>(written % window);
-        cv.wait(lock, [&] { return failure || ready[slot]; });
-        if (failure) break;
-        out.swap(done[slot]);
-        ready[slot] = 0;
-        ++written;
-      }
-      cv.notify_all();
-      write(out);
-      if (opt.progress) opt.progress(std::min(total, written * block), total);
-    }
-  } catch (...) {
-    std::lock_guard lock(mu);
-    if (!failure) failure = std::current_exception();
-  }
-  cv.notify_all();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+      },
+      write);
 }
 
 }  // namespace footing

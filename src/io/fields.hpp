@@ -1,0 +1,21 @@
+// The scenario parser's list of fields, as set_field reaches it: one key's value applied to a
+// spec with the parser's own reader, so a typed setter and a file or --set give the same checks.
+#pragma once
+
+#include <string>
+
+#include "footing/model.hpp"
+
+namespace footing::detail {
+
+/// Applies `text`, a YAML scalar's text, to the scenario key `key` of `spec` (to foot `index`'s
+/// value of a pair when index is 0 or 1, to the whole key when it is −1) as the parser applies a
+/// value given for it, throwing its InputError (source `source`, line 0). Returns false, having
+/// changed nothing, when there is no such key (or no such pair for an index).
+bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::string& text,
+                 const std::string& source);
+
+/// The scenario key nearest to `key`, for "did you mean" messages.
+std::string nearest_field(const std::string& key);
+
+}  // namespace footing::detail
