@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <map>
+#include <system_error>
 
 #include "cli.hpp"
 #include "footing/error.hpp"
@@ -102,6 +103,9 @@ int main(int argc, char** argv) {
   } catch (const footing::SpecError& e) {
     fmt::print(stderr, "footing: {}\n", e.what());
     return kBadInput;
+  } catch (const std::system_error& e) {  // the system refused a resource (a thread, a file)
+    fmt::print(stderr, "footing: {}\n", e.what());
+    return kInternal;
   } catch (const std::exception& e) {
     fmt::print(stderr, "footing: internal error: {}\n", e.what());
     return kInternal;
