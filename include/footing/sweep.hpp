@@ -15,8 +15,9 @@
 
 namespace footing {
 
-/// The most rows one sweep or map may have: 10¹². At the narrowest useful row (a map's, 40
-/// bytes of .npy) that is 40 TB, more than a disk holds; a larger count is a typo.
+/// The most rows one sweep or map may have: 10¹². A row is a few bytes at the least (`q` alone
+/// as CSV) and hundreds with every column, so 10¹² rows are terabytes or more, beyond a disk; a
+/// larger count is a typo. Every index and shard edge below it is exact.
 inline constexpr long kMaxRows = 1'000'000'000'000;
 
 /// COUNT values from FROM to TO inclusive (COUNT = 1: FROM alone), evenly spaced.
