@@ -96,7 +96,7 @@ class BlockSink {
 };
 
 /// A sweep's columns as the blocks hold them: each chosen column (in order) is a number, stored
-/// in `numbers`, or a word or flag, stored as a small code in `codes` (sweep_column_info).
+/// in `numbers`, or a word or flag, stored as a small code in `codes` (sweep_column, sweep_word).
 struct SweepLayout {
   std::vector<int> columns;  ///< column indices, in output order
   std::vector<int> slot;     ///< per chosen column: its place in a row of numbers or of codes
