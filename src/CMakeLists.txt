@@ -1,18 +1,19 @@
 # The library in four parts a user picks from (docs/library.md), each a static library
 # footing::<part> built from its modules' folders (every src/<module>/*.cpp) with its public
 # headers from include/footing/:
-#   core    model, terrain, pose, statics, dynamics, analysis and the sweep engine: the standard
-#           library, Eigen and Boost's headers only
-#   io      scenario YAML, JSON/CSV/.npy writers, the built-in examples
+#   core    model, terrain, pose, statics, dynamics and analysis: the standard library, Eigen and
+#           Boost's headers only
+#   io      scenario YAML, the typed sweep and map (their columns and the field setter are io's),
+#           JSON/CSV/.npy writers, the built-in examples
 #   report  SVG figures and the HTML report
 #   viewer  the HTTP server and its page
 set(FOOTING_PARTS core io report viewer)
-set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis sweep numeric geometry)
+set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis numeric geometry)
 set(FOOTING_core_HEADERS
     analysis.hpp dynamics.hpp error.hpp geometry.hpp model.hpp pose.hpp robot.hpp statics.hpp
-    sweep.hpp terrain.hpp)
-set(FOOTING_io_MODULES io)
-set(FOOTING_io_HEADERS output.hpp scenario.hpp)
+    terrain.hpp)
+set(FOOTING_io_MODULES io sweep)
+set(FOOTING_io_HEADERS output.hpp scenario.hpp sweep.hpp table_writer.hpp)
 set(FOOTING_report_MODULES report)
 set(FOOTING_report_HEADERS figures.hpp report.hpp)
 set(FOOTING_viewer_MODULES server)
@@ -59,9 +60,8 @@ foreach(part ${FOOTING_PARTS})
   endif()
 endforeach()
 
-# core: Eigen in its headers (Vec2); Boost.Math and Boost.Odeint (headers) and the sweep's
-# threads in its sources only.
-target_link_libraries(footing_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers Threads::Threads)
+# core: Eigen in its headers (Vec2); Boost.Math and Boost.Odeint (headers) in its sources only.
+target_link_libraries(footing_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 
 # io: its headers write nlohmann::ordered_json and read core's types.
 file(GLOB FOOTING_EXAMPLES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.yaml")
@@ -73,8 +73,9 @@ add_custom_command(
   DEPENDS ${FOOTING_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   COMMENT "Embedding examples/*.yaml")
 target_sources(footing_io PRIVATE "${FOOTING_EMBEDDED}")
+# The sweep's threads in its sources only.
 target_link_libraries(footing_io PUBLIC footing_core nlohmann_json::nlohmann_json
-                                 PRIVATE ${FOOTING_FMT})
+                                 PRIVATE ${FOOTING_FMT} Threads::Threads)
 if(FOOTING_YAML STREQUAL "yaml-cpp")
   target_link_libraries(footing_io PRIVATE yaml-cpp)
 else()
