@@ -2,12 +2,10 @@
 #pragma once
 
 #include <array>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "footing/model.hpp"
 
@@ -66,90 +64,22 @@ struct Pose {
 /// A readable sentence for the status ("ok", or why there is no pose).
 std::string describe(const Pose& pose);
 
-namespace detail {
-/// A pitch at which some robot feature touches some terrain feature.
-struct PitchEvent {
-  double pitch;
-  Feature feature;  ///< the robot's touching feature
-  Vec2 point_W;     ///< where, at that pitch
-  int vertex = -1;  ///< index into the workspace's vertices when the terrain touches with a vertex
-  int piece = -1;   ///< index into the workspace's pieces otherwise
-};
+/// Scratch memory for the pose stages; one per thread, reused from pose to pose. Opaque: what it
+/// holds from one pose to the next changes no result, only how fast the next pose is solved.
+/// Movable, not copyable; a moved-from workspace may only be assigned to or destroyed.
+class Workspace {
+ public:
+  Workspace();
+  ~Workspace();
+  Workspace(Workspace&&) noexcept;
+  Workspace& operator=(Workspace&&) noexcept;
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
 
-/// What a fine sweep showed a search on an analytic terrain to find nothing over, with room for
-/// the next poses (the rest pose's `covers`): the pivots within `margin` of (x_A, y_A), the
-/// pitches mid ± half.
-struct SweepRoom {
-  /// null: nothing shown. Held, not pointed to: a terrain freed while the workspace lives cannot
-  /// leave its address to another.
-  std::shared_ptr<const Terrain> terrain;
-  double x_A = 0, y_A = 0, margin = 0;
-  double mid_c = 1, mid_s = 0, half_c = 1, half_s = 0;  ///< the pitch range's middle and half-width
-  int wait = 0;      ///< searches to wait after one that could not be shown clear
-  int failures = 0;  ///< such searches in a row
-};
-
-/// One robot segment's tangency search, on one side (smooth_tangencies): the pivots also within
-/// margin/2 in the tangent's offset, x within `gap` of x_A left out.
-struct TangencyClear : SweepRoom {
-  double c_s = 0, r_min = 0, r_max = 0;  ///< the segment's offset and distances from the pivot
-  double line_angle = 0;                 ///< and its line's angle in the body
-  std::array<double, 4> body{};  ///< its directions in the body: middle, cosine and sine of half
-  double gap = 0;
-};
-
-/// The jet of `terrain` at x on piece `piece` (the piece's index; x NaN: none). Pointed to, not
-/// held as the rooms' terrain is: a kept jet lives only until the next rest_pose clears it, and is
-/// read for the pose that rest_pose solved, whose model keeps the terrain alive meanwhile.
-struct JetAt {
-  const Terrain* terrain = nullptr;
-  double x = std::numeric_limits<double>::quiet_NaN();
-  long piece = -1;
-  Jet jet;
-};
-
-/// The polar angle of the direction last asked for (NaN: none): the next pose of a sweep on the
-/// same straight piece asks for the same bits, and is spared the arctangent.
-struct AngleMemo {
-  Vec2 direction = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  double angle = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// One hip's search for the terrain points at its distance from the pivot (point_events): the
-/// pivots within `margin` of (x_A, y_A) in distance.
-struct HipClear : SweepRoom {
-  Vec2 point = Vec2::Zero();  ///< the hip in the body, from tip A
-};
-}  // namespace detail
-
-/// Scratch memory for the pose stages; one per thread, reused from pose to pose.
-struct Workspace {
-  std::vector<Piece> pieces;
-  std::vector<Vertex> vertices;
-  /// The pieces a pose fetches, before they replace `pieces`: the next pose of a sweep most often
-  /// fetches the same ones, whose vertices are then those already found.
-  std::vector<Piece> fetched;
-  std::vector<detail::PitchEvent> events;
-  std::vector<double> samples;
-  std::vector<Vec2> points;
-  /// Per robot segment and side: a region its tangency search on an analytic terrain was shown
-  /// to find nothing over, with room for the next poses of a fine sweep.
-  std::array<std::array<detail::TangencyClear, 2>, 3> tangency_clear;
-  /// Per hip (A, B): a region its search was shown to find nothing over, likewise.
-  std::array<detail::HipClear, 2> hip_clear;
-  std::vector<Piece> room_pieces;  ///< the pieces a region shown clear reaches
-  /// The last pose's pivot (foot A's tip), to tell a fine sweep's next pose.
-  Vec2 pivot = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  /// The jets the last pose's rest_pose computed at foot A and at the second contact where each
-  /// stands on an analytic piece: pose_derivatives reads them instead of evaluating the terrain
-  /// again (of that pose's terrain, as `pieces` are).
-  std::array<detail::JetAt, 2> contact_jets;
-  /// The tangent angles of the last poses' contacts: foot A's, the second contact's.
-  std::array<detail::AngleMemo, 2> tangent_angles;
-  /// Tangency searches spared, counted: those a TangencyClear answered.
-  long tangency_searches_spared = 0;
-  /// Hips' searches spared, counted: those a HipClear answered.
-  long hip_searches_spared = 0;
+ private:
+  friend struct WorkspaceAccess;  // the pose stages' way in (src/pose/workspace.hpp)
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Stage `rest_pose`: foot A at x = q on the terrain; lowers the nose from the highest free pitch

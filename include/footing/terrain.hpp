@@ -121,18 +121,27 @@ class Terrain {
   virtual double x_max() const { return std::numeric_limits<double>::infinity(); }
   /// The pieces that overlap [x_lo, x_hi], left to right, clipped to it; written into `out`.
   virtual void pieces(double x_lo, double x_hi, std::vector<Piece>& out) const = 0;
-  /// Height and exact derivatives at x for smooth pieces (the analytic terrains).
+  // The analytic graph's hooks stay on this interface, documented: the pose and the queries reach
+  // a terrain only through it, and a second, private interface would cost a cast per call.
+  /// The analytic graph's height h and its exact derivatives h′, h″, h‴ at x. A terrain with
+  /// PieceKind::smooth pieces must return them for every x those pieces span; the default, a zero
+  /// jet, belongs to terrains of lines and arcs, which have no graph to ask about.
   virtual Jet smooth_jet(double x) const;
-  /// The jet without h‴, for the searches that read only h, h′ and h″ (circles, clearance,
-  /// distances): d3h is NaN where leaving it out saves work (the Fourier series), else h‴.
+  /// The same jet where only h, h′ and h″ are read (circles, clearance, distances). A terrain must
+  /// return smooth_jet(x)'s h, h′ and h″ to the bit, and may leave d3h NaN where that saves work;
+  /// the default returns smooth_jet(x) whole.
   virtual Jet smooth_jet2(double x) const { return smooth_jet(x); }
-  /// Spacing at which an analytic terrain is sampled to bracket roots: well below its finest
-  /// feature, so that a function built from it changes monotonicity at most once per step.
+  /// The spacing at which the analytic graph is sampled to bracket roots. A terrain with smooth
+  /// pieces must return a step well below its finest feature, so that a function built from the
+  /// graph changes monotonicity at most once per step; the default, infinity, means no graph.
   virtual double sample_step() const { return std::numeric_limits<double>::infinity(); }
-  /// Global bounds of the analytic graph and its derivatives (smooth pieces only).
+  /// Bounds that hold for the analytic graph everywhere (JetBounds). A terrain with smooth pieces
+  /// must return true bounds, since they certify that a search missed no root; the default, all
+  /// zero, belongs to terrains without smooth pieces, where no search reads it.
   virtual JetBounds smooth_bounds() const { return {}; }
   /// The least over x in [lo, hi] of y0 + m·(x − x0) − h(x), a line's height above the analytic
-  /// graph, where the terrain knows where it is least in closed form; nullopt: search for it.
+  /// graph. A terrain that knows it in closed form may return it (exact to rounding); nullopt, the
+  /// default, means the caller searches for it with the certified bounds.
   virtual std::optional<double> least_above_graph(double y0, double m, double x0, double lo,
                                                   double hi) const {
     (void)y0, (void)m, (void)x0, (void)lo, (void)hi;

@@ -6,6 +6,7 @@
 
 #include "footing/pose.hpp"
 #include "pose/implicit.hpp"
+#include "pose/workspace.hpp"
 #include "terrain/piece_geometry.hpp"
 
 namespace footing {
@@ -44,7 +45,8 @@ std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Pose& pose
 
 std::optional<PoseDerivatives> pose_derivatives(const Model& m, const Workspace& ws,
                                                 const Pose& pose) {
-  return derivatives(m, ws.pieces, ws.contact_jets, pose);
+  const WorkspaceImpl& w = WorkspaceAccess::of(ws);
+  return derivatives(m, w.pieces, w.contact_jets, pose);
 }
 
 namespace {

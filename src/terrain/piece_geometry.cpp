@@ -196,7 +196,8 @@ double height_at(const Terrain& t, const Piece& pc, double x) {
 }
 
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out, const Directions& wanted) {
+                          std::vector<Vec2>& out, std::vector<double>& roots,
+                          const Directions& wanted) {
   switch (pc.kind) {
     case PieceKind::line: {
       // The circle misses a line with both ends inside it, or whose box lies clear of it: tests
@@ -235,13 +236,12 @@ void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre,
       const JetBounds jb = t.smooth_bounds();
       const CircleGap g{t, centre, radius};
       const numeric::Certificate cert = g.certificate(jb);
-      thread_local std::vector<double> xs;
-      xs.clear();
+      roots.clear();
       Ranges ranges;
       circle_band_ranges(centre, radius, jb, pc.p0.x(), pc.p1.x(), wanted, ranges);
       for (const auto& [lo, hi] : ranges)
-        numeric::isolate_roots(g, lo, hi, cert, t.sample_step() * kMinCellFraction, xs);
-      for (double x : xs) out.emplace_back(x, t.smooth_jet2(x).h);
+        numeric::isolate_roots(g, lo, hi, cert, t.sample_step() * kMinCellFraction, roots);
+      for (double x : roots) out.emplace_back(x, t.smooth_jet2(x).h);
       return;
     }
   }

@@ -28,9 +28,10 @@ struct Directions {
 
 /// Points where the circle (centre, radius) meets the piece, appended to `out`. Only the points
 /// in the directions `wanted` from the centre are needed: a piece is searched only there (others
-/// may still be returned).
+/// may still be returned). `roots`: the caller's scratch for the roots on an analytic piece.
 void circle_intersections(const Terrain& t, const Piece& pc, const Vec2& centre, double radius,
-                          std::vector<Vec2>& out, const Directions& wanted = {});
+                          std::vector<Vec2>& out, std::vector<double>& roots,
+                          const Directions& wanted = {});
 
 /// Whether the circle (centre, radius) is shown, with certified bounds, to keep |g| > margin,
 /// g = |X(x) − centre|² − radius², along the analytic piece pc over the x ranges of its points in

@@ -8,6 +8,7 @@
 
 #include "footing/error.hpp"
 #include "footing/terrain.hpp"
+#include "numeric/sin_cos.hpp"
 #include "robot/validate.hpp"
 
 namespace footing {
@@ -116,7 +117,7 @@ class Sinusoid : public Analytic<SinusoidSpec> {
   TerrainKind kind() const override { return TerrainKind::sinusoid; }
   Jet smooth_jet(double x) const override {
     const double u = omega_ * x + spec_.phase;
-    const auto [s, c] = sin_cos(u);
+    const auto [s, c] = numeric::sin_cos(u);
     const double a = spec_.amplitude, w = omega_;
     return {a * s + spec_.offset, a * w * c, -a * w * w * s, -a * w * w * w * c};
   }
@@ -192,7 +193,7 @@ class ZigzagFourier : public Analytic<ZigzagFourierSpec> {
     // would wait on every step. Each chain sums its own terms; the sums are added at the end. The
     // chains are the lanes of one vector: each lane does the operations a scalar chain would, in
     // the same order, so the bits are the same as scalar code's, in fewer instructions.
-    const auto [s1, c1] = sin_cos(series_.omega * x);
+    const auto [s1, c1] = numeric::sin_cos(series_.omega * x);
     const double c2 = c1 * c1 - s1 * s1, s2 = 2 * s1 * c1;
     const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
     const double c4 = c2 * c2 - s2 * s2, s4 = 2 * s2 * c2;

@@ -1,7 +1,7 @@
 // The planar helpers (include/footing/geometry.hpp): polar_angle against std::atan2, its
-// conventions at zeros and infinities, and the angles built on it; sin_cos against long double's
-// sinl and cosl (11 more bits), over its reduction's quadrants and their edges, small and large
-// angles, and its fallback beyond kFastTrigLimit.
+// conventions at zeros and infinities, and the angles built on it; sin_cos (src/numeric) against
+// long double's sinl and cosl (11 more bits), over its reduction's quadrants and their edges, small
+// and large angles, and its fallback beyond kFastTrigLimit.
 #include "footing/geometry.hpp"
 
 #include <gtest/gtest.h>
@@ -12,8 +12,14 @@
 #include <numbers>
 #include <random>
 
+#include "numeric/sin_cos.hpp"
+
 namespace footing {
 namespace {
+
+using numeric::kFastTrigLimit;
+using numeric::sin_cos;
+using numeric::SinCos;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();

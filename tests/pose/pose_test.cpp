@@ -27,14 +27,24 @@
 #include <vector>
 
 #include "footing/model.hpp"
+#include "pose/sweep_cache.hpp"
+#include "pose/workspace.hpp"
+#include "support/scenarios.hpp"
 #include "support/tolerances.hpp"
 
 namespace footing {
 namespace {
 
+using test::describe_scenario;
 using test::kAngleTol;
 using test::kGeometryTol;
 using test::kPenetrationTol;
+using test::make_model;
+using test::property_scale;
+using test::random_scenario;
+using test::RandomKind;
+using test::RandomScenario;
+using test::robot;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -437,54 +447,6 @@ Brute brute_rest(const RefTerrain& ref, const RobotSpec& r, const Vec2& p_A, dou
 
 // ---------------------------------------------------------------------------------------------
 // Scenarios
-
-Model make_model(const TerrainSpec& terrain, const RobotSpec& robot) {
-  ModelSpec ms;
-  ms.robot = robot;
-  ms.terrain = terrain;
-  return compile(ms);
-}
-
-RobotSpec robot(double Ls, double L1, double L2, Vec2 com = Vec2::Zero()) {
-  RobotSpec r;
-  r.spine_length = Ls;
-  r.leg_lengths = {L1, L2};
-  r.com_offset = {com.x(), com.y()};
-  return r;
-}
-
-std::string describe_scenario(const TerrainSpec& t, const RobotSpec& r, double q) {
-  std::ostringstream o;
-  o.precision(17);
-  std::visit(
-      [&](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, FlatSpec>) o << "flat";
-        if constexpr (std::is_same_v<S, SlopeSpec>) o << "slope(" << s.angle << ")";
-        if constexpr (std::is_same_v<S, ZigzagSpec>)
-          o << "zigzag(" << s.angle << ", " << s.half_base << ", " << s.gap << ")";
-        if constexpr (std::is_same_v<S, ZigzagFourierSpec>)
-          o << "zigzag_fourier(" << s.angle << ", " << s.half_base << ", " << s.gap << ", "
-            << s.harmonics << ")";
-        if constexpr (std::is_same_v<S, SinusoidSpec>)
-          o << "sinusoid(" << s.amplitude << ", " << s.period << ", " << s.phase << ", " << s.offset
-            << ")";
-        if constexpr (std::is_same_v<S, CylindersSpec>) {
-          o << "cylinders(" << s.radius << ", " << s.gap << ", [";
-          for (const Disc& d : s.discs) o << "(" << d.centre << ", " << d.radius << ")";
-          o << "])";
-        }
-        if constexpr (std::is_same_v<S, PolylineSpec>) {
-          o << "polyline[";
-          for (const Vec2& p : s.points) o << "(" << p.x() << ", " << p.y() << ")";
-          o << "]";
-        }
-      },
-      t);
-  o << " robot(Ls=" << r.spine_length << ", L1=" << r.leg_lengths[0] << ", L2=" << r.leg_lengths[1]
-    << ", com=[" << r.com_offset[0] << ", " << r.com_offset[1] << "]) q=" << q;
-  return o.str();
-}
 
 // ---------------------------------------------------------------------------------------------
 // Checks every ok pose must pass, whatever produced it.
@@ -1312,9 +1274,11 @@ void expect_as_fresh(const Model& m, Workspace& shared, double q, int& poses) {
   Workspace fresh;
   const Pose want = rest_pose(m, fresh, q), got = rest_pose(m, shared, q);
   ASSERT_EQ(got.status, want.status) << "q = " << q;
-  ASSERT_EQ(shared.vertices.size(), fresh.vertices.size()) << "q = " << q;
-  for (std::size_t v = 0; v < fresh.vertices.size(); ++v)
-    EXPECT_EQ(shared.vertices[v].point, fresh.vertices[v].point) << "q = " << q << ", vertex " << v;
+  const auto &got_vertices = WorkspaceAccess::of(shared).vertices,
+             &want_vertices = WorkspaceAccess::of(fresh).vertices;
+  ASSERT_EQ(got_vertices.size(), want_vertices.size()) << "q = " << q;
+  for (std::size_t v = 0; v < want_vertices.size(); ++v)
+    EXPECT_EQ(got_vertices[v].point, want_vertices[v].point) << "q = " << q << ", vertex " << v;
   if (want.status != PoseStatus::ok) return;
   ++poses;
   EXPECT_EQ(got.pitch, want.pitch) << "q = " << q;
@@ -1397,13 +1361,13 @@ TEST(RestPoseWorkspace, AFineSweepSparesTangencySearchesAndSolvesAsAFreshOne) {
     EXPECT_GT(poses, kSteps * 3 / 4) << what;
     if (c.robot.leg_lengths[1] >= 0.05) {
       // More than one search spared a pose: most of the spine's and leg B's; and hip B's.
-      EXPECT_GT(shared.tangency_searches_spared, poses) << what;
-      EXPECT_GT(shared.hip_searches_spared, poses * 9 / 10) << what;
+      EXPECT_GT(detail::sweep_searches_spared(shared)[0], poses) << what;
+      EXPECT_GT(detail::sweep_searches_spared(shared)[1], poses * 9 / 10) << what;
     } else {
       // On the steepest, hip B holds some poses (the room must not hide them), and about one in
       // eight of its searches is spared.
       EXPECT_GT(hip, 200) << what;
-      EXPECT_GT(shared.hip_searches_spared, poses / 10) << what;
+      EXPECT_GT(detail::sweep_searches_spared(shared)[1], poses / 10) << what;
     }
     if (c.robot.leg_lengths[0] < 0.05) {
       EXPECT_GT(body, 1000) << what;
@@ -1436,13 +1400,13 @@ TEST(RestPoseWorkspace, AJumpPastTheRoomOfAFineSweepSearchesAgain) {
         Workspace shared;
         rest_pose(m, shared, q - jump - 1e-7);
         rest_pose(m, shared, q - jump);
-        const long before = shared.tangency_searches_spared,
-                   hips_before = shared.hip_searches_spared;
+        const long before = detail::sweep_searches_spared(shared)[0],
+                   hips_before = detail::sweep_searches_spared(shared)[1];
         expect_as_fresh(m, shared, q, poses);
         Workspace fresh;
         ok += rest_pose(m, fresh, q).status == PoseStatus::ok;
-        spared += shared.tangency_searches_spared > before;
-        hips_spared += shared.hip_searches_spared > hips_before;
+        spared += detail::sweep_searches_spared(shared)[0] > before;
+        hips_spared += detail::sweep_searches_spared(shared)[1] > hips_before;
       }
     }
     const std::string what = describe_scenario(c.terrain, c.robot, 0.0);
@@ -1499,12 +1463,12 @@ TEST(RestPoseWorkspace, TwoRobotsTakingTurnsOnOneTerrainSolveAsFreshOnes) {
     const std::string what = describe_scenario(c.terrain, c.second, 0.0);
     EXPECT_EQ(poses, ok) << what;
     EXPECT_GT(poses, 2 * kSteps * 3 / 4) << what;
-    EXPECT_GT(shared.hip_searches_spared, kSteps / 10) << what;
+    EXPECT_GT(detail::sweep_searches_spared(shared)[1], kSteps / 10) << what;
     if (c.hip_holds) {
       EXPECT_GT(hip, 200) << what;
     } else {
       EXPECT_GT(body, 1000) << what;
-      EXPECT_GT(shared.tangency_searches_spared, kSteps) << what;
+      EXPECT_GT(detail::sweep_searches_spared(shared)[0], kSteps) << what;
     }
   }
 }
@@ -1543,114 +1507,7 @@ TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Property tests over random terrains, robots and q. Counts scale with FOOTING_PROPERTY_SCALE
-// (default 1: a few thousand poses in all, under a minute in Release).
-
-double property_scale() {
-  const char* s = std::getenv("FOOTING_PROPERTY_SCALE");
-  const double v = s ? std::atof(s) : 1.0;
-  return v > 0 ? v : 1.0;
-}
-
-enum class RandomKind { flat, slope, zigzag, zigzag_fourier, sinusoid, cylinders, discs, polyline };
-
-std::string to_string(RandomKind k) {
-  switch (k) {
-    case RandomKind::flat:
-      return "flat";
-    case RandomKind::slope:
-      return "slope";
-    case RandomKind::zigzag:
-      return "zigzag";
-    case RandomKind::zigzag_fourier:
-      return "zigzag_fourier";
-    case RandomKind::sinusoid:
-      return "sinusoid";
-    case RandomKind::cylinders:
-      return "cylinders";
-    case RandomKind::discs:
-      return "discs";
-    case RandomKind::polyline:
-      return "polyline";
-  }
-  return "?";
-}
-
-struct Scenario {
-  TerrainSpec terrain;
-  RobotSpec robot;
-  double q;
-};
-
-Scenario random_scenario(RandomKind kind, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const auto U = [&](double a, double b) { return a + (b - a) * u01(rng); };
-  Scenario sc;
-  sc.robot = robot(U(0.1, 0.4), U(0.02, 0.25), U(0.02, 0.25), Vec2(U(-0.05, 0.05), U(-0.05, 0.05)));
-  sc.q = U(-0.5, 0.5);
-  const auto gap = [&](double hi) { return u01(rng) < 0.25 ? 0.0 : U(0.0, hi); };
-  switch (kind) {
-    case RandomKind::flat:
-      sc.terrain = FlatSpec{};
-      break;
-    case RandomKind::slope:
-      sc.terrain = SlopeSpec{U(-1.2, 1.2)};
-      break;
-    case RandomKind::zigzag:
-      sc.terrain = ZigzagSpec{U(0.1, 1.3), U(0.02, 0.3), gap(0.3)};
-      break;
-    case RandomKind::zigzag_fourier:
-      sc.terrain = ZigzagFourierSpec{U(0.1, 1.0), U(0.03, 0.3), gap(0.3),
-                                     std::uniform_int_distribution<int>(1, 20)(rng)};
-      break;
-    case RandomKind::sinusoid:
-      sc.terrain = SinusoidSpec{U(0.0, 0.1), U(0.1, 1.0), U(0.0, 2 * kPi), U(-0.1, 0.1)};
-      break;
-    case RandomKind::cylinders:
-      sc.terrain = CylindersSpec{U(0.01, 0.15), gap(0.3), {}};
-      break;
-    case RandomKind::discs: {
-      CylindersSpec c;
-      double x = U(-0.7, -0.3);
-      const int n = std::uniform_int_distribution<int>(1, 6)(rng);
-      for (int i = 0; i < n; ++i) {
-        const double r = U(0.01, 0.15);
-        const double centre = x + gap(0.2) + r;
-        c.discs.push_back({centre, r});
-        x = centre + r;
-      }
-      std::shuffle(c.discs.begin(), c.discs.end(), rng);
-      sc.terrain = c;
-      sc.q = U(-0.8, x + 0.1);
-      break;
-    }
-    case RandomKind::polyline: {
-      PolylineSpec pl;
-      pl.points.clear();
-      double x = -0.6, y = U(-0.1, 0.1);
-      pl.points.push_back({x, y});
-      const int n = std::uniform_int_distribution<int>(2, 14)(rng);
-      bool vertical = false;
-      for (int i = 0; i < n; ++i) {
-        if (!vertical && i > 0 && u01(rng) < 0.2) {
-          // A vertical face up or down.
-          y += (u01(rng) < 0.5 ? -1 : 1) * U(0.01, 0.12);
-          vertical = true;
-        } else {
-          x += U(0.01, 0.2);
-          y += U(-0.1, 0.1);
-          vertical = false;
-        }
-        pl.points.push_back({x, y});
-      }
-      if (vertical) pl.points.push_back({x + U(0.01, 0.2), y});
-      sc.q = U(pl.points.front().x() - 0.05, pl.points.back().x() + 0.05);
-      sc.terrain = pl;
-      break;
-    }
-  }
-  return sc;
-}
+// Property tests over random terrains, robots and q (support/scenarios.hpp).
 
 // MODEL.md §7: on a symmetric ridge (feet on two faces back to back) the spine clears the peak
 // only when L1 > (L/2)·tan θ, the peak's height above the feet's line.
@@ -1718,7 +1575,7 @@ TEST(RestPoseMirror, MirroredRobotOnTheMirroredTerrain) {
   for (RandomKind kind : {RandomKind::slope, RandomKind::zigzag, RandomKind::zigzag_fourier,
                           RandomKind::sinusoid, RandomKind::discs, RandomKind::polyline}) {
     for (int i = 0; i < n; ++i) {
-      const Scenario sc = random_scenario(kind, rng);
+      const RandomScenario sc = random_scenario(kind, rng);
       const Model m = make_model(sc.terrain, sc.robot);
       Workspace ws;
       const Pose p = rest_pose(m, ws, sc.q);
@@ -1806,7 +1663,7 @@ TEST_P(RestPoseProperty, NeverPenetratesRestsOnTheTerrainAndMatchesTheBruteForce
   Workspace ws;  // reused from pose to pose
   PropertyStats st;
   for (int i = 0; i < n && st.failures < 10; ++i) {
-    const Scenario sc = random_scenario(kind, rng);
+    const RandomScenario sc = random_scenario(kind, rng);
     const Model m = make_model(sc.terrain, sc.robot);
     const RefTerrain ref = reference(sc.terrain);
     std::ostringstream label;
