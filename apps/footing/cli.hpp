@@ -1,4 +1,5 @@
-// Shared pieces of the subcommands: the scenario options and the exit codes.
+// Shared pieces of the subcommands: the scenario options, the exit codes, output files and the
+// limits on what one run may ask for.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -15,8 +16,21 @@ namespace footing::cli {
 
 /// Exit codes: any analysis outcome is 0 (no pose and slipping are answers).
 inline constexpr int kOk = 0;
-inline constexpr int kInternal = 1;
+inline constexpr int kInternal = 1;  ///< an internal failure, or an output that cannot be written
 inline constexpr int kBadInput = 2;
+
+/// A command-line option given a value it does not allow (exit 2): "OPTION VALUE: RULE".
+class UsageError : public std::runtime_error {
+ public:
+  UsageError(const std::string& option, const std::string& value, const std::string& rule)
+      : std::runtime_error(option + " " + value + ": " + rule) {}
+};
+
+/// An output that could not be written (exit 1): names the file and the system's reason.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// A scenario file (optional) and its --set overrides.
 struct ScenarioOptions {
@@ -26,8 +40,10 @@ struct ScenarioOptions {
   Scenario load() const;
 };
 
-/// An output file written whole or not at all: text goes to a temporary file beside it, which
-/// replaces the target on commit() and is removed if the object dies first.
+/// An output file written whole or not at all: text goes to a temporary file of its own in the
+/// target's folder (.NAME.XXXXXX), which replaces the target on commit() and is removed if the
+/// object dies first or the process is stopped by SIGINT, SIGTERM or SIGHUP. Throws UsageError
+/// when `path` is a directory or its folder cannot take a file, OutputError when a write fails.
 class OutputFile {
  public:
   explicit OutputFile(const std::string& path);
@@ -38,9 +54,26 @@ class OutputFile {
   void commit();
 
  private:
+  [[noreturn]] void fail(int error);
+  void discard();
   std::string path_, temp_;
   std::FILE* file_ = nullptr;
+  int slot_ = -1;  ///< where the signal handler finds temp_
 };
+
+/// Installs the handlers that remove OutputFile's temporary files on SIGINT, SIGTERM and SIGHUP
+/// (then die of the signal, as without them). A signal the caller ignores stays ignored.
+void remove_output_files_on_signals();
+
+/// The limits on a simulation (docs/cli.md, "Limits"): sample intervals (t_end / sample
+/// interval) and integration steps of the largest size (t_end / dynamics.max_step).
+inline constexpr double kMaxSampleIntervals = 1e6;
+inline constexpr double kMaxSimulationSteps = 1e6;
+
+/// Why a simulation of `t_end` s sampled every `every` s is refused, or nothing.
+std::optional<std::string> too_many_samples(double t_end, double every);
+/// Why a simulation of `t_end` s with steps of at most `max_step` s is refused, or nothing.
+std::optional<std::string> too_long_a_simulation(double t_end, double max_step);
 
 /// A progress bar on stderr when it is a terminal (and not --quiet).
 class Progress {
@@ -62,7 +95,7 @@ auto parse_option(const std::string& option, const std::string& text, Parse pars
   try {
     return parse(text);
   } catch (const std::invalid_argument& e) {
-    throw InputError(option + " " + text, 0, option, e.what());
+    throw UsageError(option, text, e.what());
   }
 }
 

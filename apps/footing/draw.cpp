@@ -18,12 +18,12 @@ Action add_draw(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output file (.svg)")->required();
   return [o] {
     if (o->out.size() < 4 || o->out.substr(o->out.size() - 4) != ".svg")
-      throw InputError("--out " + o->out, 0, "--out", "must end in .svg");
+      throw UsageError("--out", o->out, "must end in .svg");
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
+    OutputFile file(o->out);
     Workspace ws;
     const Analysis a = analyze(model, ws, o->q.value_or(sc.q));
-    OutputFile file(o->out);
     file.write(free_body_diagram_svg(model, a));
     file.commit();
     return kOk;

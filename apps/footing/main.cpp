@@ -2,8 +2,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <map>
+#include <system_error>
 
 #include "cli.hpp"
 #include "footing/error.hpp"
@@ -18,33 +25,6 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
 Scenario ScenarioOptions::load() const {
   return load_scenario(file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file),
                        sets);
-}
-
-OutputFile::OutputFile(const std::string& path) : path_(path) {
-  temp_ = path + ".partial";
-  file_ = std::fopen(temp_.c_str(), "wb");
-  if (!file_) throw InputError("--out " + path, 0, "--out", "cannot write there");
-}
-
-OutputFile::~OutputFile() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(temp_.c_str());
-  }
-}
-
-void OutputFile::write(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
-    throw std::runtime_error("writing " + temp_ + " failed");
-}
-
-void OutputFile::commit() {
-  const bool ok = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok || std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    std::remove(temp_.c_str());
-    throw std::runtime_error("could not write " + path_);
-  }
 }
 
 Progress::Progress(std::string label, bool quiet)
@@ -65,6 +45,114 @@ Progress::~Progress() {
   if (on_ && last_ >= 0) fmt::print(stderr, "\n");
 }
 
+namespace {
+
+// The text of a number option as a double, or nothing when the whole text is not one number.
+std::optional<double> read_number(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+// What every number option refuses, as the scenario keys do: text that is not a number and a
+// number that is not finite. CLI11's sign checks are reworded: theirs print the largest double in
+// all its 309 digits.
+void check_number_options(CLI::App& app) {
+  const auto rule = [](std::string name, const char* text, auto holds) {
+    return [name, text, holds](std::string& value) {
+      const std::optional<double> v = read_number(value);
+      if (!v) throw UsageError(name, value, "must be a number");
+      if (!holds(*v)) throw UsageError(name, value, text);
+      return std::string();
+    };
+  };
+  const auto finite = [](double v) { return std::isfinite(v); };
+  for (CLI::App* sub : app.get_subcommands({}))
+    for (CLI::Option* opt : sub->get_options()) {
+      const std::string name = opt->get_name();
+      // The type name carries the checks' descriptions: FLOAT:POSITIVE.
+      const std::string type = opt->get_type_name();
+      for (int k = 0;; ++k) {
+        CLI::Validator* check = nullptr;
+        try {
+          check = opt->get_validator(k);
+        } catch (const CLI::OptionNotFound&) {
+          break;
+        }
+        if (check->get_description() == "NONNEGATIVE")
+          check->operation(rule(name, "must be a number >= 0", [](double v) { return v >= 0; }));
+        if (check->get_description() == "POSITIVE")
+          check->operation(rule(name, "must be a number > 0", [](double v) { return v > 0; }));
+      }
+      if (type == "FLOAT" || type.rfind("FLOAT:", 0) == 0)
+        opt->transform(CLI::Validator(rule(name, "must be a finite number", finite), ""));
+    }
+}
+
+// CLI11's message on one line (some of its messages span several).
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// The one line a failed run writes on stderr; returns the run's exit code. It cannot throw: this
+// is how failures are told, including a failed write.
+int fail(int code, const std::string& message) {
+  std::fputs(("footing: " + message + "\n").c_str(), stderr);
+  return code;
+}
+
+// Standard output is buffered: a write to it that failed (a full disk, a closed pipe) shows when
+// it is flushed at the latest. The run has then failed, whatever it computed.
+int flush_standard_output(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && !std::ferror(stdout) && std::cout) return code;
+  return fail(kInternal, std::string("cannot write to standard output: ") +
+                             (error != 0 ? std::strerror(error) : "a write failed"));
+}
+
+int run(CLI::App& app, const std::map<CLI::App*, Action>& actions, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(kBadInput, one_line(e.what()));
+  } catch (const UsageError& e) {
+    return fail(kBadInput, e.what());
+  }
+  try {
+    for (const auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const footing::InputError& e) {
+    return fail(kBadInput, e.what());
+  } catch (const footing::SpecError& e) {
+    return fail(kBadInput, e.what());
+  } catch (const UsageError& e) {
+    return fail(kBadInput, e.what());
+  } catch (const OutputError& e) {
+    return fail(kInternal, e.what());
+  } catch (const std::system_error& e) {
+    // fmt::print throws this when a write to standard output fails.
+    if (std::ferror(stdout))
+      return fail(kInternal, "cannot write to standard output: " + e.code().message());
+    return fail(kInternal, std::string("internal error: ") + e.what());
+  } catch (const std::exception& e) {
+    return fail(kInternal, std::string("internal error: ") + e.what());
+  }
+  return kInternal;
+}
+
+}  // namespace
 }  // namespace footing::cli
 
 int main(int argc, char** argv) {
@@ -81,30 +169,10 @@ int main(int argc, char** argv) {
     for (CLI::App* sub : app.get_subcommands({}))
       if (std::find(before.begin(), before.end(), sub) == before.end()) actions[sub] = a;
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kBadInput;
-  }
-  try {
-    for (auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
-  } catch (const footing::InputError& e) {
-    fmt::print(stderr, "footing: {}\n", e.what());
-    return kBadInput;
-  } catch (const footing::SpecError& e) {
-    fmt::print(stderr, "footing: {}\n", e.what());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "footing: internal error: {}\n", e.what());
-    return kInternal;
-  }
-  return kInternal;
+  check_number_options(app);
+  remove_output_files_on_signals();
+  const int code = run(app, actions, argc, argv);
+  // A run that failed with standard output in error has said why.
+  if (code == kInternal && std::ferror(stdout)) return code;
+  return flush_standard_output(code);
 }

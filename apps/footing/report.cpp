@@ -35,15 +35,16 @@ Action add_report(CLI::App& app) {
     for (const std::string& f : o->files)
       cases.push_back({std::filesystem::path(f).stem().string(),
                        load_scenario(std::filesystem::path(f), o->sets)});
+    for (const ReportCase& c : cases)
+      if (const auto why = too_long_a_simulation(c.scenario.t_end, c.scenario.dynamics.max_step))
+        throw InputError(c.scenario.source, 0, "dynamics.t_end", *why);
     std::error_code ec;
     std::filesystem::create_directories(o->out, ec);
-    if (ec)
-      throw InputError("--out " + o->out, 0, "--out", "cannot create the folder: " + ec.message());
-    Progress progress("report", o->quiet);
-    const std::string html = report_html(cases, [&](long d, long t) { progress(d, t); });
+    if (ec) throw UsageError("--out", o->out, "cannot create the folder: " + ec.message());
     const std::string path = (std::filesystem::path(o->out) / "index.html").string();
     OutputFile file(path);
-    file.write(html);
+    Progress progress("report", o->quiet);
+    file.write(report_html(cases, [&](long d, long t) { progress(d, t); }));
     file.commit();
     if (!o->quiet) fmt::print("footing: report of {} case(s) written to {}\n", cases.size(), path);
     return kOk;

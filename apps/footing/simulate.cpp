@@ -30,16 +30,20 @@ Action add_simulate(CLI::App& app) {
     const bool to_file = !o->out.empty();
     const bool json = o->out.size() >= 5 && o->out.substr(o->out.size() - 5) == ".json";
     const bool csv = o->out.size() >= 4 && o->out.substr(o->out.size() - 4) == ".csv";
-    if (to_file && !json && !csv)
-      throw InputError("--out " + o->out, 0, "--out", "must end in .json or .csv");
+    if (to_file && !json && !csv) throw UsageError("--out", o->out, "must end in .json or .csv");
+    if (const auto why = too_many_samples(o->t_end, o->every))
+      throw UsageError("--samples-every", fmt::format("{:g}", o->every), *why);
     const Scenario sc = o->scenario.load();
+    if (const auto why = too_long_a_simulation(o->t_end, sc.dynamics.max_step))
+      throw UsageError("--t-end", fmt::format("{:g}", o->t_end), *why);
     const Model model = compile(sc.model);
+    std::optional<OutputFile> file;
+    if (to_file) file.emplace(o->out);
     const Simulation sim =
         simulate(model, o->q0.value_or(sc.q), o->v0, o->t_end, o->every, sc.dynamics);
-    if (to_file) {
-      OutputFile file(o->out);
-      file.write(json ? to_json(sim).dump(1) + "\n" : to_csv(sim));
-      file.commit();
+    if (file) {
+      file->write(json ? to_json(sim).dump(1) + "\n" : to_csv(sim));
+      file->commit();
     }
     if (o->format == "json") {
       if (!to_file) fmt::print("{}\n", to_json(sim).dump(1));
