@@ -10,6 +10,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(FOOTING_BUILD_TESTS "Build the test suite" ON)
 option(FOOTING_BUILD_BENCH "Build the benchmarks" OFF)
 option(FOOTING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOOTING_BUILD_FUZZ "Build the libFuzzer harnesses (clang++; the fuzz preset, fuzz/)" OFF)
 
 # Deterministic floating point: no contraction into FMA, so results do not depend on the build.
 set(FOOTING_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
@@ -108,3 +109,4 @@ if(FOOTING_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz)

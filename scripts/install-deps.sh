@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
   clang-format
+  clang libclang-rt-dev
   chromium fonts-dejavu-core
   python3-numpy python3-scipy python3-yaml
 )

@@ -25,8 +25,13 @@ Range parse_range(const std::string& text);
 /// The K-th (1-based) of N contiguous parts of [0, total): part sizes differ by at most one.
 struct Shard {
   long index = 1, count = 1;
-  long begin(long total) const { return total * (index - 1) / count; }
-  long end(long total) const { return total * index / count; }
+  long begin(long total) const { return part(total, index - 1); }
+  long end(long total) const { return part(total, index); }
+  /// total · k / count, exact for any total and k up to count (their product may pass 2^63).
+  long part(long total, long k) const {
+    __extension__ typedef __int128 Wide;
+    return static_cast<long>(static_cast<Wide>(total) * k / count);
+  }
 };
 /// Parses "K/N" with 1 ≤ K ≤ N; throws std::invalid_argument.
 Shard parse_shard(const std::string& text);

@@ -6,22 +6,40 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <tuple>
 
 #include "footing/error.hpp"
+#include "io/excerpt.hpp"
+#include "io/input_file.hpp"
+#include "io/limits.hpp"
+#include "io/polyline_csv.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace footing {
 
+namespace {
+
+constexpr std::size_t kRuleBytes = 400;
+
+// "source:line: key: rule", or "source: key: rule" when the line is not known.
+std::string located(const std::string& source, int line, const std::string& key,
+                    const std::string& rule) {
+  return line > 0 ? fmt::format("{}:{}: {}: {}", source, line, key, rule)
+                  : fmt::format("{}: {}: {}", source, key, rule);
+}
+
+}  // namespace
+
+// Every part on one line and of bounded length, whatever input it quotes.
 InputError::InputError(std::string source, int line, std::string key, std::string rule)
-    : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}: {}", source, line, key, rule)
-                                  : fmt::format("{}: {}: {}", source, key, rule)),
-      source_(std::move(source)),
-      key_(std::move(key)),
-      rule_(std::move(rule)),
+    : std::runtime_error(
+          located(excerpt(source, 256), line, excerpt(key), excerpt(rule, kRuleBytes))),
+      source_(excerpt(source, 256)),
+      key_(excerpt(key)),
+      rule_(excerpt(rule, kRuleBytes)),
       line_(line) {}
 
 namespace {
@@ -35,10 +53,17 @@ struct Given {
   int line = 0;
 };
 
+// The CSV file a polyline's points were read from, and each point's line in it.
+struct CsvOrigin {
+  std::string path;
+  std::vector<int> lines;
+};
+
 struct Reader {
   const std::string& key;
   const Given& g;
   const std::filesystem::path& dir;
+  CsvOrigin* csv = nullptr;  // where csv_points() records its file's lines
 
   [[noreturn]] void fail(const std::string& rule) const {
     throw InputError(g.source, g.line, key, rule);
@@ -48,7 +73,7 @@ struct Reader {
     try {
       return g.node.as<double>();
     } catch (const YAML::Exception&) {
-      fail(fmt::format("must be a number, not '{}'", g.node.Scalar()));
+      fail(fmt::format("must be a number, not '{}'", excerpt(g.node.Scalar())));
     }
   }
   static double number_in(const YAML::Node& n, const Reader& r, const char* what) {
@@ -90,25 +115,15 @@ struct Reader {
   }
   std::vector<Vec2> csv_points() const {
     const std::filesystem::path path = dir / text();
-    std::ifstream in(path);
-    if (!in) fail(fmt::format("cannot read the file '{}'", path.string()));
-    std::vector<Vec2> out;
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      if (line.empty() || line[0] == '#') continue;
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream ls(line);
-      double x, y;
-      std::string rest;
-      if (!(ls >> x >> y) || (ls >> rest)) {
-        if (out.empty() && n == 1) continue;  // a header line
-        throw InputError(path.string(), n, key, "each line must be two numbers: x, y");
-      }
-      out.emplace_back(x, y);
+    std::string bytes;
+    try {
+      bytes = read_input_file(path, limits::kCsvBytes);
+    } catch (const UnreadableFile& e) {
+      fail(fmt::format("cannot read the file '{}': {}", path.string(), e.what()));
     }
-    return out;
+    PolylineCsv read = read_polyline_csv(bytes, path.string(), key);
+    if (csv) *csv = {path.string(), std::move(read.lines)};
+    return std::move(read.points);
   }
 };
 
@@ -312,18 +327,30 @@ std::string nearest_key(const std::string& key) {
   return best;
 }
 
-// Flattens nested maps into dotted keys; sequences and scalars are values.
+// Whether some key lies under `prefix` (robot, robot.friction, terrain, dynamics).
+bool group_of_keys(const std::string& prefix) {
+  return std::any_of(fields().begin(), fields().end(), [&](const Field& f) {
+    return f.doc.key.size() > prefix.size() && f.doc.key.compare(0, prefix.size(), prefix) == 0 &&
+           f.doc.key[prefix.size()] == '.';
+  });
+}
+
+// Flattens nested maps into dotted keys; sequences, scalars and maps under a key that holds no
+// keys are values. load_yaml has checked that a map's keys are distinct words; a key spelled twice
+// (robot.mass and robot: {mass}) is refused here.
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& source,
              std::map<std::string, Given>& out) {
   for (const auto& kv : node) {
-    const std::string key =
-        prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>();
+    const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
     const int line = kv.first.Mark().line + 1;
-    if (kv.second.IsMap() && key != "gravity") {
+    if (kv.second.IsMap() && group_of_keys(key)) {
       flatten(kv.second, key, source, out);
       continue;
     }
-    out[key] = Given{kv.second, source, line};
+    const auto [first, fresh] = out.try_emplace(key, Given{kv.second, source, line});
+    if (!fresh)
+      throw InputError(source, line, key,
+                       fmt::format("is given twice (first on line {})", first->second.line));
   }
 }
 
@@ -332,11 +359,13 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides) {
   if (file) {
-    std::ifstream in(*file);
-    if (!in) throw InputError(file->string(), 0, "file", "cannot be read");
-    std::stringstream text;
-    text << in.rdbuf();
-    return load_scenario_text(text.str(), file->string(), file->parent_path(), overrides);
+    std::string text;
+    try {
+      text = read_input_file(*file, limits::kYamlBytes);
+    } catch (const UnreadableFile& e) {
+      throw InputError(file->string(), 0, "file", fmt::format("cannot be read: {}", e.what()));
+    }
+    return load_scenario_text(text, file->string(), file->parent_path(), overrides);
   }
   return load_scenario_text("", "built-in default", {}, overrides);
 }
@@ -349,12 +378,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   sc.source = source;
   sc.directory = directory;
   {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw InputError(sc.source, e.mark.line + 1, "yaml", e.msg);
-    }
+    YAML::Node root = load_yaml(text, sc.source);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap())
       throw InputError(sc.source, 1, "file",
@@ -362,14 +386,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     flatten(root, "", sc.source, given);
   }
   for (const std::string& o : overrides) {
-    const std::string src = "--set " + o;
+    const std::string src = "--set " + excerpt(o);
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError(src, 0, o, "must be KEY=VALUE");
     YAML::Node value;
     try {
-      value = YAML::Load(o.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.msg);
+      value = load_yaml(o.substr(eq + 1), src);
+    } catch (const InputError& e) {
+      throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.rule());
     }
     given[o.substr(0, eq)] = Given{value, src, 0};
   }
@@ -390,8 +414,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     const auto pf = std::find_if(fs.begin(), fs.end(),
                                  [&](const Field& f) { return f.doc.key == base && f.pair; });
     if (!indexed || pf == fs.end())
-      throw InputError(it->second.source, it->second.line, key,
-                       fmt::format("unknown key; did you mean '{}'?", nearest_key(base)));
+      throw InputError(
+          it->second.source, it->second.line, key,
+          fmt::format("unknown key; did you mean '{}'?", nearest_key(base.substr(0, 256))));
     elements.emplace_back(&*pf, key[key.size() - 2] - '0', it->second);
     it = given.erase(it);
   }
@@ -415,13 +440,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
       r.fail(fmt::format(
           "unknown terrain type '{}'; one of flat, slope, zigzag, zigzag_fourier, sinusoid, "
           "cylinders, polyline",
-          type));
+          excerpt(type)));
     }
   }
+  CsvOrigin csv;
   for (const Field& f : fields()) {
     const auto it = given.find(f.doc.key);
     if (it == given.end()) continue;
-    const Reader r{it->first, it->second, sc.directory};
+    const Reader r{it->first, it->second, sc.directory, &csv};
     if (!f.types.empty() && std::find(f.types.begin(), f.types.end(), type) == f.types.end())
       r.fail(
           fmt::format("does not apply to terrain type {}; it applies to {}", type, f.doc.applies));
@@ -466,6 +492,13 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     if (key.rfind("terrain.points", 0) == 0 && given.count("terrain.file")) key = "terrain.file";
     const auto it = given.find(key);
     const std::string rule = fmt::format("{} = {}: {}", e.field(), e.value(), e.rule());
+    // A point read from the CSV file: reported at its own line there.
+    if (key == "terrain.file" && !csv.lines.empty()) {
+      std::size_t i = 0;
+      if (std::sscanf(e.field().c_str(), "terrain.points[%zu]", &i) == 1 && i < csv.lines.size())
+        throw InputError(csv.path, csv.lines[i], key, rule);
+      throw InputError(csv.path, 0, key, rule);
+    }
     if (it == given.end()) throw InputError(sc.source, 0, key, rule);
     throw InputError(it->second.source, it->second.line, key, rule);
   }
@@ -502,9 +535,14 @@ std::string scenario_reference_markdown() {
        "one foot's\n"
        "value alone (`--set robot.leg_lengths[1]=0.15`, `--vary robot.leg_lengths[1]=0.1:0.2:11`); "
        "`points` is `[[x, y], ...]`;\n"
-       "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line; a "
-       "first line\n"
-       "that is not numbers is taken as a header, and lines starting with `#` are skipped.\n";
+       "`discs` is `[[centre, radius], ...]`. A polyline's CSV file has one `x, y` per line, "
+       "the cells\n"
+       "separated by a comma, a semicolon or spaces and tabs; blank lines and lines starting "
+       "with `#` are\n"
+       "skipped, and one header of two names (`x, y`) may come before the first point. An "
+       "empty cell, a\n"
+       "third column or a cell that is not a number is refused at its line "
+       "([cli.md](cli.md#limits)).\n";
   return s;
 }
 

@@ -170,7 +170,9 @@ struct Cone {
                                                                            double r1,
                                                                            const Cone& cone,
                                                                            double y0, double y1) {
-  const auto [u0, u1] = cone.edges();
+  // Named, not a structured binding: clang 14 (the fuzz preset) cannot capture a binding.
+  const std::pair<Vec2, Vec2> edges = cone.edges();
+  const Vec2 &u0 = edges.first, &u1 = edges.second;
   const bool wide = cone.c < 0;  // over a half-turn between the edges
   // v at distance r from c (every point tested is): the tolerance needs no square root.
   const auto in_angles = [&](const Vec2& v, double r) {

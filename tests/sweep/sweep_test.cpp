@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -118,6 +119,20 @@ TEST(Shard, PartsTileTheRange) {
       EXPECT_EQ(next, total);
       EXPECT_LE(largest - smallest, 1);
     }
+  // The largest counts the options allow: total · K passes 2^63, the parts still tile the range.
+  // Each part's size is total / N or one more (total = N · (total / N) + total % N).
+  constexpr long kMax = std::numeric_limits<long>::max();
+  for (long n : {2L, 3L, 7L, kMax / 2, kMax}) {
+    long next = 0;
+    for (long k : {1L, 2L}) {
+      const Shard s{k, n};
+      EXPECT_EQ(s.begin(kMax), next) << n;
+      next = s.end(kMax);
+      EXPECT_GE(next - s.begin(kMax), kMax / n) << n;
+      EXPECT_LE(next - s.begin(kMax), kMax / n + 1) << n;
+    }
+    EXPECT_EQ(Shard({n, n}).end(kMax), kMax) << n;
+  }
   EXPECT_EQ(parse_shard("3/8").index, 3);
   for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"})
     EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;

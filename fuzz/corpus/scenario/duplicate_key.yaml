@@ -1,0 +1,3 @@
+robot:
+  mass: 1
+  mass: 2

@@ -1,0 +1,8 @@
+# The seed's §2.3: frictionless sliding on h = A·sin(2πx/T) + A/2, released from rest.
+q: 0.05
+robot:
+  spine_length: 0.30
+  leg_lengths: [0.10, 0.12]
+  friction: {static: 0.0, kinetic: 0.0}
+terrain: {type: sinusoid, amplitude: 0.02, period: 0.40, phase_deg: 0, offset: 0.01}
+dynamics: {t_end: 3.0}

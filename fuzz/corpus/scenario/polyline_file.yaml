@@ -1,0 +1,3 @@
+terrain:
+  type: polyline
+  file: step.csv
