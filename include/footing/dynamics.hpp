@@ -27,7 +27,11 @@ struct Kinematics {
 };
 
 /// Solves the branch at q by Newton's method on the pitch from `pitch_guess` (a nearby solution).
-/// nullopt when it does not converge, or a tip is off the terrain's x range.
+/// nullopt when it does not converge, or a tip is off the terrain's x range. `scratch` holds the
+/// terrain pieces near the tips, reused from call to call.
+std::optional<Kinematics> branch_kinematics(const Model& model, double q, double pitch_guess,
+                                            std::vector<Piece>& scratch);
+/// The same with a buffer of its own.
 std::optional<Kinematics> branch_kinematics(const Model& model, double q, double pitch_guess);
 
 /// The generalised mass M(q) = m·|G′|² + I_G·β′², kg.
@@ -55,7 +59,21 @@ struct DynamicsOptions {
   double atol = 1e-12;       ///< absolute tolerance (m, m/s)
   double max_step = 1e-2;    ///< largest integration step, s
   double event_tol = 1e-12;  ///< events are located to this, s (well within 1e-9 s)
+  /// Sliding phases started again after a stop or a slip reversal, at most: one more ends the
+  /// simulation with status too_many_stops (a motion that chatters without settling).
+  long max_stops = 100000;
+
+  /// Throws SpecError naming the field (dynamics.rtol, ...), its value and the allowed range
+  /// where a simulation would hang or mislead: rtol, atol, max_step and event_tol must be finite
+  /// numbers > 0, max_stops >= 0.
+  void validate() const;
 };
+
+/// Throws SpecError where simulate's arguments would hang or mislead: options.validate(); q0 and
+/// v0 finite; t_end and sample_every finite and >= 0 (sample_every 0: samples at the events
+/// only); at most 1e9 steps of max_step and 1e7 samples up to t_end.
+void validate_simulation(double q0, double v0, double t_end, double sample_every,
+                         const DynamicsOptions& options);
 
 enum class EventKind {
   stop,         ///< q̇ reaches 0
@@ -84,7 +102,16 @@ struct SimulationSample {
   bool stuck = false;
 };
 
-enum class SimulationStatus { completed, lift_off, jump, vertex, terrain_end, painleve, no_pose };
+enum class SimulationStatus {
+  completed,
+  lift_off,
+  jump,
+  vertex,
+  terrain_end,
+  painleve,
+  too_many_stops,  ///< more than DynamicsOptions::max_stops stops: the motion does not settle
+  no_pose
+};
 std::string_view to_string(SimulationStatus s);
 
 struct Simulation {
@@ -96,6 +123,7 @@ struct Simulation {
 
 /// Simulates from the rest pose at q0 with q̇ = v0 until t_end (s), sampling every
 /// `sample_every` (s). Kinetic friction μ_k while sliding, static test with μ_s at rest.
+/// Throws SpecError for arguments validate_simulation refuses.
 Simulation simulate(const Model& model, double q0, double v0, double t_end, double sample_every,
                     const DynamicsOptions& options = {});
 

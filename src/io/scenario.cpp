@@ -439,7 +439,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     if (auto it = given.find(key); it != given.end()) {
       const Reader r{it->first, it->second, sc.directory};
       *target = r.number();
-      if (!(*target > 0) || !std::isfinite(*target)) r.fail("must be a finite number > 0");
+      try {
+        sc.dynamics.validate();
+      } catch (const SpecError& e) {
+        r.fail(e.rule());
+      }
     }
   }
   for (auto [key, target] :
@@ -447,8 +451,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     if (auto it = given.find(key); it != given.end()) {
       const Reader r{it->first, it->second, sc.directory};
       *target = r.number();
-      if (!std::isfinite(*target) || (target == &sc.t_end && *target < 0))
-        r.fail("must be a finite number (t_end >= 0)");
+      try {
+        validate_simulation(0, sc.v0, sc.t_end, 0, sc.dynamics);
+      } catch (const SpecError& e) {
+        r.fail(e.rule());
+      }
     }
   }
   if (auto it = given.find("q"); it != given.end()) {
