@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "footing/pose.hpp"
+#include "pose/workspace.hpp"
 
 namespace footing::kinematics {
 
