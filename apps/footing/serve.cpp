@@ -25,13 +25,15 @@ Action add_serve(CLI::App& app) {
   return [o] {
     ViewerBase base;
     if (!o->file.empty()) {
+      // Read and parsed once, with the files it names: every request starts from this.
       const std::filesystem::path path(o->file);
-      (void)load_scenario(path);  // bad input is reported now, not on the first request
       std::ifstream in(path);
+      if (!in) throw InputError(path.string(), 0, "file", "cannot be read");
       std::stringstream text;
       text << in.rdbuf();
-      base = {text.str(), path.string(), path.parent_path()};
+      base = {ScenarioSource(text.str(), path.string(), path.parent_path()), true};
     }
+    (void)base.scenario.load();  // bad input is reported now, not on the first request
     const bool ok = serve(o->host, o->port, base, [&](int port) {
       fmt::print("footing: viewer at http://{}:{}/ (Ctrl-C stops it)\n", o->host, port);
       std::fflush(stdout);

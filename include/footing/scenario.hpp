@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,22 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
 Scenario load_scenario_text(const std::string& text, const std::string& source,
                             const std::filesystem::path& directory,
                             const std::vector<std::string>& overrides = {});
+
+/// A scenario's text parsed once, with the point lists it gives or names read once: each load()
+/// is what load_scenario_text(text, source, directory, overrides) gives, without reading or
+/// parsing the text or its files again (the viewer derives every request's scenario from one).
+class ScenarioSource {
+ public:
+  /// Throws InputError for text that is not a YAML map, as load_scenario_text would.
+  ScenarioSource(const std::string& text, const std::string& source,
+                 const std::filesystem::path& directory);
+  Scenario load(const std::vector<std::string>& overrides = {}) const;
+  const std::string& source() const;
+
+ private:
+  struct Parsed;
+  std::shared_ptr<const Parsed> parsed_;
+};
 
 /// A scenario built into the binary: the seed cases of examples/.
 struct BuiltinScenario {

@@ -33,6 +33,8 @@ struct Given {
   YAML::Node node;
   std::string source;
   int line = 0;
+  // The point list the value reads as, once read (a ScenarioSource's file keys): not read again.
+  std::shared_ptr<const std::vector<Vec2>> points;
 };
 
 struct Reader {
@@ -80,6 +82,7 @@ struct Reader {
     return {number_in(g.node[0], *this, what), number_in(g.node[1], *this, what)};
   }
   std::vector<Vec2> pairs(const char* what) const {
+    if (g.points) return *g.points;
     if (!g.node.IsSequence()) fail(what);
     std::vector<Vec2> out;
     for (const auto& p : g.node) {
@@ -89,6 +92,7 @@ struct Reader {
     return out;
   }
   std::vector<Vec2> csv_points() const {
+    if (g.points) return *g.points;
     const std::filesystem::path path = dir / text();
     std::ifstream in(path);
     if (!in) fail(fmt::format("cannot read the file '{}'", path.string()));
@@ -323,7 +327,7 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
       flatten(kv.second, key, source, out);
       continue;
     }
-    out[key] = Given{kv.second, source, line};
+    out[key] = Given{kv.second, source, line, {}};
   }
 }
 
@@ -341,26 +345,29 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   return load_scenario_text("", "built-in default", {}, overrides);
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& source,
-                            const std::filesystem::path& directory,
-                            const std::vector<std::string>& overrides) {
-  Scenario sc;
+namespace {
+
+// The text's keys, flattened, each with where it was given.
+std::map<std::string, Given> parse(const std::string& text, const std::string& source) {
   std::map<std::string, Given> given;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, e.mark.line + 1, "yaml", e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap())
+    throw InputError(source, 1, "file", "must be a YAML map of keys (gravity, robot, terrain)");
+  flatten(root, "", source, given);
+  return given;
+}
+
+Scenario build(std::map<std::string, Given> given, const std::string& source,
+               const std::filesystem::path& directory, const std::vector<std::string>& overrides) {
+  Scenario sc;
   sc.source = source;
   sc.directory = directory;
-  {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw InputError(sc.source, e.mark.line + 1, "yaml", e.msg);
-    }
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap())
-      throw InputError(sc.source, 1, "file",
-                       "must be a YAML map of keys (gravity, robot, terrain)");
-    flatten(root, "", sc.source, given);
-  }
   for (const std::string& o : overrides) {
     const std::string src = "--set " + o;
     const auto eq = o.find('=');
@@ -371,7 +378,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     } catch (const YAML::Exception& e) {
       throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.msg);
     }
-    given[o.substr(0, eq)] = Given{value, src, 0};
+    given[o.substr(0, eq)] = Given{value, src, 0, {}};
   }
   // KEY[0] / KEY[1]: one foot's value of a per-foot pair, applied after the pairs themselves.
   std::vector<std::tuple<const Field*, int, Given>> elements;
@@ -471,6 +478,43 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   }
   return sc;
 }
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& source,
+                            const std::filesystem::path& directory,
+                            const std::vector<std::string>& overrides) {
+  return build(parse(text, source), source, directory, overrides);
+}
+
+struct ScenarioSource::Parsed {
+  std::map<std::string, Given> given;
+  std::string source;
+  std::filesystem::path directory;
+};
+
+ScenarioSource::ScenarioSource(const std::string& text, const std::string& source,
+                               const std::filesystem::path& directory) {
+  auto p = std::make_shared<Parsed>(Parsed{parse(text, source), source, directory});
+  // The long values are read now; one that does not read is left to fail, as it would, in load.
+  for (const char* key : {"terrain.points", "terrain.file"}) {
+    const auto it = p->given.find(key);
+    if (it == p->given.end()) continue;
+    const Reader r{it->first, it->second, p->directory};
+    try {
+      it->second.points = std::make_shared<const std::vector<Vec2>>(
+          it->first == "terrain.file" ? r.csv_points() : r.pairs(""));
+    } catch (const InputError&) {
+    }
+  }
+  parsed_ = std::move(p);
+}
+
+Scenario ScenarioSource::load(const std::vector<std::string>& overrides) const {
+  return build(parsed_->given, parsed_->source, parsed_->directory, overrides);
+}
+
+const std::string& ScenarioSource::source() const { return parsed_->source; }
 
 const std::vector<FieldDoc>& scenario_fields() {
   static const std::vector<FieldDoc> docs = [] {

@@ -26,8 +26,12 @@ struct BadRequest {
   std::string key, message;
 };
 
+// Text from a request (a path, a value) may hold any bytes: a byte that is not UTF-8 is written
+// as U+FFFD, never thrown on.
+std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 ApiResponse error(int status, const std::string& key, const std::string& message) {
-  return {status, "application/json", json{{"error", message}, {"key", key}}.dump()};
+  return error_response(status, key, message);
 }
 
 double number(const json& j, const char* key, double fallback, double lo, double hi) {
@@ -58,9 +62,9 @@ Scenario scenario_of(const json& j, const ViewerBase& base) {
       throw BadRequest{
           "base",
           "base: must be \"server\" (the scenario the server was started with) or \"default\""};
-    if (j["base"] == "default") return load_scenario_text("", "built-in default", {}, sets);
+    if (j["base"] == "default") return ViewerBase{}.scenario.load(sets);
   }
-  return load_scenario_text(base.yaml, base.source, base.directory, sets);
+  return base.scenario.load(sets);
 }
 
 // The scenario's values of the keys the page edits (a pair as [foot A, foot B] when they differ).
@@ -100,11 +104,9 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
                    const ApiLimits& lim) {
   const Scenario sc = scenario_of(j, base);
   if (path == "/api/scenario") {
-    const json out = {{"source", sc.source},
-                      {"file", !base.yaml.empty()},
-                      {"q", sc.q},
-                      {"values", page_values(sc)}};
-    return {200, "application/json", out.dump()};
+    const json out = {
+        {"source", sc.source}, {"file", base.file}, {"q", sc.q}, {"values", page_values(sc)}};
+    return {200, "application/json", dump(out)};
   }
   const Model model = compile(sc.model);
   Workspace ws;
@@ -166,13 +168,32 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
 
 }  // namespace
 
+ApiResponse error_response(int status, const std::string& key, const std::string& message) {
+  return {status, "application/json", dump(json{{"error", message}, {"key", key}})};
+}
+
 ApiResponse request_too_large(const ApiLimits& lim) {
   return error(413, "body", fmt::format("the request is larger than {} bytes", lim.max_body));
 }
 
+ApiResponse head_too_large(const ApiLimits& lim) {
+  return error(431, "head",
+               fmt::format("the request line and headers are larger than {} bytes", lim.max_head));
+}
+
+ApiResponse request_timeout(const ApiLimits& lim) {
+  return error(
+      408, "time",
+      fmt::format("the request did not arrive whole within {} ms", lim.request_time.count()));
+}
+
 ApiResponse bad_request() { return error(400, "request", "bad request"); }
 
-ApiResponse handle_request(const std::string& method, const std::string& path,
+ApiResponse unavailable(const std::string& why) { return error(503, "server", why); }
+
+namespace {
+
+ApiResponse answer_request(const std::string& method, const std::string& path,
                            const std::string& body, const ViewerBase& base, const ApiLimits& lim) {
   if (method == "GET" && (path == "/" || path == "/index.html"))
     return {200, "text/html; charset=utf-8", kViewerPage};
@@ -194,8 +215,22 @@ ApiResponse handle_request(const std::string& method, const std::string& path,
     return error(400, e.key(), e.what());
   } catch (const SpecError& e) {
     return error(400, e.field(), e.what());
+  }
+}
+
+}  // namespace
+
+ApiResponse handle_request(const std::string& method, const std::string& path,
+                           const std::string& body, const ViewerBase& base, const ApiLimits& lim) {
+  try {
+    return answer_request(method, path, body, base, lim);
+  } catch (const std::bad_alloc&) {
+    return unavailable(fmt::format("the request needs more than the {} MiB one request may use",
+                                   lim.max_memory >> 20));
   } catch (const std::exception& e) {
     return error(500, "internal", std::string("internal error: ") + e.what());
+  } catch (...) {
+    return error(500, "internal", "internal error");
   }
 }
 

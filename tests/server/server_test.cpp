@@ -26,6 +26,7 @@
 #include <thread>
 
 #include "support/process.hpp"
+#include "support/raw_http.hpp"
 
 namespace {
 
@@ -107,8 +108,10 @@ TEST(Api, ViewIsThePoseTheDiagramAndTheSweepInOne) {
 TEST(Api, ScenarioGivesThePageTheServersFileAndDefaultStartsAfresh) {
   const fs::path file = fs::path(FOOTING_SOURCE_DIR) / "examples" / "sinusoid.yaml";
   std::ifstream in(file);
-  const footing::ViewerBase base{std::string(std::istreambuf_iterator<char>(in), {}), file.string(),
-                                 file.parent_path()};
+  const footing::ViewerBase base{
+      footing::ScenarioSource(std::string(std::istreambuf_iterator<char>(in), {}), file.string(),
+                              file.parent_path()),
+      true};
   const auto r = footing::handle_request("POST", "/api/scenario", "{}", base);
   ASSERT_EQ(r.status, 200) << r.body;
   const json j = json::parse(r.body);
@@ -177,16 +180,90 @@ TEST(Api, OnlyThePageAndTheApiAreServed) {
   EXPECT_EQ(json::parse(file.body)["key"], "terrain.file");
 }
 
+TEST(Api, PathsThatAreNotUtf8AreAnsweredInUtf8) {
+  for (const std::string path : {"/\xff", "/\xc3(",
+                                 "/a\x80"
+                                 "b",
+                                 "/api/\xff", "/api/pose\xc3"}) {
+    for (const std::string method : {"GET", "POST"}) {
+      footing::ApiResponse r;
+      ASSERT_NO_THROW(r = footing::handle_request(method, path, "", kBase)) << path;
+      EXPECT_EQ(r.status, path.rfind("/api/", 0) == 0 && method == "GET" ? 405 : 404) << path;
+      // The body is JSON a strict parser reads, the bad bytes written as U+FFFD.
+      const json j = json::parse(r.body);
+      EXPECT_EQ(j["key"], method == "GET" && path.rfind("/api/", 0) == 0 ? "method" : "path");
+      if (j["key"] == "path") {
+        EXPECT_NE(j["error"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos) << path;
+      }
+    }
+  }
+}
+
+TEST(Api, ScenarioWithoutAFileIsTheBuiltInDefaultOfEveryCommand) {
+  const json j = json::parse(footing::handle_request("POST", "/api/scenario", "{}", kBase).body);
+  EXPECT_FALSE(j["file"].get<bool>());
+  EXPECT_EQ(j["source"], "built-in default");
+  // The command line's default: `footing pose` without a file.
+  const json cmd = json::parse(capture(cli() + " pose --format json"));
+  EXPECT_EQ(j["q"], cmd["q"]);
+  EXPECT_EQ(json::parse(footing::handle_request("POST", "/api/pose", "{}", kBase).body), cmd);
+  EXPECT_NE(capture(cli() + " serve --help").find("none: the built-in default"), std::string::npos);
+}
+
+TEST(Api, AFileIsReadOnceWhenTheServerStarts) {
+  const fs::path dir = fs::temp_directory_path() / "footing_api_read_once";
+  fs::create_directories(dir);
+  std::ofstream(dir / "step.csv") << "x,y\n-1,0\n0.2,0\n0.2,0.05\n1,0.05\n";
+  const std::string yaml = "terrain: {type: polyline, file: step.csv}\nq: 0.0\n";
+  const footing::ViewerBase base{footing::ScenarioSource(yaml, "step.yaml", dir), true};
+  const auto before = footing::handle_request("POST", "/api/pose", "{}", base);
+  ASSERT_EQ(before.status, 200) << before.body;
+  // The file changed or gone: every request still starts from what was read at the start.
+  fs::remove(dir / "step.csv");
+  const auto after =
+      footing::handle_request("POST", "/api/pose", R"({"set": ["terrain.type=polyline"]})", base);
+  ASSERT_EQ(after.status, 200) << after.body;
+  EXPECT_EQ(after.body, before.body);
+  // And it is what the command line gives for the file.
+  std::ofstream(dir / "step.csv") << "x,y\n-1,0\n0.2,0\n0.2,0.05\n1,0.05\n";
+  std::ofstream(dir / "step.yaml") << yaml;
+  EXPECT_EQ(json::parse(before.body),
+            json::parse(capture(cli() + " pose --format json " + (dir / "step.yaml").string())));
+  fs::remove_all(dir);
+}
+
+TEST(Http, LimitsAreAnsweredWithTheirStatus) {
+  const footing::ApiLimits limits;
+  const auto status = [&](const std::string& bytes) {
+    const std::string reply = footing::respond(bytes, kBase, limits);
+    return reply.substr(0, 12);
+  };
+  EXPECT_EQ(status("GET / HTTP/1.1\r\nX: " + std::string(limits.max_head, 'a') + "\r\n\r\n"),
+            "HTTP/1.1 431");
+  EXPECT_EQ(status("GET / HTTP/1.1\r\nX: " + std::string(limits.max_head, 'a')), "HTTP/1.1 431");
+  EXPECT_EQ(status("POST /api/pose HTTP/1.1\r\nContent-Length: " +
+                   std::to_string(limits.max_body + 1) + "\r\n\r\n"),
+            "HTTP/1.1 413");
+  EXPECT_EQ(status("GET /\xff HTTP/1.1\r\n\r\n"), "HTTP/1.1 404");
+  EXPECT_EQ(status("NOT HTTP\r\n\r\n"), "HTTP/1.1 400");
+  // Requests one after the other on one connection are answered in turn.
+  const std::string two = footing::respond(
+      "GET /nothing HTTP/1.1\r\n\r\nPOST /api/pose HTTP/1.1\r\nContent-Length: 2\r\n\r\n{}", kBase,
+      limits);
+  EXPECT_EQ(two.rfind("HTTP/1.1 404", 0), 0u) << two;
+  EXPECT_NE(two.find("HTTP/1.1 200"), std::string::npos) << two;
+}
+
 // A server on a free loopback port for the duration of a test.
 class LiveServer {
  public:
-  LiveServer() {
+  explicit LiveServer(footing::ApiLimits limits = {}) : limits_(limits) {
     std::promise<int> bound;
     auto port = bound.get_future();
     thread_ = std::thread([this, &bound] {
       footing::serve(
           "127.0.0.1", 0, kBase, [&](int p) { bound.set_value(p); },
-          [this](std::function<void()> s) { stop_ = std::move(s); });
+          [this](std::function<void()> s) { stop_ = std::move(s); }, limits_);
     });
     port_ = port.get();
   }
@@ -197,6 +274,7 @@ class LiveServer {
   int port() const { return port_; }
 
  private:
+  footing::ApiLimits limits_;
   std::thread thread_;
   std::function<void()> stop_;
   int port_ = 0;
@@ -429,6 +507,78 @@ TEST(Server, AnswersOverTheWireAsTheApiDoes) {
             footing::handle_request("POST", "/api/pose", R"({"q": 0.05})", kBase).body);
 }
 
+using namespace std::chrono_literals;
+using footing::test::connect_loopback;
+using footing::test::exchange_raw;
+using footing::test::kSlowRequest;
+using footing::test::read_reply;
+using footing::test::send_all;
+using footing::test::status_of;
+
+// The server (this process) has n computations running within `wait`.
+bool computations_become(int n, std::chrono::milliseconds wait) {
+  return footing::test::children_become(::getpid(), n, wait);
+}
+
+TEST(Server, ASlowRequestHoldsUpNoOtherAndStopsWhenItsClientGoes) {
+  footing::ApiLimits limits;
+  limits.compute_time = 3s;
+  LiveServer server(limits);
+  // Two slow requests computing: the page and a redraw are still answered at once.
+  const int a = connect_loopback(server.port()), b = connect_loopback(server.port());
+  send_all(a, kSlowRequest);
+  send_all(b, kSlowRequest);
+  ASSERT_TRUE(computations_become(2, 2s));
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(status_of(exchange_raw(server.port(), "GET / HTTP/1.1\r\nConnection: close\r\n\r\n")),
+            200);
+  EXPECT_EQ(
+      status_of(exchange_raw(server.port(), footing::test::post("/api/view", R"({"q": 0.02})"))),
+      200);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
+  // The client of one leaves: its computation is stopped, not finished.
+  ::close(a);
+  EXPECT_TRUE(computations_become(1, 1s));
+  // The other runs out of time: stopped, and answered 503.
+  const std::string late = read_reply(b, 6s);
+  ::close(b);
+  EXPECT_EQ(status_of(late), 503) << late;
+  EXPECT_NE(late.find("3000 ms"), std::string::npos) << late;
+  EXPECT_TRUE(computations_become(0, 1s));
+}
+
+TEST(Server, SlowClientsAndTooManyConnectionsAreCutOff) {
+  footing::ApiLimits limits;
+  limits.request_time = 1s;
+  limits.max_connections = 3;
+  LiveServer server(limits);
+  // A request sent a byte at a time, too slowly: 408 once its time is up.
+  const int slow = connect_loopback(server.port());
+  const std::string request = "GET / HTTP/1.1\r\nHost: x\r\n\r\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string reply;
+  for (char c : request) {
+    send_all(slow, std::string(1, c));
+    reply = read_reply(slow, 200ms);
+    if (!reply.empty()) break;
+  }
+  ::close(slow);
+  EXPECT_EQ(status_of(reply), 408) << reply;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2s);
+  // As many connections as it takes, quiet: one more is told 503 at once.
+  std::vector<int> quiet;
+  for (int i = 0; i < limits.max_connections; ++i) quiet.push_back(connect_loopback(server.port()));
+  std::this_thread::sleep_for(100ms);
+  const std::string refused =
+      exchange_raw(server.port(), "GET / HTTP/1.1\r\nConnection: close\r\n\r\n", 2s);
+  EXPECT_EQ(status_of(refused), 503) << refused;
+  for (int fd : quiet) ::close(fd);
+  // Once they are gone (closed, or timed out), it answers again.
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(status_of(exchange_raw(server.port(), "GET / HTTP/1.1\r\nConnection: close\r\n\r\n")),
+            200);
+}
+
 TEST(Server, SaysSoWhenItCannotListen) {
   LiveServer server;
   // The port is taken, and the host is not an address of this machine.
@@ -458,8 +608,9 @@ TEST(Viewer, SlidersMoveThePoseInARealBrowser) {
   const json j = json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\""));
   const auto& steps = j["steps"];
   ASSERT_EQ(steps.size(), 3u);
-  // Each slider move changed the pose and the drawing shows it.
-  EXPECT_NE(steps[0]["pitch"], steps[1]["pitch"]);
+  // Each slider move changed the pose and the drawing shows it (on the built-in default's slope,
+  // q moves the robot along it without tilting it).
+  EXPECT_NE(steps[0]["com"], steps[1]["com"]);
   EXPECT_NE(steps[1]["pitch"], steps[2]["pitch"]);
   for (const auto& s : steps) {
     EXPECT_GT(s["diagram"].get<int>(), 1000);

@@ -221,9 +221,16 @@ async function openPage(url = server.url) {
 
 test("the q slider (arrow keys) and the L2 slider (mouse drag) move the pose; the page agrees with footing pose and draw", async () => {
   const { page, errors } = await openPage();
+  // Without a file the page starts from the built-in default, as every command does: the slope.
+  assert.equal(await page.inputValue("#terrain-type"), "slope");
+  await agreesWithCommandLine(page, "at start");
+  // On a zig-zag, where μ* depends on q and the legs.
+  const m = await redraws(page);
+  await page.selectOption("#terrain-type", "zigzag");
+  await nextRedraw(page, m);
   const start = { q: await shownQ(page), table: await valuesTable(page), diagram: await canonical(page, null) };
   assert.ok(start.diagram.length > 20, "a diagram is shown");
-  await agreesWithCommandLine(page, "at start");
+  await agreesWithCommandLine(page, "on the zig-zag");
 
   // q: five presses of the right arrow on the focused slider.
   await page.focus("#q");
@@ -261,8 +268,8 @@ test("the q slider (arrow keys) and the L2 slider (mouse drag) move the pose; th
 
 test(`a slider move redraws ${budget > 0 ? `within ${budget} ms` : "(measured only: --budget-ms 0)"} on piecewise terrains, with the 200-point sweep`, async () => {
   const { page } = await openPage();
-  for (const type of ["zigzag", "slope", "cylinders"]) {  // the page starts on the zig-zag
-    if (type !== "zigzag") {
+  for (const type of ["slope", "zigzag", "cylinders"]) {  // the page starts on the built-in default's slope
+    if (type !== "slope") {
       const n = await redraws(page);
       await page.selectOption("#terrain-type", type);
       await nextRedraw(page, n);
