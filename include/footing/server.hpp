@@ -35,7 +35,7 @@ struct ApiLimits {
   /// A request's computation, after which it is stopped and answered 503.
   std::chrono::milliseconds compute_time{10000};
   std::size_t max_memory = std::size_t{512} << 20;  ///< bytes one computation may add (503)
-  std::size_t max_reply = std::size_t{32} << 20;    ///< bytes of one answer (503)
+  std::size_t max_reply = std::size_t{32} << 20;    ///< bytes of one answer (500)
 };
 
 /// One answer: HTTP status, content type, body.
