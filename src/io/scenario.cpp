@@ -12,8 +12,8 @@
 #include <tuple>
 
 #include "footing/error.hpp"
-#include "io/fields.hpp"
 #include "io/excerpt.hpp"
+#include "io/fields.hpp"
 #include "io/input_file.hpp"
 #include "io/limits.hpp"
 #include "io/polyline_csv.hpp"
@@ -52,6 +52,8 @@ struct Given {
   YAML::Node node;
   std::string source;
   int line = 0;
+  // The point list the value reads as, once read (a ScenarioSource's file keys): not read again.
+  std::shared_ptr<const std::vector<Vec2>> points;
 };
 
 // The CSV file a polyline's points were read from, and each point's line in it.
@@ -106,6 +108,7 @@ struct Reader {
     return {number_in(g.node[0], *this, what), number_in(g.node[1], *this, what)};
   }
   std::vector<Vec2> pairs(const char* what) const {
+    if (g.points) return *g.points;
     if (!g.node.IsSequence()) fail(what);
     std::vector<Vec2> out;
     for (const auto& p : g.node) {
@@ -115,6 +118,7 @@ struct Reader {
     return out;
   }
   std::vector<Vec2> csv_points() const {
+    if (g.points) return *g.points;
     const std::filesystem::path path = dir / text();
     std::string bytes;
     try {
@@ -361,7 +365,7 @@ void flatten(const YAML::Node& node, const std::string& prefix, const std::strin
       flatten(kv.second, key, source, out);
       continue;
     }
-    const auto [first, fresh] = out.try_emplace(key, Given{kv.second, source, line});
+    const auto [first, fresh] = out.try_emplace(key, Given{kv.second, source, line, {}});
     if (!fresh)
       throw InputError(source, line, key,
                        fmt::format("is given twice (first on line {})", first->second.line));
@@ -384,21 +388,24 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   return load_scenario_text("", "built-in default", {}, overrides);
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& source,
-                            const std::filesystem::path& directory,
-                            const std::vector<std::string>& overrides) {
-  Scenario sc;
+namespace {
+
+// The text's keys, flattened, each with where it was given.
+std::map<std::string, Given> parse(const std::string& text, const std::string& source) {
   std::map<std::string, Given> given;
+  YAML::Node root = load_yaml(text, source);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap())
+    throw InputError(source, 1, "file", "must be a YAML map of keys (gravity, robot, terrain)");
+  flatten(root, "", source, given);
+  return given;
+}
+
+Scenario build(std::map<std::string, Given> given, const std::string& source,
+               const std::filesystem::path& directory, const std::vector<std::string>& overrides) {
+  Scenario sc;
   sc.source = source;
   sc.directory = directory;
-  {
-    YAML::Node root = load_yaml(text, sc.source);
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap())
-      throw InputError(sc.source, 1, "file",
-                       "must be a YAML map of keys (gravity, robot, terrain)");
-    flatten(root, "", sc.source, given);
-  }
   for (const std::string& o : overrides) {
     const std::string src = "--set " + excerpt(o);
     const auto eq = o.find('=');
@@ -409,7 +416,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     } catch (const InputError& e) {
       throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.rule());
     }
-    given[o.substr(0, eq)] = Given{value, src, 0};
+    given[o.substr(0, eq)] = Given{value, src, 0, {}};
   }
   // KEY[0] / KEY[1]: one foot's value of a per-foot pair, applied after the pairs themselves.
   std::vector<std::tuple<const Field*, int, Given>> elements;
@@ -519,6 +526,43 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   return sc;
 }
 
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& source,
+                            const std::filesystem::path& directory,
+                            const std::vector<std::string>& overrides) {
+  return build(parse(text, source), source, directory, overrides);
+}
+
+struct ScenarioSource::Parsed {
+  std::map<std::string, Given> given;
+  std::string source;
+  std::filesystem::path directory;
+};
+
+ScenarioSource::ScenarioSource(const std::string& text, const std::string& source,
+                               const std::filesystem::path& directory) {
+  auto p = std::make_shared<Parsed>(Parsed{parse(text, source), source, directory});
+  // The long values are read now; one that does not read is left to fail, as it would, in load.
+  for (const char* key : {"terrain.points", "terrain.file"}) {
+    const auto it = p->given.find(key);
+    if (it == p->given.end()) continue;
+    const Reader r{it->first, it->second, p->directory};
+    try {
+      it->second.points = std::make_shared<const std::vector<Vec2>>(
+          it->first == "terrain.file" ? r.csv_points() : r.pairs(""));
+    } catch (const InputError&) {
+    }
+  }
+  parsed_ = std::move(p);
+}
+
+Scenario ScenarioSource::load(const std::vector<std::string>& overrides) const {
+  return build(parsed_->given, parsed_->source, parsed_->directory, overrides);
+}
+
+const std::string& ScenarioSource::source() const { return parsed_->source; }
+
 namespace detail {
 
 bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::string& text,
@@ -528,7 +572,7 @@ bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::
     return x.doc.key == key && (index < 0 || x.pair);
   });
   if (f == fs.end()) return false;
-  const Given g{YAML::Node(text), source, 0};
+  const Given g{YAML::Node(text), source, 0, {}};
   const std::filesystem::path here;
   if (index >= 0) {
     const std::string element = fmt::format("{}[{}]", key, index);
