@@ -39,9 +39,9 @@ function(footing_target_options target)
 endfunction()
 
 # Release builds optimise across translation units (link-time optimisation): small functions of
-# one module inline into another (4-11 % of a rest pose's instructions, docs/performance.md). The
-# libraries' objects hold both LTO bytecode and ordinary code (fat LTO objects), so the command
-# line and the benchmarks link with LTO (footing_lto below) while the test executables, and
+# one module inline into another (docs/performance.md says how much). The libraries' objects
+# hold both LTO bytecode and ordinary code (fat LTO objects), so the command line and the
+# benchmarks link with LTO (footing_lto below) while the test executables, and
 # programs built on the installed libraries, link the ordinary code, each without an LTO link of
 # its own. The command line's tests run the LTO build.
 option(FOOTING_LTO "Link the command line and the benchmarks with link-time optimisation in Release" ON)
@@ -69,10 +69,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# A one-pose sweep spent 2.2 of its 4.0 million instructions in the dynamic loader, binding the
-# symbols of libstdc++, libfmt and libyaml-cpp; carrying them in, `footing --version` runs 1.2 ms
-# sooner and `footing pose` 1.3 ms (docs/performance.md). With this option the command line
-# carries them in: the C++ runtime linked statically, Debian's libyaml-cpp.a (the same
+# Binding the symbols of libstdc++, libfmt and libyaml-cpp is most of a short run's start
+# (docs/performance.md). With this option the command line carries them in: the C++ runtime linked statically, Debian's libyaml-cpp.a (the same
 # package as the shared library), fmt compiled from its headers. Every target uses the same fmt
 # and yaml-cpp (FOOTING_FMT, FOOTING_YAML), so no program mixes two builds of either.
 option(FOOTING_STATIC_RUNTIME "Link the command line with the C++ runtime, fmt and yaml-cpp built in" ON)

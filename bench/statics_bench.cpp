@@ -1,4 +1,4 @@
-// The statics stage alone (MODEL.md §4) on hand-built poses: the whole stage, and its parts
+// The statics stage alone (docs/model.md §4) on hand-built poses: the whole stage, and its parts
 // (μ*, the support interval, the critical tilt) on the same problems.
 #include <benchmark/benchmark.h>
 

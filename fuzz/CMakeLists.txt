@@ -23,4 +23,10 @@ if(FOOTING_BUILD_FUZZ)
     target_compile_options(${harness}_fuzz PRIVATE ${FOOTING_WARNINGS})
     target_link_options(${harness}_fuzz PRIVATE -fsanitize=fuzzer)
   endforeach()
+  # The viewer's request handler on raw bytes (footing::respond), replayed by
+  # tests/server/corpus_test.cpp in every build with tests.
+  add_executable(server_request_fuzz server_request_fuzz.cpp)
+  target_link_libraries(server_request_fuzz PRIVATE footing Boost::headers)
+  target_compile_options(server_request_fuzz PRIVATE ${FOOTING_WARNINGS})
+  target_link_options(server_request_fuzz PRIVATE -fsanitize=fuzzer)
 endif()

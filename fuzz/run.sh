@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario polyline_csv values)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario polyline_csv values server_request)
 cmake --preset fuzz && cmake --build --preset fuzz || exit
 mkdir -p build/fuzz/crash
 for h in "${harnesses[@]}"; do
@@ -18,7 +18,7 @@ for h in "${harnesses[@]}"; do
   mkdir -p "build/fuzz/corpus/$h"
   # -rss_limit_mb and -timeout: unbounded memory or a hang is a failure too. The found corpus
   # comes first: it is where libFuzzer writes new inputs; the committed seeds are only read.
-  "build/fuzz/fuzz/${h}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 \
+  "build/fuzz/fuzz/${h}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=4096 \
     -print_final_stats=1 -artifact_prefix="build/fuzz/crash/$h-" \
     "build/fuzz/corpus/$h" "fuzz/corpus/$h" || exit
 done

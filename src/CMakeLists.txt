@@ -99,7 +99,9 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server/viewer.html ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the viewer page")
 target_sources(footing_viewer PRIVATE "${FOOTING_PAGE}")
-target_link_libraries(footing_viewer PRIVATE footing_report footing_io footing_core Boost::headers
+# viewer: its header names io's ScenarioSource.
+target_link_libraries(footing_viewer PUBLIC footing_io
+                                     PRIVATE footing_report footing_core Boost::headers
                                              ${FOOTING_FMT} nlohmann_json::nlohmann_json Threads::Threads)
 
 # Every part, for footing's own tests and benchmarks (not installed).

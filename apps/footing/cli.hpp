@@ -23,7 +23,7 @@ inline constexpr int kBadInput = 2;
 class UsageError : public std::runtime_error {
  public:
   UsageError(const std::string& option, const std::string& value, const std::string& rule)
-      : std::runtime_error(option + " " + value + ": " + rule) {}
+      : std::runtime_error(option + " " + excerpt(value) + ": " + rule) {}
 };
 
 /// An output that could not be written (exit 1): names the file and the system's reason.

@@ -1,5 +1,5 @@
-// Dynamics (MODEL.md §5): the seed's d'Alembert model in the one coordinate q = x_A, both tips on
-// a smooth terrain, fixed legs, Coulomb friction with static and kinetic coefficients, events.
+// Dynamics (docs/model.md §5): the seed's d'Alembert model in the one coordinate q = x_A, both tips
+// on a smooth terrain, fixed legs, Coulomb friction with static and kinetic coefficients, events.
 #pragma once
 
 #include <array>

@@ -26,7 +26,7 @@ std::string to_table(const Model& model, const Pose& pose);
 std::pair<nlohmann::ordered_json, nlohmann::ordered_json> friction_needed_json(
     const Analysis& analysis);
 
-/// The document of `footing pose --format json`: the pose document plus "statics" (MODEL.md §8
+/// The document of `footing pose --format json`: the pose document plus "statics" (docs/model.md §8
 /// conventions: null for what does not exist, null ends for open intervals, pairs per foot).
 nlohmann::ordered_json to_json(const Model& model, const Analysis& analysis);
 /// The pose table followed by the statics table.

@@ -1,4 +1,4 @@
-// The rest pose (MODEL.md §3): foot A placed at q, the nose lowered until the robot touches.
+// The rest pose (docs/model.md §3): foot A placed at q, the nose lowered until the robot touches.
 #pragma once
 
 #include <array>
@@ -83,10 +83,10 @@ class Workspace {
 };
 
 /// Stage `rest_pose`: foot A at x = q on the terrain; lowers the nose from the highest free pitch
-/// until a second part of the robot touches (MODEL.md §3). Never returns a penetrating pose.
+/// until a second part of the robot touches (docs/model.md §3). Never returns a penetrating pose.
 Pose rest_pose(const Model& model, Workspace& ws, double q);
 
-/// Derivatives of the pose along the sliding coordinate q, both contacts kept (MODEL.md §5):
+/// Derivatives of the pose along the sliding coordinate q, both contacts kept (docs/model.md §5):
 /// exact, by implicit differentiation of the second contact's constraint.
 struct PoseDerivatives {
   double dpitch = 0, d2pitch = 0;                        ///< β′, β″ (rad/m, rad/m²)

@@ -1,4 +1,5 @@
-// The robot (MODEL.md §1): a rigid spine with two telescoping legs mounted perpendicular to it.
+// The robot (docs/model.md §1): a rigid spine with two telescoping legs mounted perpendicular to
+// it.
 #pragma once
 
 #include <array>
@@ -27,7 +28,7 @@ struct RobotSpec {
 };
 
 /// A validated, immutable robot. Body frame: origin at the spine's middle, x_b towards the nose,
-/// y_b the spine normal away from the feet (MODEL.md §1).
+/// y_b the spine normal away from the feet (docs/model.md §1).
 class Robot {
  public:
   double spine_length() const { return spine_length_; }

@@ -2,11 +2,13 @@
 // fields, which also drives the error messages and docs/scenario.md.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "footing/dynamics.hpp"
@@ -28,6 +30,10 @@ class InputError : public std::runtime_error {
   std::string source_, key_, rule_;
   int line_;
 };
+
+/// `text` with control characters written as escapes (\n, \t, \x01), cut after `max` bytes (at a
+/// UTF-8 character's start) with an ellipsis: a message quoting input stays one short line.
+std::string excerpt(std::string_view text, std::size_t max = 80);
 
 /// A loaded scenario: the model spec and where it came from.
 struct Scenario {

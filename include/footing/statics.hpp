@@ -1,5 +1,5 @@
-// Statics (MODEL.md §4), stage `statics`: the line of equilibrium force pairs, contact cones, μ*,
-// the interval of internal forces at the configured friction, the CoM support interval, the leg
+// Statics (docs/model.md §4), stage `statics`: the line of equilibrium force pairs, contact cones,
+// μ*, the interval of internal forces at the configured friction, the CoM support interval, the leg
 // loads and the critical tilt. Every answer is a closed form over the cone edges (docs/statics.md):
 // no LP solver, no bisection, no scanning.
 //
@@ -99,8 +99,8 @@ struct ForceLine {
   std::optional<std::array<Vec2, 2>> particular;  ///< F_A⁰, F_B⁰, N; null for kind none
 };
 
-/// The line of equilibrium force pairs of the problem (MODEL.md §4). The lever rule uses the two
-/// contact points whatever features they are: F_A⁰ = −W·((p_B − G) × W)/((p_B − p_A) × W).
+/// The line of equilibrium force pairs of the problem (docs/model.md §4). The lever rule uses the
+/// two contact points whatever features they are: F_A⁰ = −W·((p_B − G) × W)/((p_B − p_A) × W).
 ForceLine force_line(const StaticsProblem& problem);
 
 /// The force pair at λ (N): F_A⁰ + λ·u, F_B⁰ − λ·u. The line must have a particular solution.
@@ -121,7 +121,7 @@ LambdaInterval lambda_interval(const StaticsProblem& problem, const ForceLine& l
 /// −W lies in the sum of the two cones).
 bool in_equilibrium(const StaticsProblem& problem, const ForceLine& line);
 
-/// μ*: the least friction at which equilibrium exists (MODEL.md §4 item 2, §8).
+/// μ*: the least friction at which equilibrium exists (docs/model.md §4.2, §8).
 struct MuStar {
   /// k: the infimum of the factors for which (k·base[0], k·base[1]) gives equilibrium; null when
   /// no friction does, or only coefficients above 1e12 would (geometry degenerate to rounding,
@@ -149,7 +149,7 @@ struct MuStar {
 /// between consecutive events.
 MuStar mu_star(const StaticsProblem& problem, const ForceLine& line);
 
-/// The CoM support interval (MODEL.md §4 item 4): with the contacts, their cones and the direction
+/// The CoM support interval (docs/model.md §4.4): with the contacts, their cones and the direction
 /// of gravity fixed, the positions s = G·e of the CoM for which equilibrium exists, where
 /// e = ĝ rotated counter-clockwise by 90° (world x for gravity (0, −g)). Null ends are open.
 struct SupportInterval {
@@ -167,7 +167,7 @@ SupportInterval support_interval(const StaticsProblem& problem);
 /// interval has no finite end; null when it is empty.
 std::optional<double> support_margin(const SupportInterval& interval, double s);
 
-/// The critical tilt (MODEL.md §4 item 7): the feasible directions of gravity form a convex cone,
+/// The critical tilt (docs/model.md §4.7): the feasible directions of gravity form a convex cone,
 /// found exactly from the cone edges; its edges give the largest rotations.
 struct CriticalTilt {
   bool in_equilibrium = false;  ///< equilibrium exists with gravity as given
@@ -189,7 +189,7 @@ double equilibrium_residual(const StaticsProblem& problem, const std::array<Vec2
 // ---------------------------------------------------------------------------------------------
 // Leg loads
 
-/// The load a leg carries from the terrain (MODEL.md §8), N and N·m.
+/// The load a leg carries from the terrain (docs/model.md §8), N and N·m.
 struct LegLoad {
   double axial = 0;       ///< F·y_b, N: compression positive
   double lateral = 0;     ///< F·x_b, N: towards the nose positive
@@ -239,7 +239,7 @@ struct Statics {
   std::optional<std::array<Vec2, 2>>
       particular;  ///< F_A⁰, F_B⁰, N (the vertical solution when vertical_defined)
 
-  // MODEL.md §4 item 1: the vertical (lever-rule) solution and the friction it needs.
+  // docs/model.md §4.1: the vertical (lever-rule) solution and the friction it needs.
   bool vertical_defined = false;  ///< x_A ≠ x_B: the lever rule exists
   /// required_mu of each contact for the vertical solution; null where no coefficient admits it.
   std::array<std::optional<double>, 2> vertical_contact_mu;
@@ -268,7 +268,7 @@ struct Statics {
   // Item 5: for the μ* solution; null when there is none.
   std::optional<std::array<LegLoad, 2>> legs;  ///< [leg A (leg 1), leg B (leg 2)]
 
-  // Item 7 (MODEL.md §8 `critical_tilt` = [down, up]).
+  // Item 7 (docs/model.md §8 `critical_tilt` = [down, up]).
   std::optional<double> critical_tilt_down, critical_tilt_up;  ///< rad
 };
 

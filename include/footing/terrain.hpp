@@ -1,4 +1,4 @@
-// Terrains (MODEL.md §2): a curve in the plane with solid below it.
+// Terrains (docs/model.md §2): a curve in the plane with solid below it.
 //
 // Every terrain is described to the algorithms as an ordered list of pieces (straight lines,
 // circular arcs, analytic graph pieces) over a window of x. The queries every terrain answers

@@ -1,4 +1,4 @@
-// Stage `dynamics` (MODEL.md §5): the pose along B's branch with exact derivatives (the one
+// Stage `dynamics` (docs/model.md §5): the pose along B's branch with exact derivatives (the one
 // kinematics, pose/kinematics.hpp), the 3×3 Newton–Euler system while sliding, and the checks of
 // a simulation's settings. The hybrid simulation itself is in simulation.cpp.
 #include "footing/dynamics.hpp"

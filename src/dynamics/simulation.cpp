@@ -1,5 +1,5 @@
-// The hybrid simulation (MODEL.md §5): sliding phases with fixed slip signs integrated with dense
-// output, the events of a named table located by bisection, and the static test at rest.
+// The hybrid simulation (docs/model.md §5): sliding phases with fixed slip signs integrated with
+// dense output, the events of a named table located by bisection, and the static test at rest.
 
 #include <boost/numeric/odeint.hpp>
 #include <cmath>

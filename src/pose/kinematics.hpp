@@ -1,4 +1,4 @@
-// The pose as a function of the sliding coordinate q (MODEL.md §5): foot A at (q, h(q)), the
+// The pose as a function of the sliding coordinate q (docs/model.md §5): foot A at (q, h(q)), the
 // pitch β(q) defined implicitly by the second contact's constraint F(q, β) = 0, and the exact
 // first and second derivatives of β, G and the contact's material point by implicit
 // differentiation. The one kinematics of stage pose_derivatives and of the dynamics.

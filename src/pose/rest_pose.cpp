@@ -1,5 +1,5 @@
-// Stage `rest_pose` (MODEL.md §3). Foot A is a pivot; every pitch at which some part of the robot
-// starts or stops touching the terrain is an event found in closed form (lines, arcs) or as a
+// Stage `rest_pose` (docs/model.md §3). Foot A is a pivot; every pitch at which some part of the
+// robot starts or stops touching the terrain is an event found in closed form (lines, arcs) or as a
 // bracketed root (analytic pieces). Between consecutive events the robot is either free or not,
 // so one test per interval decides the free set exactly; the rest pose is the lower end of the
 // free interval that reaches the highest free pitch. Here the search's order: which events are

@@ -1,5 +1,5 @@
-// The rest pose's solver (MODEL.md §3), one per pose. Foot A is a pivot; every pitch at which some
-// part of the robot starts or stops touching the terrain is an event (pitch_events.cpp,
+// The rest pose's solver (docs/model.md §3), one per pose. Foot A is a pivot; every pitch at which
+// some part of the robot starts or stops touching the terrain is an event (pitch_events.cpp,
 // smooth_tangencies.cpp); a walk down the events decides the free set and the rest pitch
 // (walk.cpp); the contact is then classified (contact.cpp). A fine sweep's searches on analytic
 // terrain are spared by the rooms of sweep_cache.cpp. Its parts share this state.

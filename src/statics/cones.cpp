@@ -1,4 +1,4 @@
-// Contact cones (MODEL.md §4): a normal sector widened by atan μ on each side.
+// Contact cones (docs/model.md §4): a normal sector widened by atan μ on each side.
 #include <algorithm>
 #include <cmath>
 #include <numbers>

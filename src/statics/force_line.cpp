@@ -1,4 +1,4 @@
-// The line of equilibria and the λ constraints of the cones (MODEL.md §4 items 1 and 3).
+// The line of equilibria and the λ constraints of the cones (docs/model.md §4.1 and §4.3).
 #include <cmath>
 
 #include "statics/detail.hpp"

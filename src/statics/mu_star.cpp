@@ -1,4 +1,4 @@
-// μ* (MODEL.md §4 item 2): the least friction factor at which equilibrium exists.
+// μ* (docs/model.md §4.2): the least friction factor at which equilibrium exists.
 //
 // At factor k each cone constraint is a half-line in λ whose end moves with k, and the feasible set
 // only grows with k. Feasibility can change only where two ends meet (a quadratic in k), where an

@@ -1,4 +1,5 @@
-// Stage `statics`: the problem of a pose, leg loads, residuals and the report (MODEL.md §4, §8).
+// Stage `statics`: the problem of a pose, leg loads, residuals and the report (docs/model.md §4,
+// §8).
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

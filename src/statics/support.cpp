@@ -1,4 +1,4 @@
-// The CoM support interval and the critical tilt (MODEL.md §4 items 4 and 7), both from the cone
+// The CoM support interval and the critical tilt (docs/model.md §4.4 and §4.7), both from the cone
 // of force pairs in the two contact cones, described by its rays (double description).
 #include <algorithm>
 #include <cmath>

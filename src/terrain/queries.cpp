@@ -1,4 +1,4 @@
-// The terrain queries of MODEL.md §2, written once over pieces for every terrain kind.
+// The terrain queries of docs/model.md §2, written once over pieces for every terrain kind.
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
-// The terrain kinds of MODEL.md §2. Each only says where its pieces are; every query is written
-// once over pieces (queries.cpp, piece_geometry.cpp).
+// The terrain kinds of docs/model.md §2. Each only says where its pieces are; every query is
+// written once over pieces (queries.cpp, piece_geometry.cpp).
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The pipeline pose → pose_derivatives → statics: V′ and V″ along q against MODEL.md §7 and
+// The pipeline pose → pose_derivatives → statics: V′ and V″ along q against docs/model.md §7 and
 // against the rest pose itself, and equilibrium of every reported solution on every example.
 #include "footing/analysis.hpp"
 
@@ -55,7 +55,7 @@ Model symmetric(double theta, double legs, double d) {
 
 using test::for_each_example;
 
-// V″ = ∓4·mg·t²·(t/2 ∓ e/L)/L (MODEL.md §7) with e the height of G above the feet's line.
+// V″ = ∓4·mg·t²·(t/2 ∓ e/L)/L (docs/model.md §7) with e the height of G above the feet's line.
 TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
   const double theta = 20 * std::numbers::pi / 180, t = std::tan(theta), L = 0.30;
   for (bool ridge : {false, true}) {
@@ -77,7 +77,7 @@ TEST(Potential, SecondDerivativeInTheSymmetricValleyAndOnTheRidge) {
       EXPECT_NEAR(*a.dV, 0.0, 1e-12 * mg);
       EXPECT_NEAR(*a.d2V, expected, 1e-9 * std::abs(expected))
           << (ridge ? "ridge" : "valley") << " d = " << d;
-      // μ* = 0 in both (MODEL.md §7).
+      // μ* = 0 in both (docs/model.md §7).
       ASSERT_TRUE(a.statics && a.statics->mu_star);
       EXPECT_NEAR((*a.statics->mu_star)[0], 0.0, 1e-12);
     }

@@ -496,7 +496,7 @@ TEST(Cli, SimulateJsonHasTheDocumentedShape) {
   ASSERT_GE(j["events"].size(), 2u);
   EXPECT_EQ(j["events"].front()["kind"], "slide");
   EXPECT_EQ(j["events"].back()["kind"], "end_time");
-  // Downhill from rest: q(t) = ½·q̈·t², q̈ = −g·(sin θ − μ_k cos θ)·cos θ (MODEL.md §7).
+  // Downhill from rest: q(t) = ½·q̈·t², q̈ = −g·(sin θ − μ_k cos θ)·cos θ (docs/model.md §7).
   const double th = 20 * std::numbers::pi / 180,
                qdd = -9.81 * (std::sin(th) - 0.1 * std::cos(th)) * std::cos(th);
   EXPECT_NEAR(j["samples"][3]["q"].get<double>(), 0.5 * qdd * 0.09, 1e-9);

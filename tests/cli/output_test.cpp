@@ -273,8 +273,9 @@ TEST(Output, RequestsBeyondTheLimitsAreRefusedAtOnce) {
       {"simulate " + slope + " --t-end 1 --set dynamics.max_step=1e-9", "simulation length limit"},
       {"report " + long_case.string() + " --quiet --out " + report.string(),
        long_case.string() + ": dynamics.t_end: longer than"},
+      // Beyond what any simulation may ask (DynamicsOptions' own check, as the scenario reads it).
       {"report --set dynamics.t_end=1e9 --quiet --out " + report.string(),
-       "simulation length limit"},
+       "dynamics.t_end: must be <= 1e+07 s"},
   };
   for (const BadOption& c : cases) {
     SCOPED_TRACE(c.args);

@@ -1,5 +1,5 @@
-// Dynamics (MODEL.md §5). Every expectation is derived here, independently of src/:
-//  - closed forms for sliding on a slope (MODEL.md §7, derived again in the tests below);
+// Dynamics (docs/model.md §5). Every expectation is derived here, independently of src/:
+//  - closed forms for sliding on a slope (docs/model.md §7, derived again in the tests below);
 //  - the terrain's height and derivatives evaluated from its spec (the Fourier coefficients of the
 //    zig-zag derived in closed form here and checked against quadrature);
 //  - an independent Newton–Euler model in maximal coordinates (G, β and both normal forces as
@@ -50,14 +50,14 @@ constexpr double deg(double d) { return d * kPi / 180.0; }
 // q̈ and the normal forces against an independent computation, relative to max(|value|, scale)
 // with scale g for q̈ and m·g for forces (the acceptance list of the dynamics issue).
 constexpr double kDynamicsTol = 1e-9;
-// Frictionless T + V drift over 10 s, relative to |E(0)| with datum y = 0 (MODEL.md §7, §8).
+// Frictionless T + V drift over 10 s, relative to |E(0)| with datum y = 0 (docs/model.md §7, §8).
 constexpr double kEnergyDriftTol = 1e-8;
 // A sampled energy against ½·M·v² + m·g·y_G recomputed here at the sample's (q, v), relative to
 // |E|: both are evaluations of the same closed form, so only rounding separates them.
 constexpr double kEnergyFieldTol = 1e-9;
 // Event times against the independent RK4 simulation, s (the acceptance list).
 constexpr double kEventTimeTol = 1e-6;
-// Event times against a closed form, s: MODEL.md §5 locates events to 1e-9 s.
+// Event times against a closed form, s: docs/model.md §5 locates events to 1e-9 s.
 constexpr double kEventExactTol = 1e-9;
 // The RK4 reference must agree with itself at steps dt and dt/2 this well, s and m: with a
 // global error ∝ dt⁴ the difference bounds the finer run's error, so the reference is at least
@@ -153,7 +153,7 @@ class RefTerrain {
 };
 
 // ---------------------------------------------------------------------------------------------
-// The robot as a rigid body, from its spec (MODEL.md §1): body-frame points relative to tip A.
+// The robot as a rigid body, from its spec (docs/model.md §1): body-frame points relative to tip A.
 
 struct RefBody {
   Vec2 tip_B = Vec2::Zero(), com = Vec2::Zero();  // B − A and G − A, body frame
@@ -496,8 +496,8 @@ RefPose pose_of(const RefBody& b, const RefTerrain& h, const State6& y) {
   const TipKinematics k = tip_kinematics(b, h, s);
   return ref_pose(b, h, k.tip[0].x(), s.pitch);
 }
-// Stick or slide at rest (MODEL.md §5): stays when statics with μ_s finds equilibrium, else slides
-// in the direction whose sliding solution is consistent (q̈ in that direction). 0: sticks.
+// Stick or slide at rest (docs/model.md §5): stays when statics with μ_s finds equilibrium, else
+// slides in the direction whose sliding solution is consistent (q̈ in that direction). 0: sticks.
 int rest_decision(const RefBody& b, const RefTerrain& h, const RefPose& p) {
   if (ref_statics(b, {p.p_A, p.p_B}, p.com, {p.jA, p.jB}, b.mu_s).feasible) return 0;
   int dir = 0, consistent = 0;
@@ -711,7 +711,7 @@ TEST(DynamicsReference, FourierCoefficientsMatchQuadratureOfTheZigzag) {
 // the tips are at (−Ls/2 − c, −e) and (Ls/2 − c, −e) from G and the forces are (μ_k·N_i, N_i):
 //   N_A·(−Ls/2 − c + μ_k·e) + N_B·(Ls/2 − c + μ_k·e) = 0
 //   ⇒ N_B = m·g·cos θ·(Ls/2 + c − μ_k·e)/Ls,   N_A = m·g·cos θ·(Ls/2 − c + μ_k·e)/Ls.
-// For c = 0 that is MODEL.md §7's N_B = (m·g·cos θ/2)·(1 − 2·μ_k·e/Ls). I_G appears nowhere.
+// For c = 0 that is docs/model.md §7's N_B = (m·g·cos θ/2)·(1 − 2·μ_k·e/Ls). I_G appears nowhere.
 
 struct SlopeSliding {
   double qdd;
@@ -820,7 +820,7 @@ TEST(SlopeSliding, SimulationFollowsTheConstantAcceleration) {
 }
 
 // With μ_k·e > Ls/2 the sliding solution has N_B < 0 from the start: foot B lifts at once, an
-// event (MODEL.md §7), not a sliding motion. Here θ = 35°, μ_k = 0.5 < tan θ = 0.70, e = 0.35,
+// event (docs/model.md §7), not a sliding motion. Here θ = 35°, μ_k = 0.5 < tan θ = 0.70, e = 0.35,
 // μ_k·e = 0.175 > Ls/2 = 0.15. At rest there is no equilibrium either: x_G − x_A =
 // (Ls/2)·cos θ − e·sin θ < 0 puts G behind foot A, so no friction holds the robot; sliding
 // downhill is the one direction whose q̈ agrees with it, and that motion has N_B < 0 at once, so
@@ -880,7 +880,7 @@ TEST(SlopeRest, FootBLiftsAtOnceFromRestWhenTheOnlyConsistentSlideNeedsItToPull)
 // 2. At rest on slope(θ): the static test with μ_s.
 //
 // Both tips on one line: equilibrium needs both forces within atan μ_s of the normal while their
-// sum is vertical, so μ* = tan θ (MODEL.md §7) and the μ* solution is the vertical one:
+// sum is vertical, so μ* = tan θ (docs/model.md §7) and the μ* solution is the vertical one:
 // N_i = R_i·cos θ with the lever rule R_A = m·g·(x_B − x_G)/(x_B − x_A). With equal legs L,
 // G = (0, d), e = L + d: x_B − x_A = Ls·cos θ, x_G − x_A = (Ls/2)·cos θ − e·sin θ, so
 // N_A = m·g·(cos θ/2 + (e/Ls)·sin θ), N_B = m·g·(cos θ/2 − (e/Ls)·sin θ).
@@ -1022,8 +1022,8 @@ std::vector<double> check_samples(const ModelSpec& spec, const Simulation& sim,
 }
 
 // ---------------------------------------------------------------------------------------------
-// 3. Frictionless motion: T + V is constant (MODEL.md §7: to 1e-8 relative over 10 s), the motion
-// is the reference's, and running time backwards from the end returns to the start.
+// 3. Frictionless motion: T + V is constant (docs/model.md §7: to 1e-8 relative over 10 s), the
+// motion is the reference's, and running time backwards from the end returns to the start.
 //
 // The scenarios were chosen with the reference: on the gentle sinusoid (the seed's §2.3,
 // h = A·sin(2πx/T) + A/2, slopes below 0.13) and on the Fourier zig-zag (θ = 10°, 4 harmonics) the

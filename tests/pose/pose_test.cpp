@@ -1,5 +1,5 @@
-// Rest pose (MODEL.md §3). Expectations come from hand geometry written here (circle–line and
-// circle–circle intersections, tangent lines), from MODEL.md §7, from symmetry, and from an
+// Rest pose (docs/model.md §3). Expectations come from hand geometry written here (circle–line and
+// circle–circle intersections, tangent lines), from docs/model.md §7, from symmetry, and from an
 // independent method: a dense sampler of the robot against the terrain, evaluated here from its
 // spec (height and signed distance, never through src/terrain), and a brute-force rest pose that
 // scans the pitch down from the top of the window with that sampler and bisects to the first
@@ -293,8 +293,8 @@ std::optional<Vec2> ref_normal(const RefTerrain& ref, const Vec2& p) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The robot, placed here from its spec (MODEL.md §1): x_b = (cos β, sin β), y_b = (−sin β, cos β);
-// H1 = A + L1·y_b, H2 = H1 + Ls·x_b, B = H2 − L2·y_b, G = M + c_x·x_b + d·y_b, M = (H1 + H2)/2.
+// The robot, placed here from its spec (docs/model.md §1): x_b = (cos β, sin β), y_b = (−sin β, cos
+// β); H1 = A + L1·y_b, H2 = H1 + Ls·x_b, B = H2 − L2·y_b, G = M + c_x·x_b + d·y_b, M = (H1 + H2)/2.
 
 struct Placed {
   Vec2 A, H1, H2, B, G;
@@ -627,7 +627,7 @@ void expect_tip_rest(const Pose& p, const Vec2& want_B, const RobotSpec& r, cons
 Vec2 face_normal(double theta) { return {-std::sin(theta), std::cos(theta)}; }
 
 // ---------------------------------------------------------------------------------------------
-// Slope and flat ground (MODEL.md §7)
+// Slope and flat ground (docs/model.md §7)
 
 // On slope(θ) the link lies on the slope: B = A + L_AB·(cos θ, sin θ), β + γ = θ, both normals
 // (−sin θ, cos θ).
@@ -653,7 +653,7 @@ TEST(RestPoseSlope, BothTipsOnTheSlopeAtTheLinkLength) {
   }
 }
 
-// Flat ground, L2 ≠ L1: tan β = (L2 − L1)/Ls, the tips L_AB apart (MODEL.md §7).
+// Flat ground, L2 ≠ L1: tan β = (L2 − L1)/Ls, the tips L_AB apart (docs/model.md §7).
 TEST(RestPoseFlat, UnequalLegsPitchTheSpine) {
   for (const auto& legs : {std::array<double, 2>{0.05, 0.2}, std::array<double, 2>{0.2, 0.05},
                            std::array<double, 2>{0.1, 0.1}}) {
@@ -928,8 +928,8 @@ TEST(RestPoseCorner, FootAWhereADiscMeetsTheGroundIsHeldAtOnePitch) {
   // Foot A in the corner right of disc 0 (x = r): the disc's tangent there is vertical, so leg A
   // enters the disc at any β > 0 (points at s < 2r·sin β along it are inside), while at β < 0 foot
   // B (equal legs, on the ground at β = 0) is below the ground. The free set near the top is the
-  // single pitch β = 0 (MODEL.md §3). Leg A, vertical, touches the disc at its own tip only (the
-  // disc curves away from its tangent): no body contact.
+  // single pitch β = 0 (docs/model.md §3). Leg A, vertical, touches the disc at its own tip only
+  // (the disc curves away from its tangent): no body contact.
   const double r = 0.05, gap = 0.3;
   const RobotSpec rb = robot(0.2, 0.1, 0.1);
   const Pose p = solve_and_check({CylindersSpec{r, gap, {}}, rb, r}, -kPi / 4, /*brute=*/false);
@@ -1509,7 +1509,7 @@ TEST(RestPoseAccuracy, TipBOnTheSinusoidIsExactToRounding) {
 // ---------------------------------------------------------------------------------------------
 // Property tests over random terrains, robots and q (support/scenarios.hpp).
 
-// MODEL.md §7: on a symmetric ridge (feet on two faces back to back) the spine clears the peak
+// docs/model.md §7: on a symmetric ridge (feet on two faces back to back) the spine clears the peak
 // only when L1 > (L/2)·tan θ, the peak's height above the feet's line.
 TEST(RestPoseMirror, SymmetricRidgeAndTheSpineClearingThePeak) {
   const double th = deg(30), r = 0.1, L = 0.12, t = std::tan(th);

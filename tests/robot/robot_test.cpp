@@ -1,5 +1,5 @@
 // Robot: validation of every field (SpecError naming it, docs/scenario.md keys) and the rigid
-// geometry of MODEL.md §1 derived by hand.
+// geometry of docs/model.md §1 derived by hand.
 #include "footing/robot.hpp"
 
 #include <gtest/gtest.h>
@@ -54,7 +54,7 @@ TEST(RobotCompile, AcceptsTheDefault) {
   EXPECT_EQ(r.mu_static(kFootA), s.mu_static[0]);
   EXPECT_EQ(r.mu_kinetic(kFootB), s.mu_kinetic[1]);
   EXPECT_TRUE(r.uniform_friction());
-  // Default inertia: a uniform rod about its middle, m·Ls²/12 (MODEL.md §1).
+  // Default inertia: a uniform rod about its middle, m·Ls²/12 (docs/model.md §1).
   EXPECT_NEAR(r.inertia(), s.mass * s.spine_length * s.spine_length / 12.0, 1e-15);
 }
 
@@ -177,7 +177,7 @@ TEST(ModelCompile, RejectsBadGravityAndPassesRobotErrorsThrough) {
   EXPECT_NEAR(m.weight(), 2.0 * 9.81, 1e-14);
 }
 
-// Body-frame points (MODEL.md §1): H1 = (−Ls/2, 0), H2 = (Ls/2, 0), A = (−Ls/2, −L1),
+// Body-frame points (docs/model.md §1): H1 = (−Ls/2, 0), H2 = (Ls/2, 0), A = (−Ls/2, −L1),
 // B = (Ls/2, −L2), G = (c_x, d).
 TEST(RobotGeometry, BodyFramePoints) {
   RobotSpec s;
@@ -192,9 +192,9 @@ TEST(RobotGeometry, BodyFramePoints) {
   EXPECT_EQ(r.com_B(), Vec2(0.03, -0.02));
 }
 
-// L_AB is the hypotenuse of the right triangle with legs Ls and L2 − L1 (MODEL.md §1, §6: not the
-// seed's Ls²/sqrt(Ls² + (L2 − L1)²)); γ = atan2(−(L2 − L1), Ls); on flat ground the link is level,
-// β + γ = 0, so tan β = (L2 − L1)/Ls (MODEL.md §7).
+// L_AB is the hypotenuse of the right triangle with legs Ls and L2 − L1 (docs/model.md §1, §6: not
+// the seed's Ls²/sqrt(Ls² + (L2 − L1)²)); γ = atan2(−(L2 − L1), Ls); on flat ground the link is
+// level, β + γ = 0, so tan β = (L2 − L1)/Ls (docs/model.md §7).
 TEST(RobotGeometry, VirtualLinkAndFlatGroundPitch) {
   const double cases[][3] = {{0.3, 0.1, 0.12},  {0.3, 0.12, 0.1}, {0.2, 0.1, 0.1},
                              {0.5, 0.05, 0.45}, {0.1, 0.3, 0.02}, {0.25, 0.15, 0.08}};

@@ -1,5 +1,5 @@
-// Statics (MODEL.md §4): cases derived by hand (MODEL.md §7, the seed's closed forms, every
-// degenerate case) and an independent check on random problems: an exact LP (GLPK's rational
+// Statics (docs/model.md §4): cases derived by hand (docs/model.md §7, the seed's closed forms,
+// every degenerate case) and an independent check on random problems: an exact LP (GLPK's rational
 // simplex) over the face friction cones in the seed's own unknowns (N, f per face).
 #include "footing/statics.hpp"
 
@@ -358,7 +358,7 @@ TEST(StaticsCone, RequiredMuIsTheTangentOfTheMissingAngle) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// MODEL.md §7 and the seed's closed forms, through the stage on hand-built poses
+// docs/model.md §7 and the seed's closed forms, through the stage on hand-built poses
 
 struct SlopeCase {
   double theta, Ls, h, d, mu;
@@ -427,7 +427,7 @@ TEST(StaticsModel, SlopeNeedsTanThetaAndSplitsTheLoadByTheLeverRule) {
   EXPECT_NEAR((*st.legs)[1].axial, R_B * c, kClosedFormTol * mg);
   EXPECT_NEAR((*st.legs)[1].hip_moment, R_B * s.h * sn, kClosedFormTol * mg);
 
-  // Critical tilt (MODEL.md §4 item 7): up = atan μ − θ, down = atan μ + θ.
+  // Critical tilt (docs/model.md §4.7): up = atan μ − θ, down = atan μ + θ.
   ASSERT_TRUE(st.critical_tilt_up && st.critical_tilt_down);
   EXPECT_NEAR(*st.critical_tilt_up, std::atan(s.mu) - s.theta, kClosedFormTol);
   EXPECT_NEAR(*st.critical_tilt_down, std::atan(s.mu) + s.theta, kClosedFormTol);

@@ -3,7 +3,7 @@
 
 namespace footing::test {
 
-inline constexpr double kGeometryTol = 1e-10;    ///< contact points, m (MODEL.md §3)
+inline constexpr double kGeometryTol = 1e-10;    ///< contact points, m (docs/model.md §3)
 inline constexpr double kAngleTol = 1e-10;       ///< pitches and angles, rad
 inline constexpr double kEquilibriumTol = 1e-9;  ///< force/moment residual relative to m·g
 inline constexpr double kPenetrationTol =

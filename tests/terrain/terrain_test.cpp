@@ -1,4 +1,4 @@
-// Terrains (MODEL.md §2): every query checked against hand formulas written here — heights,
+// Terrains (docs/model.md §2): every query checked against hand formulas written here — heights,
 // analytic slopes and curvatures (finite differences only as a second, independent check), outward
 // normals and tangents, vertices and their concavity, point and segment clearance — and every bad
 // spec rejected with the field named. The Fourier zig-zag is checked against its own Fourier
@@ -77,7 +77,7 @@ void expect_graph(const Terrain& t, const GraphRef& ref, double x, Side side = S
   EXPECT_NEAR(j->dh, ref.dh(x), 1e-9 * (1 + std::abs(ref.dh(x)))) << at;
   EXPECT_NEAR(j->d2h, ref.d2h(x), 1e-9 * (1 + std::abs(ref.d2h(x)))) << at;
   // Unit tangent along (1, h′), outward normal: the tangent rotated counter-clockwise, so the
-  // tangent is the normal rotated clockwise (MODEL.md §2); curvature h″/(1 + h′²)^{3/2}.
+  // tangent is the normal rotated clockwise (docs/model.md §2); curvature h″/(1 + h′²)^{3/2}.
   const double s = ref.dh(x), k = std::sqrt(1 + s * s);
   const auto tg = tangent(t, x, side);
   const auto n = normal(t, x, side);
@@ -364,7 +364,7 @@ TEST(TerrainZigzagFourier, CoefficientsAreTheFourierIntegralsOfTheZigzag) {
 }
 
 TEST(TerrainZigzagFourier, NoGapIsTheClassicTriangleWave) {
-  // MODEL.md §6: with d = 0, h = r·tan θ/2 − (4·r·tan θ/π²)·Σ_{odd n ≤ N} cos(2πnx/2r)/n².
+  // docs/model.md §6: with d = 0, h = r·tan θ/2 − (4·r·tan θ/π²)·Σ_{odd n ≤ N} cos(2πnx/2r)/n².
   const double th = deg(30), r = 0.1, t = std::tan(th);
   for (int N : {1, 2, 7, 15}) {
     const auto terrain = compile(ZigzagFourierSpec{th, r, 0.0, N});
@@ -414,8 +414,9 @@ TEST(TerrainZigzagFourier, HeightSlopeCurvatureFromTheQuadratureSeries) {
   }
 }
 
-// The largest error against the zig-zag shrinks like 1/N (MODEL.md §7). With d = 0 it is reached
-// at the corners, where every cosine is ±1: (4·r·tan θ/π²)·Σ_{odd n > N} 1/n² ≈ 2·r·tan θ/(π²·N).
+// The largest error against the zig-zag shrinks like 1/N (docs/model.md §7). With d = 0 it is
+// reached at the corners, where every cosine is ±1: (4·r·tan θ/π²)·Σ_{odd n > N} 1/n² ≈ 2·r·tan
+// θ/(π²·N).
 TEST(TerrainZigzagFourier, MaximalErrorShrinksLikeOneOverN) {
   const double th = deg(30), r = 0.1;
   for (double d : {0.0, 0.05, 0.13}) {
