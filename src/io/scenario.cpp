@@ -1,4 +1,6 @@
 // Scenario files: YAML → ModelSpec through one list of fields (parsing, messages and docs).
+// Longer than one idea usually takes: fields(), the one list of every key with its reader, must
+// stay in one place so that parsing, messages and docs/scenario.md cannot drift apart.
 #include "footing/scenario.hpp"
 
 #include <fmt/format.h>
