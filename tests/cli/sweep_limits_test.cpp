@@ -82,6 +82,9 @@ TEST(SweepLimits, ARangeWiderThanADoubleHoldsHasFiniteQ) {
 // With little address space, the thousandth thread cannot be started: a clear error, the
 // started threads joined (no abort), and no file left behind.
 TEST(SweepLimits, AThreadThatCannotStartIsAClearErrorAndLeavesNoFile) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves its shadow memory beyond any small ulimit -v";
+#endif
   const fs::path out = temp("footing_threads.csv");
   const Outcome r =
       footing("sweep --q 0:0.4:300000 --columns q --threads 1000 --quiet --out " + out.string(),
