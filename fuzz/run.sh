@@ -11,7 +11,8 @@ seconds=${1:-60}
 shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario polyline_csv values server_request)
-cmake --preset fuzz && cmake --build --preset fuzz || exit
+# Only the harnesses: the fuzz preset need not build the command line.
+cmake --preset fuzz && cmake --build --preset fuzz --target "${harnesses[@]/%/_fuzz}" || exit
 mkdir -p build/fuzz/crash
 for h in "${harnesses[@]}"; do
   echo "== fuzz $h for ${seconds}s"
