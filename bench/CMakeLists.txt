@@ -20,3 +20,10 @@ target_link_libraries(count_poses PRIVATE footing)
 footing_target_options(count_poses)
 target_compile_definitions(count_poses PRIVATE FOOTING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 footing_lto(count_poses)
+
+# The hand model as tight C++ against footing's library on the same sweep (bench/reference/compare.py
+# --hand-model runs it beside the CLI, NumPy and SciPy).
+add_executable(hand_model hand_model.cpp)
+target_link_libraries(hand_model PRIVATE footing)
+footing_target_options(hand_model)
+footing_lto(hand_model)

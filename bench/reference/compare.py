@@ -7,9 +7,14 @@ the full run's bit for bit, and CSV), the vectorised NumPy reference on the same
 back from footing's .npy file, so the doubles are the same) and the per-pose SciPy reference on an evenly spaced subset of them. It keeps the rows where
 the hand model holds (status ok, contact_B_feature B_tip, body_contact false: it says how many
 it drops), checks that every reference value agrees with footing's to the tolerance of its field,
-and prints poses per second of each and the ratios.
+and prints poses per second of each and the ratios. With --hand-model (bench/hand_model.cpp,
+built by the bench preset) it adds the floor: the same hand model as tight C++, one pose at a
+time, timed in one process beside footing's library sweep of the same q (no process start, no
+file), and checked against footing there.
 
   /usr/bin/python3 bench/reference/compare.py --footing build/release/footing
+  /usr/bin/python3 bench/reference/compare.py --footing build/bench/footing \
+      --hand-model build/bench/bench/hand_model
   /usr/bin/python3 bench/reference/compare.py --check-only      # a few hundred poses, no timing
 
 --check-only also perturbs each compared footing value, one row at a time, by ten times its
@@ -129,7 +134,18 @@ def fmt_rate(x):
     return f"{x:,.0f}".replace(",", " ")
 
 
-def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, perturb):
+def run_hand_model(hand_model, scenario, lo, hi, count, repeats):
+    """The C++ hand model's and footing's library figures in one process: ns per pose by name."""
+    cmd = [hand_model, scenario, repr(lo), repr(hi), str(count), str(repeats)]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"compare: {' '.join(cmd)} exited {done.returncode}: "
+                 f"{(done.stdout + done.stderr).strip()}")
+    return {k: float(v) for k, v in (line.split() for line in done.stdout.splitlines()[1:])}
+
+
+def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, perturb,
+                 hand_model=None):
     """One case: prints its tables; 0 when it agrees, 3 when not, 2 for bad input."""
     failed = False
     path, _, qrange = case.partition("=")
@@ -227,8 +243,18 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
              ("footing sweep CLI to CSV", poses, med_csv, rate(poses, med_csv)),
              ("NumPy vectorised", len(rows), med_n, r_n),
              ("SciPy per pose", len(pick), med_s, r_s))
+    if hand_model:
+        ns = run_hand_model(hand_model, path, lo, hi, poses, repeats)
+        table += (("C++ hand model, in process", poses, ns["hand_model_ns"] * poses * 1e-9,
+                   1e9 / ns["hand_model_ns"]),
+                  ("footing library sweep, in process", poses,
+                   ns["footing_sweep_ns"] * poses * 1e-9, 1e9 / ns["footing_sweep_ns"]))
     for label, n, sec, r in table:
         print(f"   {label:38} {n:8d} {sec:9.3f} {fmt_rate(r):>11} {r_f / r:11.3g}")
+    if hand_model:
+        print(f"   per pose in process, compared columns: footing library sweep "
+              f"{ns['footing_sweep_ns']:.0f} ns, C++ hand model {ns['hand_model_ns']:.0f} ns: "
+              f"footing/hand model = {ns['footing_sweep_ns'] / ns['hand_model_ns']:.3g}× the time")
     r_csv, r_some = rate(poses, med_csv), rate(poses, med_some)
     print(f"   footing/NumPy = {r_f / r_n:.3g}, footing/SciPy = {r_f / r_s:.3g} "
           f"(poses per second, footing timed with its .npy write of every column and process "
@@ -249,6 +275,8 @@ def main():
     ap.add_argument("--poses", type=int, help="poses for footing and NumPy (default 100001)")
     ap.add_argument("--scipy-poses", type=int, help="poses for SciPy, a subset (default 2001)")
     ap.add_argument("--repeats", type=int, help="timed runs of each; medians (default 5, SciPy 3)")
+    ap.add_argument("--hand-model", metavar="BIN",
+                    help="the C++ hand model (bench/hand_model.cpp): adds the floor to the table")
     ap.add_argument("--check-only", action="store_true",
                     help="agreement only, 301 poses, no timing; also checks that wrong values fail")
     ap.add_argument("--perturb", action="append", default=[], metavar="COLUMN=DELTA",
@@ -260,6 +288,12 @@ def main():
         footing = os.path.join(ROOT, footing)
     if not os.access(footing, os.X_OK):
         print(f"compare: no footing binary at {args.footing}", file=sys.stderr)
+        return 2
+    hand_model = args.hand_model
+    if hand_model and not os.path.isabs(hand_model) and not os.path.exists(hand_model):
+        hand_model = os.path.join(ROOT, hand_model)
+    if hand_model and not os.access(hand_model, os.X_OK):
+        print(f"compare: no hand model binary at {args.hand_model}", file=sys.stderr)
         return 2
     poses = args.poses or (301 if args.check_only else 100001)
     scipy_poses = min(poses, args.scipy_poses or (301 if args.check_only else 2001))
@@ -276,7 +310,7 @@ def main():
         failed = False
         for case in args.case or CASES:
             code = compare_case(case, footing, tmp, poses, scipy_poses, repeats, args.check_only,
-                                perturb)
+                                perturb, hand_model)
             if code == 2:
                 return 2
             failed |= code != 0
