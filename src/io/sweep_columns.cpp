@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,6 +15,7 @@
 #include "footing/output.hpp"
 #include "footing/sweep.hpp"
 #include "io/force_components.hpp"
+#include "io/shortest_text.hpp"
 
 namespace footing {
 
@@ -177,12 +177,10 @@ void fill_cells(const Analysis& a, Cells& cells) {
   w.finish();
 }
 
-// The shortest text that reads back to the same double (std::to_chars: no allocation, no format
-// string to parse; the sweep writes millions of these).
+// The shortest text that reads back to the same double, std::to_chars's (io::put_shortest).
 void append_shortest(double v, std::string& out) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  char buf[io::kShortestRoom];
+  out.append(buf, io::put_shortest(v, buf));
 }
 
 // The chosen columns' indices: all of them, in order, when none were chosen.
@@ -321,25 +319,40 @@ void fill_sweep_row(const Analysis& a, const SweepLayout& layout, double* number
 std::string csv_header(const SweepColumns& columns) { return names_of(columns) + '\n'; }
 
 void append_csv_rows(const SweepBlock& b, std::string& out) {
+  // The rows go straight into room made once for the block at the most a row can take (a number's
+  // longest text, a word's field, "false", the commas), cut to what was written at the end.
   const SweepLayout& l = *b.layout;
+  std::size_t most = 1;
+  for (int k : l.columns) {
+    const ColumnSpec& c = column(k);
+    most += 1 + (c.kind == Kind::number ? io::kShortestMax
+                 : c.kind == Kind::word ? static_cast<std::size_t>(c.width)
+                                        : 5);
+  }
+  const std::size_t at = out.size();
+  out.resize(at + most * static_cast<std::size_t>(b.rows) + io::kShortestRoom);
+  char* const start = out.data() + at;
+  char* p = start;
   for (long r = 0; r < b.rows; ++r) {
     for (std::size_t j = 0; j < l.columns.size(); ++j) {
-      if (j > 0) out += ',';
+      if (j > 0) *p++ = ',';
       const ColumnSpec& c = column(l.columns[j]);
       if (c.kind == Kind::number) {
         const double v = b.number(r, l.slot[j]);
-        if (std::isfinite(v)) append_shortest(v, out);
+        if (std::isfinite(v)) p = io::put_shortest(v, p);
         continue;
       }
       const int code = b.code(r, l.slot[j]);
       if (code < 0) continue;  // a missing cell is empty
-      if (c.kind == Kind::word)
-        out += c.word(code);
-      else
-        out += code ? "true" : "false";
+      const std::string_view word = c.kind == Kind::word ? c.word(code)
+                                    : code               ? std::string_view("true")
+                                                         : "false";
+      std::memcpy(p, word.data(), word.size());
+      p += word.size();
     }
-    out += '\n';
+    *p++ = '\n';
   }
+  out.resize(at + static_cast<std::size_t>(p - start));
 }
 
 namespace {
