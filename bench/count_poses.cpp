@@ -1,9 +1,10 @@
-// Runs the rest pose, the full analysis or a map point's analysis on `rounds` passes over STEPS
-// (257 unless given) values of q: the workload whose instructions bench/instructions.sh counts
-// under callgrind. Instruction counts do not drift with the machine's speed, as times do. With
+// Runs the rest pose, the full analysis, a map point's analysis or the full analysis written as a
+// CSV row of every column (csv) on `rounds` passes over STEPS (257 unless given) values of q: the
+// workload whose instructions bench/instructions.sh counts under callgrind. Instruction counts do
+// not drift with the machine's speed, as times do. With
 // --calls it also prints how often a pose asks the terrain for a jet, a clearance in closed form
 // and its pieces (the terrain wrapped in a counter, so not for callgrind's counts).
-//   count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map [STEPS] [--calls]
+//   count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map|csv [STEPS] [--calls]
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include "footing/analysis.hpp"
 #include "footing/output.hpp"
 #include "footing/scenario.hpp"
+#include "footing/sweep.hpp"
 
 namespace {
 
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
   if (argc != 6 && argc != 7) {
     std::fprintf(
         stderr,
-        "usage: count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map [STEPS] [--calls]\n");
+        "usage: count_poses EXAMPLE.yaml Q_FROM Q_TO ROUNDS rest|full|map|csv [STEPS] [--calls]\n");
     return 2;
   }
   footing::Model model = footing::compile(
@@ -63,8 +65,9 @@ int main(int argc, char** argv) {
   const double from = std::atof(argv[2]), to = std::atof(argv[3]);
   const int rounds = std::atoi(argv[4]);
   const std::string_view stage = argv[5];
-  if (stage != "rest" && stage != "full" && stage != "map") {
-    std::fprintf(stderr, "count_poses: the stage must be rest, full or map, not %s\n", argv[5]);
+  if (stage != "rest" && stage != "full" && stage != "map" && stage != "csv") {
+    std::fprintf(stderr, "count_poses: the stage must be rest, full, map or csv, not %s\n",
+                 argv[5]);
     return 2;
   }
   const bool rest = stage == "rest";
@@ -75,13 +78,32 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "count_poses: STEPS must be at least 2, not %s\n", argv[6]);
     return 2;
   }
+  // csv: each analysis as a one-row block of every column, appended as CSV as a sweep's thread
+  // does (the text cleared each row, so it keeps its capacity).
+  const footing::SweepLayout layout = footing::sweep_layout({});
+  footing::SweepBlock row{.first = 0,
+                          .rows = 1,
+                          .layout = &layout,
+                          .numbers = std::vector<double>(static_cast<std::size_t>(layout.numbers)),
+                          .codes = std::vector<std::int8_t>(static_cast<std::size_t>(layout.codes)),
+                          .analyses = {}};
+  std::string text;
   footing::Workspace ws;
   double sum = 0;
   for (int r = 0; r < rounds; ++r)
     for (int i = 0; i < steps; ++i) {
       const double q = from + (to - from) * i / (steps - 1);
-      sum += rest ? footing::rest_pose(model, ws, q).pitch
-                  : footing::analyze(model, ws, q, needs).pose.pitch;
+      if (rest) {
+        sum += footing::rest_pose(model, ws, q).pitch;
+        continue;
+      }
+      const footing::Analysis a = footing::analyze(model, ws, q, needs);
+      sum += a.pose.pitch;
+      if (stage != "csv") continue;
+      footing::fill_sweep_row(a, layout, row.numbers.data(), row.codes.data());
+      text.clear();
+      footing::append_csv_rows(row, text);
+      sum += static_cast<double>(text.size());
     }
   std::printf("%.17g\n", sum);
   if (counter) {
