@@ -2,15 +2,15 @@
 // at a time, against footing's library on the same q in the same process. Foot A at (q, h(q)), tip
 // B assumed to be the second contact, found by Newton's method on the link angle; the statics in
 // the reference's closed form; nothing certified (no other contact is looked for). It times both
-// (medians of ROUNDS passes, one thread), checks that they agree where the hand model holds, and
-// prints one line per figure for bench/reference/compare.py to read.
+// (medians of ROUNDS passes, one thread, CPU time), checks that they agree where the hand model
+// holds, and prints one line per figure for bench/reference/compare.py to read.
 //   hand_model SCENARIO.yaml FROM TO COUNT [ROUNDS]       (sinusoid and slope terrains)
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <string>
 #include <variant>
@@ -135,10 +135,17 @@ class Discard : public footing::SweepSink {
   long rows = 0;
 };
 
+// The process's CPU seconds of run(): one thread here, and on a machine shared with other work
+// its own time, not theirs.
 double seconds_of(auto&& run) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double t0 = now();
   run();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return now() - t0;
 }
 
 double median(std::vector<double> v) {

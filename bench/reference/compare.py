@@ -245,9 +245,9 @@ def compare_case(case, footing, tmp, poses, scipy_poses, repeats, check_only, pe
              ("SciPy per pose", len(pick), med_s, r_s))
     if hand_model:
         ns = run_hand_model(hand_model, path, lo, hi, poses, repeats)
-        table += (("C++ hand model, in process", poses, ns["hand_model_ns"] * poses * 1e-9,
+        table += (("C++ hand model, in process, CPU time", poses, ns["hand_model_ns"] * poses * 1e-9,
                    1e9 / ns["hand_model_ns"]),
-                  ("footing library sweep, in process", poses,
+                  ("footing library sweep, same, CPU time", poses,
                    ns["footing_sweep_ns"] * poses * 1e-9, 1e9 / ns["footing_sweep_ns"]))
     for label, n, sec, r in table:
         print(f"   {label:38} {n:8d} {sec:9.3f} {fmt_rate(r):>11} {r_f / r:11.3g}")
