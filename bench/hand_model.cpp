@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <variant>
 #include <vector>
@@ -168,7 +170,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: hand_model SCENARIO.yaml FROM TO COUNT [ROUNDS]\n");
     return 2;
   }
-  const footing::ModelSpec spec = footing::load_scenario(argv[1]).model;
+  footing::ModelSpec spec;
+  try {
+    spec = footing::load_scenario(argv[1]).model;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hand_model: %s\n", e.what());
+    return 2;
+  }
   const footing::Model model = footing::compile(spec);
   const footing::Range range{std::atof(argv[2]), std::atof(argv[3]), std::atol(argv[4])};
   const int rounds = argc == 6 ? std::atoi(argv[5]) : 5;
@@ -183,7 +191,7 @@ int main(int argc, char** argv) {
   }
   Terrain terrain{};
   if (const auto* s = std::get_if<footing::SinusoidSpec>(&spec.terrain))
-    terrain = {true, s->amplitude, 2 * M_PI / s->period, s->phase, s->offset};
+    terrain = {true, s->amplitude, 2 * std::numbers::pi / s->period, s->phase, s->offset};
   else if (const auto* l = std::get_if<footing::SlopeSpec>(&spec.terrain))
     terrain = {false, std::tan(l->angle), 0, 0, 0};
   else {
