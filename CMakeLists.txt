@@ -102,8 +102,37 @@ function(footing_static_runtime target)
   endif()
 endfunction()
 
+# The Python package (python/, docs/python.md), where pybind11 is installed. Built for Debian's
+# interpreter by default, the one python3-pybind11 and python3-numpy belong to (another
+# `python3` may come first on PATH): -DFOOTING_PYTHON=/path/to/python3 picks another.
+set(footing_python_default /usr/bin/python3)
+if(NOT EXISTS "${footing_python_default}")
+  find_program(footing_python_default NAMES python3 NO_CACHE)
+endif()
+set(FOOTING_PYTHON "${footing_python_default}" CACHE FILEPATH "The Python the package is built for")
+set(Python_EXECUTABLE "${FOOTING_PYTHON}")
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+# Under the sanitizers the module would need their runtime loaded before the interpreter.
+set(footing_python_found OFF)
+if(pybind11_FOUND AND NOT FOOTING_SANITIZE)
+  set(footing_python_found ON)
+endif()
+option(FOOTING_BUILD_PYTHON "Build the Python package (needs pybind11)" ${footing_python_found})
+if(FOOTING_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "footing: FOOTING_BUILD_PYTHON needs pybind11 for ${FOOTING_PYTHON} "
+                      "(Debian: python3-pybind11 pybind11-dev)")
+endif()
+set(FOOTING_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where cmake --install puts the Python package, under the prefix")
+
 add_subdirectory(src)
 add_subdirectory(apps/footing)
+if(FOOTING_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(FOOTING_INSTALL)
   include(cmake/install.cmake)
 endif()

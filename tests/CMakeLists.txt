@@ -103,3 +103,34 @@ if(FOOTING_INSTALL)
                        install.Headers.EachCompilesAlone PROPERTIES
     FIXTURES_REQUIRED footing_installed TIMEOUT 600)
 endif()
+
+# The Python package (python/, docs/python.md): each tests/python/test_NAME.py run by pytest as
+# python.Pytest.NAME, importing the build tree's package and comparing with the command line;
+# the notebook of examples/python/ executed by nbconvert, its figures written under the build
+# folder. Under the sanitizers the package is not built (docs/testing.md) and the test says so.
+if(FOOTING_BUILD_PYTHON)
+  set(python_work "${PROJECT_BINARY_DIR}/python-tests")
+  file(MAKE_DIRECTORY "${python_work}")
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "FOOTING_CLI=$<TARGET_FILE:footing_cli>"
+                 "MPLBACKEND=Agg")
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test ${python_tests})
+    get_filename_component(name "${test}" NAME_WE)
+    string(REGEX REPLACE "^test_" "" name "${name}")
+    add_test(NAME python.Pytest.${name}
+             COMMAND "${FOOTING_PYTHON}" -m pytest -q -p no:cacheprovider "${test}"
+             WORKING_DIRECTORY "${python_work}")
+    set_tests_properties(python.Pytest.${name} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  endforeach()
+  add_test(NAME python.Notebook.ExecutesAndWritesItsFigures
+           COMMAND "${FOOTING_PYTHON}" -m jupyter nbconvert --to notebook --execute
+                   --ExecutePreprocessor.timeout=600 --output-dir "${PROJECT_BINARY_DIR}/notebook"
+                   "${PROJECT_SOURCE_DIR}/examples/python/footing_tour.ipynb"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}/examples/python")
+  set_tests_properties(python.Notebook.ExecutesAndWritesItsFigures PROPERTIES
+    ENVIRONMENT "${python_env};FOOTING_FIGURES=${PROJECT_BINARY_DIR}/notebook" TIMEOUT 600)
+elseif(FOOTING_SANITIZE)
+  add_test(NAME python.Pytest.NotBuiltUnderSanitizers
+           COMMAND sh -c "echo 'SKIP: the Python package is not built with the sanitizers (docs/testing.md)'; exit 77")
+  set_tests_properties(python.Pytest.NotBuiltUnderSanitizers PROPERTIES SKIP_RETURN_CODE 77)
+endif()
