@@ -60,8 +60,12 @@ def friction(scenario, q, ax=None, table=None, threads=0):
     ax.set_xlim(x[0], x[-1])
     finite = np.concatenate([v[np.isfinite(v)] for v in (t["mu_star_A"], t["mu_star_B"])]
                             + [np.array([mu_a, mu_b])])
-    ax.set_ylim(0, 1.15 * float(np.max(finite)))
-    ax.legend(loc="best", fontsize="small")
+    top = float(np.max(finite))
+    vertical = t["vertical_mu_required"][np.isfinite(t["vertical_mu_required"])]
+    if vertical.size:  # the vertical solution's peaks shown up to twice the rest's scale
+        top = max(top, min(float(np.max(vertical)), 2 * top))
+    ax.set_ylim(0, 1.3 * top)
+    ax.legend(loc="upper center", ncol=4, fontsize="small", frameon=False)
     ax.set_title(f"Friction needed on {scenario.terrain}")
     return ax
 
@@ -121,10 +125,14 @@ def heat_map(result, mu=None, ax=None, cmap="viridis"):
     q, v, m = result["q"], result["values"], result["mu_star"]
     mesh = ax.pcolormesh(q, v, np.ma.masked_invalid(m), shading="nearest", cmap=cmap)
     ax.figure.colorbar(mesh, ax=ax, label="μ*")
-    if mu is not None and np.any(np.isfinite(m)) and len(q) > 1 and len(v) > 1:
-        filled = np.where(np.isfinite(m), m, np.inf)
-        cs = ax.contour(q, v, filled, levels=[mu], colors="white", linewidths=1.5)
-        ax.clabel(cs, fmt={mu: f"μ = {mu:g}"}, fontsize="small")
+    finite = m[np.isfinite(m)]
+    # The contour where μ* crosses μ; a cell without μ* counts as above any μ (it never holds).
+    if (mu is not None and len(q) > 1 and len(v) > 1 and finite.size
+            and np.min(finite) < mu < max(np.max(finite), np.inf if finite.size < m.size else 0)):
+        above = np.where(np.isfinite(m), m, 2 * max(mu, np.max(finite)))
+        cs = ax.contour(q, v, above, levels=[mu], colors="white", linewidths=1.5)
+        ax.clabel(cs, fmt=lambda level: f"μ = {mu:g}", fontsize="small")
+        ax.plot([], [], color="white", label=f"μ* = μ = {mu:g}")
     ax.set_xlabel("q, x of foot A (m)")
     ax.set_ylabel(getattr(result, "key", "") or "value")
     ax.set_title("μ* over q and " + (getattr(result, "key", "") or "the value"))
