@@ -129,6 +129,14 @@ if(FOOTING_BUILD_PYTHON)
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}/examples/python")
   set_tests_properties(python.Notebook.ExecutesAndWritesItsFigures PROPERTIES
     ENVIRONMENT "${python_env};FOOTING_FIGURES=${PROJECT_BINARY_DIR}/notebook" TIMEOUT 600)
+  if(FOOTING_INSTALL)
+    add_test(NAME python.Install.ImportsFromThePrefix
+             COMMAND "${FOOTING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/python/installed.py"
+                     "${install_work}/prefix")
+    set_tests_properties(python.Install.ImportsFromThePrefix PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${install_work}/prefix/${FOOTING_PYTHON_INSTALL_DIR}"
+      FIXTURES_REQUIRED footing_installed)
+  endif()
 elseif(FOOTING_SANITIZE)
   add_test(NAME python.Pytest.NotBuiltUnderSanitizers
            COMMAND sh -c "echo 'SKIP: the Python package is not built with the sanitizers (docs/testing.md)'; exit 77")

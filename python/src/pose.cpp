@@ -1,5 +1,6 @@
 // footing.Pose: one analysis (rest pose, contacts, statics) with attributes named as the keys of
 // `footing pose --format json`, its document (to_dict) and its free-body diagram.
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -310,6 +311,18 @@ void bind_pose(py::module_& m, py::class_<PyScenario>& cls) {
       "margin, legs, dV, d2V, critical_tilt). pose.to_dict() is the document of\n"
       "`footing pose --format json`, the same keys and values; in Jupyter a pose shows its\n"
       "free-body diagram.");
+  cls.def(
+      "_analyze_each",
+      [](PyScenario& s, py::array_t<double, py::array::c_style | py::array::forcecast> q) {
+        long ok = 0;
+        const double* v = q.data();
+        for (py::ssize_t i = 0; i < q.size(); ++i)
+          ok += analyze(s.model(), *s.ws, v[i]).pose.status == PoseStatus::ok;
+        return ok;
+      },
+      py::arg("q"),
+      "Runs pose()'s analysis at each q in one call and returns how many have a pose: what\n"
+      "pose() costs without its Python call and result (bench/python_sweep.py).");
   cls.def(
       "_draw",
       [](PyScenario& s, std::optional<double> q, int width) {
