@@ -12,13 +12,12 @@ run in one call (`_analyze_each`, the analysis pose() runs, with no Python call 
   PYTHONPATH=build/release/python /usr/bin/python3 bench/python_sweep.py
   PYTHONPATH=build/release/python /usr/bin/python3 bench/python_sweep.py --poses 20001 --repeats 3
 
-Medians of --repeats runs. footing/NumPy is poses per second over poses per second, each counted
+Each figure is the least time of --repeats runs, the runs of each kind interleaved. footing/NumPy is poses per second over poses per second, each counted
 on the poses it was given (NumPy gets only those where the hand model holds; on these cases, all).
 """
 
 import argparse
 import os
-import statistics
 import sys
 import time
 
@@ -33,13 +32,15 @@ import footing  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def median_time(repeats, run):
+def least_time(repeats, run):
+    """The least wall-clock time of `repeats` runs: on a shared machine the steadiest figure
+    (other work only ever adds time)."""
     times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
         run()
         times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+    return min(times)
 
 
 def sweep_case(case, poses, repeats):
@@ -63,13 +64,18 @@ def sweep_case(case, poses, repeats):
         sys.exit(f"python_sweep: {case}: footing and NumPy disagree on {sorted(bad)}")
 
     threads = os.cpu_count()
-    t_all = median_time(repeats, lambda: s.sweep(q, columns=columns))
-    t_one = median_time(repeats, lambda: s.sweep(q, columns=columns, threads=1))
-    t_full = median_time(repeats, lambda: s.sweep(q))
-    t_numpy = median_time(repeats, lambda: numpy_vectorised.sweep(ref, q[rows]))
+    runs = {"all": lambda: s.sweep(q, columns=columns),
+            "one": lambda: s.sweep(q, columns=columns, threads=1),
+            "full": lambda: s.sweep(q),
+            "numpy": lambda: numpy_vectorised.sweep(ref, q[rows])}
+    least = {k: float("inf") for k in runs}
+    for _ in range(repeats):  # interleaved, so that each sees the machine in the same states
+        for k, run in runs.items():
+            least[k] = min(least[k], least_time(1, run))
+    t_all, t_one, t_full, t_numpy = least["all"], least["one"], least["full"], least["numpy"]
     r_numpy = len(rows) / t_numpy
     print(f"\n== {os.path.relpath(path, ROOT)}, q {lo:g} to {hi:g}: {poses} poses "
-          f"({len(rows)} where the hand model holds), medians of {repeats}")
+          f"({len(rows)} where the hand model holds), least of {repeats} runs")
     print(f"   {'':48} {'seconds':>9} {'poses/s':>12} {'/ NumPy':>8}")
     for label, n, t in ((f"scenario.sweep, compared columns, {threads} threads", poses, t_all),
                         ("scenario.sweep, compared columns, 1 thread", poses, t_one),
@@ -83,8 +89,10 @@ def sweep_case(case, poses, repeats):
 
 def pose_overhead(s, q, repeats, label):
     values = [float(x) for x in q]
-    t_each = median_time(repeats, lambda: s._analyze_each(q))
-    t_pose = median_time(repeats, lambda: [s.pose(x) for x in values])
+    t_each = t_pose = float("inf")
+    for _ in range(3 * repeats):  # interleaved; short runs, so more of them
+        t_each = min(t_each, least_time(1, lambda: s._analyze_each(q)))
+        t_pose = min(t_pose, least_time(1, lambda: [s.pose(x) for x in values]))
     n = len(q)
     print(f"   {label:34} analysis {1e6 * t_each / n:7.3f} µs, pose(q) {1e6 * t_pose / n:7.3f} µs: "
           f"{1e6 * (t_pose - t_each) / n:6.3f} µs a call beyond the analysis")
@@ -97,7 +105,7 @@ def main():
     ap.add_argument("--poses", type=int, default=100001, help="poses a sweep (default 100001)")
     ap.add_argument("--pose-calls", type=int, default=20001,
                     help="pose(q) calls timed (default 20001)")
-    ap.add_argument("--repeats", type=int, default=5, help="timed runs; medians (default 5)")
+    ap.add_argument("--repeats", type=int, default=7, help="timed runs; the least (default 7)")
     args = ap.parse_args()
     print(f"footing {footing.__version__} from {os.path.dirname(footing.__file__)}, "
           f"{os.cpu_count()} cores, NumPy {np.__version__}")
