@@ -115,9 +115,10 @@ find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
 if(Python_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
-# Under the sanitizers the module would need their runtime loaded before the interpreter.
+# Under the sanitizers (the sanitize and fuzz presets) the module would need their runtime
+# loaded before the interpreter.
 set(footing_python_found OFF)
-if(pybind11_FOUND AND NOT FOOTING_SANITIZE)
+if(pybind11_FOUND AND NOT FOOTING_SANITIZE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(footing_python_found ON)
 endif()
 option(FOOTING_BUILD_PYTHON "Build the Python package (needs pybind11)" ${footing_python_found})
