@@ -97,34 +97,22 @@ py::list run_sweep(const PyScenario& s, const QValues& q, const std::string& nam
   RunOptions run = run_options(threads, block);
   const SweepLayout layout = sweep_layout(columns);
   const long rows = q.size();
+  // One array per chosen column, in column order; the sink finds each by its slot in a block.
   ColumnSink sink;
+  sink.numbers.resize(static_cast<std::size_t>(layout.numbers));
+  sink.codes.resize(static_cast<std::size_t>(layout.codes));
   std::vector<py::array> arrays;
   for (std::size_t k = 0; k < layout.columns.size(); ++k) {
-    const SweepColumnInfo info = sweep_column(layout.columns[k]);
-    if (info.kind == CellKind::number) {
+    const auto slot = static_cast<std::size_t>(layout.slot[k]);
+    if (sweep_column(layout.columns[k]).kind == CellKind::number) {
       py::array_t<double> a(rows);
-      sink.numbers.push_back(a.mutable_data());
+      sink.numbers[slot] = a.mutable_data();
       arrays.push_back(std::move(a));
     } else {
       py::array_t<std::int8_t> a(rows);
-      sink.codes.push_back(a.mutable_data());
+      sink.codes[slot] = a.mutable_data();
       arrays.push_back(std::move(a));
     }
-  }
-  // sink.numbers and sink.codes were filled in column order; the layout's slots say which.
-  {
-    std::vector<double*> numbers(sink.numbers.size());
-    std::vector<std::int8_t*> codes(sink.codes.size());
-    std::size_t n = 0, c = 0;
-    for (std::size_t k = 0; k < layout.columns.size(); ++k) {
-      const auto slot = static_cast<std::size_t>(layout.slot[k]);
-      if (sweep_column(layout.columns[k]).kind == CellKind::number)
-        numbers[slot] = sink.numbers[n++];
-      else
-        codes[slot] = sink.codes[c++];
-    }
-    sink.numbers = std::move(numbers);
-    sink.codes = std::move(codes);
   }
   Poll poll{std::move(progress)};
   poll.install(run);
@@ -223,7 +211,7 @@ void bind_sweep(py::module_& m, py::class_<PyScenario>& cls) {
                      .values = range_of(values),
                      .analysis = analysis_for_map(),
                      .source = "values"};
-        const long points = map_points(spec);
+        (void)map_points(spec);  // throws std::invalid_argument for a grid beyond kMaxRows
         RunOptions run = run_options(threads, block);
         const auto shape = std::vector<py::ssize_t>{spec.values.count, spec.q.count};
         py::array_t<double> mu_star(shape), margin(shape), vertical(shape);
@@ -249,7 +237,6 @@ void bind_sweep(py::module_& m, py::class_<PyScenario>& cls) {
         grid.vertical = vertical.mutable_data();
         grid.feasible = feasible.mutable_data();
         grid.ok = ok.mutable_data();
-        (void)points;
         Poll poll{std::move(progress)};
         poll.install(run);
         {
