@@ -11,7 +11,7 @@ packages=(
   clang libclang-rt-dev
   chromium fonts-dejavu-core
   python3-numpy python3-scipy python3-yaml
-  pybind11-dev python3-pybind11 python3-pytest python3-hypothesis python3-matplotlib
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-hypothesis python3-matplotlib
   python3-nbconvert python3-ipykernel jupyter-nbconvert
 )
 # Node runs the browser test (tests/server/browser/). A node that brings its own npm is kept: Debian's
