@@ -112,7 +112,7 @@ if(FOOTING_BUILD_PYTHON)
   set(python_work "${PROJECT_BINARY_DIR}/python-tests")
   file(MAKE_DIRECTORY "${python_work}")
   set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "FOOTING_CLI=$<TARGET_FILE:footing_cli>"
-                 "MPLBACKEND=Agg")
+                 "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
   file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
   foreach(test ${python_tests})
     get_filename_component(name "${test}" NAME_WE)
