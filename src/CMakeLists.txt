@@ -4,6 +4,7 @@
 #   core    model, terrain, pose, statics, dynamics and analysis: the standard library, Eigen and
 #           Boost's headers only
 #   io      scenario YAML, the typed sweep and map (their columns and the field setter are io's),
+#           the leg planner (on the sweep's threads),
 #           JSON/CSV/.npy writers, the built-in examples
 #   report  SVG figures and the HTML report
 #   viewer  the HTTP server and its page
@@ -12,8 +13,8 @@ set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis numeric ge
 set(FOOTING_core_HEADERS
     analysis.hpp dynamics.hpp error.hpp geometry.hpp model.hpp pose.hpp robot.hpp statics.hpp
     terrain.hpp)
-set(FOOTING_io_MODULES io sweep)
-set(FOOTING_io_HEADERS output.hpp scenario.hpp sweep.hpp table_writer.hpp)
+set(FOOTING_io_MODULES io sweep plan)
+set(FOOTING_io_HEADERS output.hpp plan.hpp scenario.hpp sweep.hpp table_writer.hpp)
 set(FOOTING_report_MODULES report)
 set(FOOTING_report_HEADERS figures.hpp report.hpp)
 set(FOOTING_viewer_MODULES server)

@@ -86,6 +86,10 @@ void append_csv_row(const Analysis& analysis, std::string& out, const SweepColum
 /// without bound), words as byte strings, flags as booleans (false where the CSV cell is empty).
 /// The records hold the same doubles the CSV's text reads back to.
 std::string npy_header(const SweepColumns& columns, long rows);
+/// The .npy (format 1.0) header of a structured array of `rows` records with the fields
+/// ('name', 'type') given, e.g. ("q", "<f8"), ("jump", "|b1").
+std::string npy_structured_header(const std::vector<std::pair<std::string, std::string>>& fields,
+                                  long rows);
 void append_npy_record(const Analysis& analysis, std::string& out,
                        const SweepColumns& columns = {});
 

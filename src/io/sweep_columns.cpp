@@ -344,11 +344,27 @@ void append_csv_rows(const SweepBlock& b, std::string& out) {
 
 namespace {
 
+template <class T>
+void append_bytes(const T& v, std::string& out) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof bytes);
+  out.append(bytes, sizeof bytes);
+}
+
+// Appends rows × `size` zero bytes (a word's padding) and returns where they start.
+char* append_zeros(std::string& out, std::size_t size) {
+  const std::size_t at = out.size();
+  out.resize(at + size);
+  return out.data() + at;
+}
+
+}  // namespace
+
 // NumPy's format 1.0: magic, version, the header's length (two bytes, little-endian), then a
 // Python dict literal padded with spaces and ended by a newline to a multiple of 64 bytes. `fields`
 // lists the structured array's fields, ('name', 'type') each.
-std::string npy_header_of(const std::vector<std::pair<std::string, std::string>>& fields,
-                          long rows) {
+std::string npy_structured_header(const std::vector<std::pair<std::string, std::string>>& fields,
+                                  long rows) {
   std::string descr;
   for (const auto& [name, type] : fields) {
     if (name.find_first_of("'\\") != std::string::npos)
@@ -369,27 +385,11 @@ std::string npy_header_of(const std::vector<std::pair<std::string, std::string>>
   return out + dict;
 }
 
-template <class T>
-void append_bytes(const T& v, std::string& out) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &v, sizeof bytes);
-  out.append(bytes, sizeof bytes);
-}
-
-// Appends rows × `size` zero bytes (a word's padding) and returns where they start.
-char* append_zeros(std::string& out, std::size_t size) {
-  const std::size_t at = out.size();
-  out.resize(at + size);
-  return out.data() + at;
-}
-
-}  // namespace
-
 std::string npy_header(const SweepColumns& columns, long rows) {
   std::vector<std::pair<std::string, std::string>> fields;
   for (int k : chosen(columns))
     fields.emplace_back(std::string(column(k).name), npy_type(column(k)));
-  return npy_header_of(fields, rows);
+  return npy_structured_header(fields, rows);
 }
 
 void append_npy_records(const SweepBlock& b, std::string& out) {
@@ -552,7 +552,7 @@ std::string map_npy_header(const std::string& key, long rows) {
   std::vector<std::pair<std::string, std::string>> fields = {{key, std::string(kNpyDouble)}};
   for (const MapCell& c : map_cells({}))
     fields.emplace_back(std::string(c.column.name), npy_type(c.column));
-  return npy_header_of(fields, rows);
+  return npy_structured_header(fields, rows);
 }
 
 void append_map_npy_record(const MapPoint& p, std::string& out) {

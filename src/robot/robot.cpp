@@ -44,22 +44,29 @@ Robot compile(const RobotSpec& s) {
   positive("robot.mass", s.mass);
   for (int i = 0; i < 2; ++i) {
     const auto idx = [&](std::string_view f) { return numeric::text("robot.", f, "[", i, "]"); };
-    positive(idx("leg_min"), s.leg_min[i]);
-    positive(idx("leg_max"), s.leg_max[i]);
+    // The field's name is formatted only for a value that breaks its rule: a planner compiles a
+    // robot per pair of leg lengths it tries.
+    const auto check = [&](auto rule, bool holds, std::string_view f, double v) {
+      if (!holds) rule(idx(f), v);
+    };
+    const auto is_positive = [](double v) { return std::isfinite(v) && v > 0; };
+    const auto is_non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+    check(positive, is_positive(s.leg_min[i]), "leg_min", s.leg_min[i]);
+    check(positive, is_positive(s.leg_max[i]), "leg_max", s.leg_max[i]);
     if (s.leg_max[i] < s.leg_min[i])
       throw SpecError(idx("leg_max"), numeric::shortest(s.leg_max[i]),
                       numeric::text("must be >= robot.leg_min[", i, "] = ", s.leg_min[i]));
-    positive(idx("leg_lengths"), s.leg_lengths[i]);
+    check(positive, is_positive(s.leg_lengths[i]), "leg_lengths", s.leg_lengths[i]);
     if (s.leg_lengths[i] < s.leg_min[i] || s.leg_lengths[i] > s.leg_max[i])
       throw SpecError(idx("leg_lengths"), numeric::shortest(s.leg_lengths[i]),
                       numeric::text("must be within the leg's limits [", s.leg_min[i], ", ",
                                     s.leg_max[i], "]"));
-    non_negative(idx("friction.static"), s.mu_static[i]);
-    non_negative(idx("friction.kinetic"), s.mu_kinetic[i]);
+    check(non_negative, is_non_negative(s.mu_static[i]), "friction.static", s.mu_static[i]);
+    check(non_negative, is_non_negative(s.mu_kinetic[i]), "friction.kinetic", s.mu_kinetic[i]);
     if (s.mu_kinetic[i] > s.mu_static[i])
       throw SpecError(idx("friction.kinetic"), numeric::shortest(s.mu_kinetic[i]),
                       numeric::text("must be <= the static coefficient ", s.mu_static[i]));
-    finite(idx("com_offset"), s.com_offset[i]);
+    check(finite, std::isfinite(s.com_offset[i]), "com_offset", s.com_offset[i]);
   }
   if (s.inertia) non_negative("robot.inertia", *s.inertia);
 
