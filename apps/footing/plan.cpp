@@ -52,7 +52,7 @@ Action add_plan(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     if (o->fix_leg && o->fixed_sum)
-      throw UsageError("--fixed-sum", "", "cannot be combined with --fix-leg: no length is free");
+      throw UsageError("--fixed-sum", "with --fix-leg", "no length is left free");
     if (o->format == "npy" && o->out.empty())
       throw UsageError("--format", "npy", "needs --out FILE");
     const Scenario sc = o->scenario.load();

@@ -11,6 +11,7 @@
 #include "footing/error.hpp"
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
+#include "footing/plan.hpp"
 #include "footing/report.hpp"
 #include "footing/scenario.hpp"
 #include "footing/server.hpp"
@@ -176,6 +177,22 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
                                     number(j, "v0", 0, -1e3, 1e3), t_end, every, sc.dynamics);
     if (path == "/api/simulate") return {200, "application/json", to_json(sim).dump()};
     return {200, "image/svg+xml", motion_animation_svg(model, sim)};
+  }
+  if (path == "/api/plan") {  // the best legs at one q: `footing plan --q Q --format json`
+    PlanOptions o;
+    if (j.contains("objective")) {
+      const auto& v = j["objective"];
+      try {
+        o.objective = parse_plan_objective(v.is_string() ? v.get<std::string>() : "");
+      } catch (const std::invalid_argument& e) {
+        throw BadRequest{"objective", fmt::format("objective: {}", e.what())};
+      }
+    }
+    const double at = number(j, "q", sc.q, -1e6, 1e6);
+    RunOptions one_thread;
+    one_thread.threads = 1;
+    return {200, "application/json",
+            dump(to_json(model, plan_report(model, Range{at, at, 1}, o, false, one_thread)))};
   }
   return error(404, "path", "no such endpoint: " + path);
 }

@@ -105,6 +105,20 @@ TEST(Api, ViewIsThePoseTheDiagramAndTheSweepInOne) {
       400);
 }
 
+TEST(Api, PlanIsTheCommandLinesDocumentAtOneQ) {
+  const auto r = footing::handle_request("POST", "/api/plan", R"({"q": 0.07})", kBase);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json plan = json::parse(r.body);
+  ASSERT_EQ(plan["plan"].size(), 1u);
+  int code = -1;
+  const std::string cli = footing::test::capture(
+      std::string(FOOTING_BINARY_DIR) + "/footing plan --q 0.07 --format json --quiet", &code);
+  ASSERT_EQ(code, 0);
+  EXPECT_EQ(plan, json::parse(cli));
+  EXPECT_EQ(footing::handle_request("POST", "/api/plan", R"({"objective": "speed"})", kBase).status,
+            400);
+}
+
 TEST(Api, ScenarioGivesThePageTheServersFileAndDefaultStartsAfresh) {
   const fs::path file = fs::path(FOOTING_SOURCE_DIR) / "examples" / "sinusoid.yaml";
   std::ifstream in(file);
