@@ -10,6 +10,10 @@
 namespace footing::cli {
 namespace {
 
+// The most q one plan may have (docs/cli.md, "Limits"): the schedule is held in memory, each q's
+// whole analysis with it, and each q costs about 1.5 ms.
+constexpr long kMaxPlanQ = 100'000;
+
 // "Q", "FROM:TO" (101 values) or "FROM:TO:COUNT".
 Range plan_range(const std::string& text) {
   const auto colons = std::count(text.begin(), text.end(), ':');
@@ -57,6 +61,8 @@ Action add_plan(CLI::App& app) {
       throw UsageError("--format", "npy", "needs --out FILE");
     const Scenario sc = o->scenario.load();
     const Range range = o->q.empty() ? Range{sc.q, sc.q, 1} : parse_option("--q", o->q, plan_range);
+    if (range.count > kMaxPlanQ)
+      throw UsageError("--q", o->q, fmt::format("a plan takes at most {} q", kMaxPlanQ));
     const Model model = compile(sc.model);
     PlanOptions options;
     options.objective = parse_plan_objective(o->objective);
