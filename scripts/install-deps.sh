@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
+  libcairo2-dev pkg-config poppler-utils
   clang-format
   clang libclang-rt-dev
   chromium fonts-dejavu-core

@@ -5,7 +5,7 @@
 #           Boost's headers only
 #   io      scenario YAML, the typed sweep and map (their columns and the field setter are io's),
 #           JSON/CSV/.npy writers, the built-in examples
-#   report  SVG figures and the HTML report
+#   report  SVG figures, the HTML report and the paper figures (SVG and PDF, with cairo)
 #   viewer  the HTTP server and its page
 set(FOOTING_PARTS core io report viewer)
 set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis numeric geometry)
@@ -15,7 +15,7 @@ set(FOOTING_core_HEADERS
 set(FOOTING_io_MODULES io sweep)
 set(FOOTING_io_HEADERS output.hpp scenario.hpp sweep.hpp table_writer.hpp)
 set(FOOTING_report_MODULES report)
-set(FOOTING_report_HEADERS figures.hpp report.hpp)
+set(FOOTING_report_HEADERS figures.hpp paper_figures.hpp report.hpp)
 set(FOOTING_viewer_MODULES server)
 set(FOOTING_viewer_HEADERS server.hpp)
 
@@ -87,8 +87,10 @@ else()
                "$<INSTALL_INTERFACE:$<LINK_ONLY:yaml-cpp>>")
 endif()
 
-# report: its header takes io's Scenario.
-target_link_libraries(footing_report PUBLIC footing_io PRIVATE ${FOOTING_FMT})
+# report: its header takes io's Scenario; cairo (Debian's libcairo2-dev) writes the PDF figures.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(footing_report PUBLIC footing_io PRIVATE ${FOOTING_FMT} PkgConfig::CAIRO)
 
 # viewer: Boost.Beast over Boost.Asio, with its page carried in.
 set(FOOTING_PAGE "${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp")

@@ -6,6 +6,7 @@
 #include "cli.hpp"
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
+#include "footing/paper_figures.hpp"
 #include "footing/sweep.hpp"
 #include "footing/table_writer.hpp"
 
@@ -22,7 +23,7 @@ std::string extension(const std::string& path) {
 Action add_map(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
-    std::string q, vary, out, shard = "1/1";
+    std::string q, vary, out, summary, shard = "1/1";
     int threads = 0;
     bool quiet = false;
   };
@@ -37,6 +38,9 @@ Action add_map(CLI::App& app) {
                   "KEY=FROM:TO:M: the scenario key to vary (e.g. robot.leg_lengths, terrain.gap)")
       ->required();
   cmd->add_option("--out", o->out, "Output file: .csv, .npy, .json or .svg")->required();
+  cmd->add_option("--summary", o->summary,
+                  "Also write per value of the key the worst and mean μ* and the fraction of q "
+                  "that holds (.csv)");
   cmd->add_option("--threads", o->threads, "Threads (0: every core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--shard", o->shard,
@@ -55,6 +59,11 @@ Action add_map(CLI::App& app) {
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
     if (ext == ".svg" && shard.count != 1)
       throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");
+    if (!o->summary.empty() && extension(o->summary) != ".csv")
+      throw InputError("--summary " + o->summary, 0, "--summary", "must end in .csv");
+    if (!o->summary.empty() && shard.count != 1)
+      throw InputError("--shard " + o->shard, 0, "--shard",
+                       "a summary covers the whole map and cannot be sharded");
     const Scenario sc = o->scenario.load();
     MapSpec spec{
         .q = qr, .key = key, .values = vr, .analysis = analysis_for_map(), .source = "--vary"};
@@ -65,6 +74,16 @@ Action add_map(CLI::App& app) {
     run.threads = o->threads;
     run.shard = shard;
     run.progress = [&](long done, long all) { progress(done, all); };
+    std::optional<OutputFile> summary_file;
+    if (!o->summary.empty()) summary_file.emplace(o->summary);
+    // Sums the map up on its way to the output (an empty summary when none is asked for).
+    const auto finish = [&](MapSink& sink) {
+      MapSummary summary(qr.count, &sink);
+      map(sc.model, spec, run, summary);
+      if (summary_file) summary_file->write(map_summary_csv(key, summary.rows()));
+      file.commit();
+      if (summary_file) summary_file->commit();
+    };
     if (ext == ".svg") {
       // μ* alone, gathered into the heat map's grid (row: the value, column: q).
       struct Grid final : MapSink {
@@ -78,24 +97,40 @@ Action add_map(CLI::App& app) {
           }
         }
       } grid;
-      grid.hm = {"μ* over q and " + key, "q (m)", key, "μ*", {}, {}, {}};
+      const auto& mu = sc.model.robot.mu_static;
+      // With per-foot friction μ* is the factor k on both coefficients: it holds up to k = 1.
+      const double level = mu[0] == mu[1] ? mu[0] : 1.0;
+      grid.hm = {"μ* over q and " + key,
+                 "q (m)",
+                 key_axis_label(key),
+                 "μ*",
+                 {},
+                 {},
+                 {},
+                 level,
+                 mu[0] == mu[1] ? fmt::format("μ* = μ = {:g}", level) : "k = 1 (μ* = μ)"};
       grid.columns = qr.count;
       for (long k = 0; k < qr.count; ++k) grid.hm.x.push_back(qr.at(k));
       for (long r = 0; r < vr.count; ++r) grid.hm.y.push_back(vr.at(r));
       grid.hm.v.assign(static_cast<std::size_t>(vr.count),
                        std::vector<double>(static_cast<std::size_t>(qr.count), std::nan("")));
       spec.analysis = analysis_for_mu_star();
-      map(sc.model, spec, run, grid);
-      file.write(heat_map_svg(grid.hm));
-      file.commit();
+      if (!o->summary.empty()) spec.analysis = analysis_for_map();  // feasibility too
+      struct Svg final : MapSink {
+        Grid& grid;
+        OutputFile& file;
+        Svg(Grid& g, OutputFile& f) : grid(g), file(f) {}
+        void write(const MapBlock& b, const std::string& bytes) override { grid.write(b, bytes); }
+        void finish(const RunExtent&) override { file.write(heat_map_svg(grid.hm)); }
+      } svg(grid, file);
+      finish(svg);
       return kOk;
     }
     const TableFormat format = ext == ".json"  ? TableFormat::json
                                : ext == ".npy" ? TableFormat::npy
                                                : TableFormat::csv;
     MapWriter writer(format, key, [&](const std::string& text) { file.write(text); });
-    map(sc.model, spec, run, writer);
-    file.commit();
+    finish(writer);
     return kOk;
   };
 }

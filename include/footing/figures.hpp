@@ -1,6 +1,7 @@
 // Figures as self-contained SVG text: the free-body diagram of a pose, and line plots.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,11 +37,14 @@ struct Plot {
 };
 std::string line_plot_svg(const Plot& plot, int width_px = 620, int height_px = 300);
 
-/// A heat map of values on a grid (NaN: no value), with a colour bar.
+/// A heat map of values on a grid (NaN: no value), with a colour bar and, where a level is
+/// given, its contour (marked on the colour bar too).
 struct HeatMap {
   std::string title, x_label, y_label, value_label;
   std::vector<double> x, y;            ///< grid coordinates (columns, rows)
   std::vector<std::vector<double>> v;  ///< v[row][column]
+  std::optional<double> contour_level;
+  std::string contour_label;  ///< the contour's legend text ("μ* = 0.6")
 };
 std::string heat_map_svg(const HeatMap& map, int width_px = 620, int height_px = 360);
 

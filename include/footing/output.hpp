@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -90,24 +91,28 @@ void append_npy_record(const Analysis& analysis, std::string& out,
                        const SweepColumns& columns = {});
 
 /// One grid point of `footing map`: the varied key's value, q, the pose's status, μ* (as the
-/// factor on the configured μ), feasibility at the configured μ, the margin of x_G and the
-/// vertical solution's friction requirement. NaN where a value does not exist (no pose, no μ*,
-/// an empty support interval); the margin is +inf where the support interval has no finite end.
+/// factor on the configured μ), feasibility at the configured μ, the margin of x_G, the
+/// vertical solution's friction requirement, what the second contact touches and whether the
+/// body touches the terrain. NaN where a value does not exist (no pose, no μ*, an empty support
+/// interval); the margin is +inf where the support interval has no finite end.
 struct MapPoint {
   double value = 0, q = 0;
   PoseStatus status = PoseStatus::no_pose;
   double mu_star = std::numeric_limits<double>::quiet_NaN(), margin = mu_star,
          vertical_mu_required = mu_star;
   bool feasible = false;
+  std::optional<Feature> contact_B_feature;  ///< null with no pose
+  bool body_contact = false;                 ///< false with no pose
 };
 MapPoint map_point(double value, const Analysis& analysis);
 /// What map_point reads: the analysis without pose derivatives, leg loads and critical tilt.
 AnalysisOptions analysis_for_map();
 /// What friction_needed_json and a heat map of μ* read: μ* and the vertical solution alone.
 AnalysisOptions analysis_for_mu_star();
-/// Map rows as CSV (header: the key, q, status, mu_star, feasible, margin, vertical_mu_required;
-/// an empty cell where a value is not finite), as JSON objects, and as .npy records (the CSV's
-/// columns, numbers as doubles, status as bytes, feasible as a boolean).
+/// Map rows as CSV (header: the key, q, status, mu_star, feasible, margin, vertical_mu_required,
+/// contact_B_feature, body_contact; an empty cell where a value is not finite or there is no
+/// contact), as JSON objects (null for those), and as .npy records (the CSV's columns, numbers
+/// as doubles, status and contact_B_feature as bytes, feasible and body_contact as booleans).
 std::string map_csv_header(const std::string& key);
 void append_map_csv_row(const MapPoint& point, std::string& out);
 nlohmann::ordered_json to_json(const MapPoint& point);

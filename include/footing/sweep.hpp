@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -170,6 +171,42 @@ long map_points(const MapSpec& map);
 /// Compiles one model per value (each value set with set_field, so a bad one throws its
 /// InputError before any row is computed) and hands `sink` the grid's points in order.
 RunResult map(const ModelSpec& spec, const MapSpec& map, const RunOptions& options, MapSink& sink);
+
+/// One value of a map's key summed up over its q: how many q, how many have a pose, the worst
+/// (largest) and the mean μ* over the q that have one (NaN where none has), and how many hold
+/// at the configured μ.
+struct MapSummaryRow {
+  double value = 0;
+  long points = 0, posed = 0, with_mu_star = 0, holding = 0;
+  double worst_mu_star = std::numeric_limits<double>::quiet_NaN(), mean_mu_star = worst_mu_star;
+  /// The fraction of the value's q at which the robot holds (a q without a pose does not).
+  double holding_fraction() const {
+    return points > 0 ? static_cast<double>(holding) / static_cast<double>(points) : 0;
+  }
+};
+
+/// A map sink that sums the points up per value of the key as they pass, and hands every call on
+/// to `next` (none: it only sums up). Row i of the grid belongs to value i / q_count.
+class MapSummary final : public MapSink {
+ public:
+  MapSummary(long q_count, MapSink* next) : q_count_(q_count), next_(next) {}
+  void start(const RunExtent& extent) override;
+  void encode(const MapBlock& block, std::string& bytes) const override;
+  void write(const MapBlock& block, const std::string& bytes) override;
+  void finish(const RunExtent& extent) override;
+  /// The values met so far, in order; a value's row is whole once the run has finished.
+  std::vector<MapSummaryRow> rows() const;
+
+ private:
+  long q_count_;
+  MapSink* next_;
+  std::vector<MapSummaryRow> rows_;
+  std::vector<double> mu_star_sum_;
+};
+
+/// The summary as CSV: KEY, points, posed, worst_mu_star, mean_mu_star, holding_fraction (numbers
+/// in their shortest exact form, an empty cell where there is no μ*).
+std::string map_summary_csv(const std::string& key, const std::vector<MapSummaryRow>& rows);
 
 /// Per-thread state of run_ordered: whatever the computation keeps between items.
 struct ItemContext {

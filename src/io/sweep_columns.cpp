@@ -468,6 +468,10 @@ MapPoint map_point(double value, const Analysis& a) {
   p.value = value;
   p.q = a.pose.q;
   p.status = a.pose.status;
+  if (a.pose.status == PoseStatus::ok) {
+    p.contact_B_feature = a.pose.contacts[1].feature;
+    p.body_contact = a.pose.body_contact;
+  }
   if (!a.statics) return p;
   const Statics& s = *a.statics;
   const auto or_nan = [](const std::optional<double>& v) {
@@ -493,13 +497,17 @@ struct MapCell {
 
 // The map's columns, each named once with its value in p: the CSV header and rows, the JSON
 // objects and the .npy descr and records are all written from these.
-std::array<MapCell, 6> map_cells(const MapPoint& p) {
+std::array<MapCell, 8> map_cells(const MapPoint& p) {
   return {{{{"q", N, 0}, p.q},
            {{"status", W, 7}, 0, to_string(p.status)},
            {{"mu_star", N, 0}, p.mu_star},
            {{"feasible", F, 0}, 0, {}, p.feasible},
            {{"margin", N, 0}, p.margin},
-           {{"vertical_mu_required", N, 0}, p.vertical_mu_required}}};
+           {{"vertical_mu_required", N, 0}, p.vertical_mu_required},
+           {{"contact_B_feature", W, 5},
+            0,
+            p.contact_B_feature ? to_string(*p.contact_B_feature) : std::string_view()},
+           {{"body_contact", F, 0}, 0, {}, p.body_contact}}};
 }
 
 }  // namespace
@@ -537,8 +545,8 @@ nlohmann::ordered_json to_json(const MapPoint& p) {
       case Kind::number:
         v = std::isfinite(c.number) ? ojson(c.number) : ojson();
         break;
-      case Kind::word:
-        v = c.word;
+      case Kind::word:  // an empty word: no such thing (no contact without a pose)
+        v = c.word.empty() ? ojson() : ojson(c.word);
         break;
       case Kind::flag:
         v = c.flag;

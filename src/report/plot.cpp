@@ -4,31 +4,12 @@
 #include <limits>
 
 #include "footing/figures.hpp"
+#include "footing/paper_figures.hpp"
+#include "report/scales.hpp"
 #include "report/svg.hpp"
 
 namespace footing {
 namespace {
-
-// Tick positions at 1, 2 or 5 × 10^k covering [lo, hi].
-std::vector<double> nice_ticks(double lo, double hi, int target = 6) {
-  // A range that is flat to rounding is widened, so that ticks step through representable values.
-  if (!(hi - lo > 1e-9 * std::max({std::abs(lo), std::abs(hi), 1e-300}))) {
-    const double mid = 0.5 * (lo + hi), d = std::abs(mid) > 0 ? std::abs(mid) * 0.1 : 1.0;
-    lo = mid - d, hi = mid + d;
-  }
-  const double raw = (hi - lo) / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag, step = (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * mag;
-  std::vector<double> t;
-  const double first = std::ceil(lo / step - 1e-9);
-  for (int i = 0; i <= 4 * target; ++i) {
-    const double v = (first + i) * step;
-    if (v > hi + step * 1e-9) break;
-    t.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
-  }
-  return t;
-}
-
-std::string tick_label(double v) { return fmt::format("{:g}", std::round(v * 1e9) / 1e9); }
 
 struct Frame {
   double left, top, width, height, x0, x1, y0, y1;
@@ -39,17 +20,17 @@ struct Frame {
 void axes(svg::Canvas& c, const Frame& f, const std::string& title, const std::string& xl,
           const std::string& yl, bool grid) {
   c.text(f.left, f.top - 14, title, 14, "#222", "start", R"(font-weight="bold")");
-  for (double t : nice_ticks(f.x0, f.x1)) {
+  for (double t : scales::nice(f.x0, f.x1)) {
     if (t < f.x0 || t > f.x1) continue;
     if (grid) c.line(f.X(t), f.top, f.X(t), f.top + f.height, "#eeeeee", 1);
     c.line(f.X(t), f.top + f.height, f.X(t), f.top + f.height + 5, "#444", 1);
-    c.text(f.X(t), f.top + f.height + 18, tick_label(t), 11, "#444", "middle");
+    c.text(f.X(t), f.top + f.height + 18, scales::label(t), 11, "#444", "middle");
   }
-  for (double t : nice_ticks(f.y0, f.y1)) {
+  for (double t : scales::nice(f.y0, f.y1)) {
     if (t < f.y0 || t > f.y1) continue;
     if (grid) c.line(f.left, f.Y(t), f.left + f.width, f.Y(t), "#eeeeee", 1);
     c.line(f.left - 5, f.Y(t), f.left, f.Y(t), "#444", 1);
-    c.text(f.left - 8, f.Y(t) + 4, tick_label(t), 11, "#444", "end");
+    c.text(f.left - 8, f.Y(t) + 4, scales::label(t), 11, "#444", "end");
   }
   c.rect(f.left, f.top, f.width, f.height, "none", "#444", 1);
   c.text(f.left + f.width / 2, f.top + f.height + 36, xl, 12, "#222", "middle");
@@ -66,7 +47,7 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
     for (double y : s.y)
       if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
   if (!std::isfinite(lo)) lo = 0, hi = 1;
-  const auto yt = nice_ticks(lo, hi);
+  const auto yt = scales::nice(lo, hi);
   lo = std::min(lo, yt.front());
   hi = std::max(hi, yt.back());
   const double x0 = p.x.empty() ? 0 : p.x.front(), x1 = p.x.empty() ? 1 : p.x.back();
@@ -119,18 +100,7 @@ std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
   Frame f{70, 34, W - 70 - 90, H - 34 - 50, x0, x1, y0, y1};
   svg::Canvas c(W, H);
   c.rect(0, 0, W, H, "#ffffff", "none", 0);
-  // Viridis-like ramp through five stops.
-  const auto colour = [&](double z) {
-    static const double stops[5][3] = {
-        {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-    const double t = std::clamp((z - lo) / (hi - lo), 0.0, 1.0) * 4;
-    const int i = std::min(3, static_cast<int>(t));
-    const double u = t - i;
-    return fmt::format("rgb({:.0f},{:.0f},{:.0f})",
-                       stops[i][0] + u * (stops[i + 1][0] - stops[i][0]),
-                       stops[i][1] + u * (stops[i + 1][1] - stops[i][1]),
-                       stops[i][2] + u * (stops[i + 1][2] - stops[i][2]));
-  };
+  const auto colour = [&](double z) { return scales::viridis((z - lo) / (hi - lo)); };
   const double cw = f.width / static_cast<double>(m.x.size()),
                ch = f.height / static_cast<double>(m.y.size());
   for (std::size_t r = 0; r < m.y.size(); ++r)
@@ -147,6 +117,18 @@ std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
   fa.y0 = y0 - (y1 - y0) / (2.0 * std::max<double>(1, static_cast<double>(m.y.size()) - 1));
   fa.y1 = y1 + (y1 - y0) / (2.0 * std::max<double>(1, static_cast<double>(m.y.size()) - 1));
   axes(c, fa, m.title, m.x_label, m.y_label, false);
+  if (m.contour_level) {
+    // White over a dark halo: it reads on both ends of the ramp.
+    const auto segments = contour(m.x, m.y, m.v, *m.contour_level);
+    struct Pass {
+      const char *role, *colour;
+      double width;
+    };
+    for (const Pass& pass : {Pass{"contour-halo", "#222222", 3.5}, Pass{"contour", "#ffffff", 1.8}})
+      for (const ContourSegment& s : segments)
+        c.line(fa.X(s.x0), fa.Y(s.y0), fa.X(s.x1), fa.Y(s.y1), pass.colour, pass.width,
+               fmt::format(R"(class="{}" stroke-linecap="round")", pass.role));
+  }
   // Colour bar.
   const double bx = f.left + f.width + 18, bw = 16;
   for (int i = 0; i < 64; ++i) {
@@ -155,13 +137,23 @@ std::string heat_map_svg(const HeatMap& m, int width_px, int height_px) {
            0);
   }
   c.rect(bx, f.top, bw, f.height, "none", "#444", 1);
-  for (double t : nice_ticks(lo, hi, 5)) {
+  for (double t : scales::nice(lo, hi, 5)) {
     if (t < lo || t > hi) continue;
     const double y = f.top + f.height * (1 - (t - lo) / (hi - lo));
     c.line(bx + bw, y, bx + bw + 4, y, "#444", 1);
-    c.text(bx + bw + 6, y + 4, tick_label(t), 10, "#444");
+    c.text(bx + bw + 6, y + 4, scales::label(t), 10, "#444");
   }
   c.text(bx, f.top - 8, m.value_label, 11, "#222");
+  if (m.contour_level && *m.contour_level >= lo && *m.contour_level <= hi) {
+    const double y = f.top + f.height * (1 - (*m.contour_level - lo) / (hi - lo));
+    c.line(bx - 3, y, bx + bw + 3, y, "#222222", 2, R"(class="colour-bar-level")");
+  }
+  if (m.contour_level) {  // its legend on the right, clear of the centred axis label
+    const double lx = f.left + f.width - 150;
+    c.line(lx, H - 13, lx + 22, H - 13, "#222222", 3.5);
+    c.line(lx, H - 13, lx + 22, H - 13, "#ffffff", 1.8);
+    c.text(lx + 28, H - 9, m.contour_label, 10, "#555");
+  }
   c.rect(f.left, H - 18, 10, 10, "#d9d9d9", "#999", 0.5);
   c.text(f.left + 14, H - 9, "no pose, or no value", 10, "#555");
   return c.str();

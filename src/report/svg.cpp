@@ -89,9 +89,12 @@ void Canvas::arrow(double x1, double y1, double x2, double y2, const std::string
 }
 
 std::string Canvas::str() const {
+  const std::string w = width_attr_.empty() ? fmt::format("{:.0f}", w_) : width_attr_,
+                    h = height_attr_.empty() ? fmt::format("{:.0f}", h_) : height_attr_;
   return fmt::format(
-             R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {:.0f} {:.0f}" width="{:.0f}" height="{:.0f}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)",
-             w_, h_, w_, h_) +
+             R"(<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {} {}" width="{}" height="{}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)",
+             fmt::format("{:.{}f}", w_, width_attr_.empty() ? 0 : 2),
+             fmt::format("{:.{}f}", h_, height_attr_.empty() ? 0 : 2), w, h) +
          "\n" + body_ + "</svg>\n";
 }
 

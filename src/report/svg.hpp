@@ -30,11 +30,15 @@ class Canvas {
   /// An arrow from (x1, y1) to (x2, y2) with a filled head.
   void arrow(double x1, double y1, double x2, double y2, const std::string& colour, double width);
   void raw(const std::string& s) { body_ += s; }
+  /// The size the document declares (e.g. "89mm"), in place of the view box's numbers as px.
+  void physical_size(std::string width, std::string height) {
+    width_attr_ = std::move(width), height_attr_ = std::move(height);
+  }
   std::string str() const;
 
  private:
   double w_, h_;
-  std::string body_;
+  std::string body_, width_attr_, height_attr_;
 };
 
 }  // namespace footing::svg

@@ -1,0 +1,57 @@
+// footing plot: a figure for a paper (SVG or PDF) from a sweep, map, stand report or leg plan.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "cli.hpp"
+#include "footing/paper_figures.hpp"
+
+namespace footing::cli {
+
+Action add_plot(CLI::App& app) {
+  struct Options {
+    std::string input, out, scenario;
+    std::vector<std::string> sets;
+    double width_mm = 89;
+    std::optional<double> mu;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot",
+      "A figure for a paper (SVG or PDF, a journal column wide) from the output of sweep "
+      "(.csv, .npy), map (.csv, .npy), stand (.json) or plan (.json, .csv)");
+  cmd->add_option("input", o->input, "The output file to draw")->required();
+  cmd->add_option("--out", o->out, "Figure file: .svg or .pdf")->required();
+  cmd->add_option("--width", o->width_mm, "Width, mm (40 to 400; 89: one journal column)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--scenario", o->scenario,
+                  "The scenario the output came from: its terrain beneath a sweep, its μ as a "
+                  "line and as the map's contour");
+  cmd->add_option("--set", o->sets, "Override a key of that scenario: KEY=VALUE (repeatable)");
+  cmd->add_option("--mu", o->mu, "The μ to draw (instead of the scenario's or the report's)")
+      ->check(CLI::NonNegativeNumber);
+  return [o] {
+    const auto dot = o->out.rfind('.');
+    const std::string ext = dot == std::string::npos ? "" : o->out.substr(dot);
+    if (ext != ".svg" && ext != ".pdf")
+      throw UsageError("--out", o->out, "must end in .svg or .pdf");
+    if (!(o->width_mm >= 40 && o->width_mm <= 400))
+      throw UsageError("--width", fmt::format("{:g}", o->width_mm), "must be 40 to 400 (mm)");
+    FigureOptions options;
+    options.width_mm = o->width_mm;
+    options.mu = o->mu;
+    if (!o->scenario.empty() || !o->sets.empty()) {
+      ScenarioOptions s{o->scenario, o->sets};
+      options.model = compile(s.load().model);
+    }
+    const FigureData data = read_figure_data(std::filesystem::path(o->input));
+    const std::string figure =
+        paper_figure(data, options, ext == ".svg" ? FigureFormat::svg : FigureFormat::pdf);
+    OutputFile file(o->out);
+    file.write(figure);
+    file.commit();
+    return kOk;
+  };
+}
+
+}  // namespace footing::cli

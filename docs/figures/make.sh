@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The example paper figures of docs/design.md ("Figures for a paper"), drawn anew:
+#   bash docs/figures/make.sh build/release/footing
+# The sweep and the map come from the command line; the stand report and the leg plan are the
+# hand-written fixtures of tests/report/fixtures/ (README.md there says what they hold).
+set -euo pipefail
+footing="$(realpath "$1")"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$root"
+low_mu=(--set robot.friction.static=0.3 --set robot.friction.kinetic=0.2)
+"$footing" sweep examples/sinusoid.yaml --q 0:0.4:401 --out "$work/sweep.csv" --quiet
+"$footing" plot "$work/sweep.csv" --scenario examples/sinusoid.yaml --out "$here/sweep_sinusoid.svg"
+"$footing" map examples/sinusoid.yaml "${low_mu[@]}" --q 0:0.4:41 \
+  --vary 'terrain.amplitude=0.005:0.04:15' --out "$work/map.csv" --quiet
+"$footing" plot "$work/map.csv" --scenario examples/sinusoid.yaml "${low_mu[@]}" \
+  --out "$here/map_sinusoid.svg"
+"$footing" plot tests/report/fixtures/stand.json --out "$here/stand.svg"
+"$footing" plot tests/report/fixtures/plan.json --out "$here/plan.svg"
+echo "figures: wrote sweep_sinusoid.svg map_sinusoid.svg stand.svg plan.svg to $here"

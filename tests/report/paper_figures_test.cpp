@@ -1,0 +1,552 @@
+// The paper figures: contours against analytic fields, the readers against hand-written fixtures
+// (tests/report/fixtures/README.md), the SVG's marks read back to data coordinates through its
+// own tick marks, the PDF's page against --width, and footing plot on real sweep and map outputs.
+// The figures are rendered to PNG under <build>/paper-figures/ to be looked at.
+#include "footing/paper_figures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "footing/scenario.hpp"
+#include "support/process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace footing;
+using footing::test::run_shell;
+
+// Coordinates in the SVG are written to 0.01 pt: a mark read back is within half of that of the
+// drawn place, and a data value read through two ticks within a few such steps.
+constexpr double kSvgPt = 0.011;
+constexpr double kMmPerPt = 25.4 / 72;
+
+const fs::path kFixtures = fs::path(FOOTING_SOURCE_DIR) / "tests/report/fixtures";
+const std::string kFooting = std::string(FOOTING_BINARY_DIR) + "/footing";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path work_dir() {
+  const fs::path d = fs::path(FOOTING_BINARY_DIR) / "paper-figures";
+  fs::create_directories(d);
+  return d;
+}
+
+// --- contours ------------------------------------------------------------------------------
+
+std::vector<double> linspace(double a, double b, int n) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
+  return v;
+}
+
+template <class F>
+std::vector<std::vector<double>> field(const std::vector<double>& x, const std::vector<double>& y,
+                                       F f) {
+  std::vector<std::vector<double>> v(y.size(), std::vector<double>(x.size()));
+  for (std::size_t r = 0; r < y.size(); ++r)
+    for (std::size_t c = 0; c < x.size(); ++c) v[r][c] = f(x[c], y[r]);
+  return v;
+}
+
+TEST(Contour, OfALinearFieldLiesOnItsLineAndCrossesTheGrid) {
+  const auto x = linspace(0, 1, 23), y = linspace(-0.5, 0.5, 17);
+  const double a = 0.7, b = -1.3, level = 0.2;
+  const auto v = field(x, y, [&](double px, double py) { return a * px + b * py; });
+  const auto segs = contour(x, y, v, level);
+  ASSERT_FALSE(segs.empty());
+  double x_lo = 1, x_hi = 0;
+  for (const ContourSegment& s : segs) {
+    // Linear interpolation of a linear field is exact: on the line to rounding.
+    EXPECT_NEAR(a * s.x0 + b * s.y0, level, 1e-12);
+    EXPECT_NEAR(a * s.x1 + b * s.y1, level, 1e-12);
+    x_lo = std::min({x_lo, s.x0, s.x1}), x_hi = std::max({x_hi, s.x0, s.x1});
+  }
+  // The line y = (0.7x − 0.2)/1.3 stays within y ∈ [−0.5, 0.5] for x ∈ [0, 1]: it crosses the
+  // whole grid from x = 0 to x = 1.
+  EXPECT_NEAR(x_lo, 0, 1e-12);
+  EXPECT_NEAR(x_hi, 1, 1e-12);
+}
+
+TEST(Contour, OfACircleIsClosedAndWithinTheInterpolationError) {
+  const int n = 41;
+  const auto x = linspace(-1, 1, n), y = linspace(-1, 1, n);
+  // R off the grid nodes and their spacing: no corner exactly on the level.
+  const double R = 0.613, h = 2.0 / (n - 1);
+  const auto v = field(x, y, [](double px, double py) { return px * px + py * py; });
+  const auto segs = contour(x, y, v, R * R);
+  // Along an edge r² is a parabola of second derivative 2: linear interpolation misplaces its
+  // root by at most (2/8)h² / |d(r²)/ds| ≤ h²/4 / (2R·cos) — within h²/(4R) away from the
+  // grazing edges, and here every crossing is.
+  const double bound = h * h / (4 * R) * 2;
+  std::vector<std::pair<double, double>> ends;
+  for (const ContourSegment& s : segs) {
+    EXPECT_NEAR(std::hypot(s.x0, s.y0), R, bound);
+    EXPECT_NEAR(std::hypot(s.x1, s.y1), R, bound);
+    ends.emplace_back(s.x0, s.y0), ends.emplace_back(s.x1, s.y1);
+  }
+  // Closed: every end meets exactly one other (the same edge crossing seen from both cells).
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    int met = 0;
+    for (std::size_t j = 0; j < ends.size(); ++j)
+      if (i != j &&
+          std::hypot(ends[i].first - ends[j].first, ends[i].second - ends[j].second) < 1e-12)
+        ++met;
+    EXPECT_EQ(met, 1) << "end " << i;
+  }
+  // Its length approaches the circumference as the polygon is inscribed: within the bound.
+  double length = 0;
+  for (const ContourSegment& s : segs) length += std::hypot(s.x1 - s.x0, s.y1 - s.y0);
+  EXPECT_NEAR(length, 2 * M_PI * R, 2 * M_PI * bound + 0.01);
+}
+
+TEST(Contour, ASaddleIsSplitByItsCentreAndANaNCornerGivesNothing) {
+  const std::vector<double> x = {0, 1}, y = {0, 1};
+  // Corners (0,0) = 1, (1,0) = 0, (1,1) = 1, (0,1) = 0: centre 0.5. At level 0.4 the centre is
+  // above, joined to the corners above: the contour cuts off the corners below, (1,0) and (0,1).
+  const std::vector<std::vector<double>> v = {{1, 0}, {0, 1}};
+  const auto cut = contour(x, y, v, 0.4);
+  ASSERT_EQ(cut.size(), 2U);
+  for (const ContourSegment& s : cut) {
+    const double mx = 0.5 * (s.x0 + s.x1), my = 0.5 * (s.y0 + s.y1);
+    EXPECT_TRUE((mx > 0.5 && my < 0.5) || (mx < 0.5 && my > 0.5)) << mx << " " << my;
+  }
+  // At 0.6 the centre is below: the corners above, (0,0) and (1,1), are cut off.
+  for (const ContourSegment& s : contour(x, y, v, 0.6)) {
+    const double mx = 0.5 * (s.x0 + s.x1), my = 0.5 * (s.y0 + s.y1);
+    EXPECT_TRUE((mx < 0.5 && my < 0.5) || (mx > 0.5 && my > 0.5)) << mx << " " << my;
+  }
+  EXPECT_TRUE(contour(x, y, {{1, std::nan("")}, {0, 1}}, 0.5).empty());
+}
+
+// --- readers -------------------------------------------------------------------------------
+
+TEST(FigureData, StandReportIsReadWithItsReasonsAndNullsAndExtraKeysIgnored) {
+  const FigureData d = read_figure_data(kFixtures / "stand.json");
+  const auto* s = std::get_if<StandFigureData>(&d);
+  ASSERT_NE(s, nullptr);
+  ASSERT_EQ(s->intervals.size(), 6U);
+  EXPECT_EQ(s->mu, 0.6);
+  EXPECT_TRUE(s->intervals[0].holds);
+  EXPECT_EQ(s->intervals[1].reason, "slips: mu_star above mu");
+  EXPECT_EQ(s->intervals[1].mu_star_max, 0.92);
+  EXPECT_TRUE(std::isnan(s->intervals[2].mu_star_min));
+  EXPECT_EQ(s->intervals[5].to, 0.4);
+}
+
+TEST(FigureData, PlanJsonAndCsvReadTheSame) {
+  const FigureData j = read_figure_data(kFixtures / "plan.json");
+  const FigureData c = read_figure_data(kFixtures / "plan.csv");
+  const auto* pj = std::get_if<PlanFigureData>(&j);
+  const auto* pc = std::get_if<PlanFigureData>(&c);
+  ASSERT_NE(pj, nullptr);
+  ASSERT_NE(pc, nullptr);
+  EXPECT_EQ(pj->objective, "mu_star");
+  ASSERT_EQ(pj->q.size(), 16U);
+  EXPECT_EQ(pj->q, pc->q);
+  EXPECT_EQ(pj->L1, pc->L1);
+  EXPECT_EQ(pj->L2, pc->L2);
+  EXPECT_EQ(pj->value, pc->value);
+  EXPECT_EQ(pj->plateau, pc->plateau);
+  EXPECT_EQ(pj->jump, pc->jump);
+  EXPECT_EQ(std::count(pj->jump.begin(), pj->jump.end(), true), 1);
+  EXPECT_EQ(std::count(pj->plateau.begin(), pj->plateau.end(), true), 4);
+}
+
+TEST(FigureData, BadFilesAreRefusedNamingTheFileAndWhatIsWrong) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "is empty"},
+      {"a,b\n1,2\n", "not a sweep"},
+      {"q,mu_star_A\n", "no rows"},
+      {"q,mu_star_A\n0.1\n", "1 cells for the header's 2 columns"},
+      {"q,mu_star_A\n0.1,x\n", "'x' is not a number"},
+      {"q,L1,L2,jump\n0,0.1,0.1,maybe\n", "'maybe' is not true or false"},
+      {"k,q,status,mu_star\n1,0,ok,0.1\n1,0.1,ok,0.1\n2,0,ok,0.1\n", "not a grid"},
+  };
+  for (const auto& [text, said] : cases) {
+    try {
+      (void)read_figure_data(text, "in.csv");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("in.csv"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(said), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW((void)read_figure_data("{}", "in.json"), InputError);
+  EXPECT_THROW((void)read_figure_data("{\"intervals\": [{\"from\": 0}]}", "in.json"), InputError);
+  EXPECT_THROW((void)read_figure_data("{\"plan\": [{\"q\": 0, \"leg_lengths\": [1]}]}", "in.json"),
+               InputError);
+  EXPECT_THROW((void)read_figure_data("[1", "in.json"), InputError);
+  EXPECT_THROW((void)read_figure_data("x", "in.txt"), InputError);
+  EXPECT_THROW((void)read_figure_data(std::string("\x93NUMPY\x01\x00", 8), "in.npy"), InputError);
+}
+
+// --- the SVG read back ---------------------------------------------------------------------
+
+// Well-formed enough for any XML reader: one root, every element closed in order, every
+// attribute quoted, no bare '<' or '&' in text.
+void expect_well_formed(const std::string& svg) {
+  std::vector<std::string> open;
+  static const std::regex tag(R"(<(/?)([a-zA-Z][\w:-]*)((?:\s+[\w:-]+="[^"<]*")*)\s*(/?)>)");
+  const std::size_t start = svg.find("<svg");
+  ASSERT_NE(start, std::string::npos);
+  std::size_t at = start;
+  int roots = 0;
+  for (auto it = std::sregex_iterator(svg.begin() + static_cast<long>(start), svg.end(), tag);
+       it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    const std::size_t from = static_cast<std::size_t>(m.position(0)) + start;
+    const std::string between = svg.substr(at, from - at);
+    EXPECT_EQ(between.find('<'), std::string::npos) << "stray markup: " << between.substr(0, 80);
+    for (std::size_t amp = between.find('&'); amp != std::string::npos;
+         amp = between.find('&', amp + 1))
+      EXPECT_TRUE(std::regex_search(between.substr(amp, 8), std::regex("^&(lt|gt|amp|quot);")));
+    at = from + static_cast<std::size_t>(m.length(0));
+    if (m[1] == "/") {
+      ASSERT_FALSE(open.empty()) << "</" << m[2] << "> closes nothing";
+      EXPECT_EQ(open.back(), m[2]);
+      open.pop_back();
+    } else if (m[4] != "/") {
+      if (open.empty()) ++roots;
+      open.push_back(m[2]);
+    }
+  }
+  EXPECT_TRUE(open.empty());
+  EXPECT_EQ(roots, 1);
+  EXPECT_EQ(svg.substr(at).find_first_not_of(" \n"), std::string::npos);
+}
+
+struct Mark {
+  std::map<std::string, std::string> attr;
+  std::string text;
+  double num(const std::string& k) const { return std::stod(attr.at(k)); }
+};
+
+// The elements of class `role`, with their attributes and text.
+std::vector<Mark> marks(const std::string& svg, const std::string& role) {
+  std::vector<Mark> out;
+  static const std::regex element(R"(<(\w+)([^>]*?)(/>|>([^<]*)</\1>))");
+  static const std::regex attr(R"(([\w:-]+)="([^"]*)\")");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), element);
+       it != std::sregex_iterator(); ++it) {
+    Mark m;
+    const std::string attrs = (*it)[2];
+    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr);
+         a != std::sregex_iterator(); ++a)
+      m.attr[(*a)[1]] = (*a)[2];
+    if (m.attr["class"] != role) continue;
+    m.text = (*it)[4];
+    out.push_back(m);
+  }
+  return out;
+}
+
+// The points of a polyline or polygon.
+std::vector<std::pair<double, double>> points_of(const Mark& m) {
+  std::vector<std::pair<double, double>> p;
+  std::istringstream in(m.attr.at("points"));
+  std::string xy;
+  while (in >> xy) {
+    const auto comma = xy.find(',');
+    p.emplace_back(std::stod(xy.substr(0, comma)), std::stod(xy.substr(comma + 1)));
+  }
+  return p;
+}
+
+// The y axis of the first panel read from its tick marks and labels: data = a + b·(pt).
+struct ReadAxis {
+  double a = 0, b = 0;
+  double at(double pt) const { return a + b * pt; }
+};
+ReadAxis read_axis(const std::string& svg, const std::string& which, std::size_t first = 0) {
+  const auto ticks = marks(svg, "tick-" + which), labels = marks(svg, "tick-label-" + which);
+  EXPECT_GE(ticks.size(), first + 2);
+  const auto pos = [&](std::size_t i) {
+    const auto p = points_of(ticks[i]);
+    return which == "y" ? p[0].second : p[0].first;
+  };
+  // Each tick's label, in the same order.
+  const double p0 = pos(first), p1 = pos(first + 1);
+  const double v0 = std::stod(labels[first].text), v1 = std::stod(labels[first + 1].text);
+  ReadAxis r;
+  r.b = (v1 - v0) / (p1 - p0);
+  r.a = v0 - r.b * p0;
+  return r;
+}
+
+FigureOptions options_with(std::optional<Model> model = std::nullopt, double width_mm = 89) {
+  FigureOptions o;
+  o.width_mm = width_mm;
+  o.model = std::move(model);
+  return o;
+}
+
+TEST(PaperFigure, StandBandsAndTheMuLineSitAtTheirDataCoordinates) {
+  const FigureData d = read_figure_data(kFixtures / "stand.json");
+  const std::string svg = paper_figure(d, options_with(), FigureFormat::svg);
+  expect_well_formed(svg);
+  EXPECT_NE(svg.find(R"(width="89.00mm")"), std::string::npos);
+  ASSERT_EQ(marks(svg, "axis-label-x").size(), 1U);
+  EXPECT_EQ(marks(svg, "axis-label-x")[0].text, "q (m)");
+  EXPECT_EQ(marks(svg, "axis-label-y")[0].text, "μ*");
+  const ReadAxis y = read_axis(svg, "y");
+  const auto mu = marks(svg, "mu");
+  ASSERT_EQ(mu.size(), 1U);
+  EXPECT_NEAR(y.at(points_of(mu[0])[0].second), 0.6, kSvgPt * std::abs(y.b) * 2);
+  // Three bands hold and three do not, at the intervals' q.
+  const auto holds = marks(svg, "holds"), no = marks(svg, "does-not-hold");
+  ASSERT_EQ(holds.size(), 3U);
+  ASSERT_EQ(no.size(), 3U);
+  const ReadAxis x = read_axis(svg, "x");
+  EXPECT_NEAR(x.at(points_of(no[0])[0].first), 0.08, kSvgPt * std::abs(x.b) * 2);
+  EXPECT_NEAR(x.at(points_of(no[0])[1].first), 0.13, kSvgPt * std::abs(x.b) * 2);
+  // μ* ranges for the five intervals with a pose; the legend names every reason.
+  EXPECT_EQ(marks(svg, "mu-star-range").size(), 5U);
+  std::string legend;
+  for (const Mark& m : marks(svg, "legend")) legend += m.text + "|";
+  for (const char* r : {"slips: mu_star above mu", "no pose", "body contact"})
+    EXPECT_NE(legend.find(r), std::string::npos) << legend;
+}
+
+TEST(PaperFigure, PlanHasBothLegsTheObjectiveAndItsJumpMarked) {
+  const FigureData d = read_figure_data(kFixtures / "plan.json");
+  const std::string svg = paper_figure(d, options_with(), FigureFormat::svg);
+  expect_well_formed(svg);
+  // Each leg broken at the one jump: two pieces each.
+  EXPECT_EQ(marks(svg, "L1").size(), 2U);
+  EXPECT_EQ(marks(svg, "L2").size(), 2U);
+  EXPECT_EQ(marks(svg, "value").size(), 2U);
+  const auto jumps = marks(svg, "jump");
+  ASSERT_EQ(jumps.size(), 2U);  // across both panels
+  const ReadAxis x = read_axis(svg, "x");
+  EXPECT_NEAR(x.at(points_of(jumps[0])[0].first), 0.16, kSvgPt * std::abs(x.b) * 2);
+  // L1's first piece at 0.1 m read through the legs panel's ticks.
+  const ReadAxis y = read_axis(svg, "y");
+  for (const auto& p : points_of(marks(svg, "L1")[0]))
+    EXPECT_NEAR(y.at(p.second), 0.1, kSvgPt * std::abs(y.b) * 2);
+  EXPECT_EQ(marks(svg, "axis-label-y")[0].text, "leg length (m)");
+  EXPECT_EQ(marks(svg, "axis-label-y")[1].text, "μ*");
+}
+
+TEST(PaperFigure, MapContourOfAnAnalyticFieldReadsBackOnItsLine) {
+  // μ* = 0.2 + 2q + value on a grid: the contour at μ = 0.5 is the line 2q + value = 0.3.
+  MapFigureData m;
+  m.key = "robot.leg_lengths[1]";
+  m.q = linspace(0, 0.1, 11);
+  m.values = linspace(0.08, 0.2, 7);
+  m.mu_star = field(m.q, m.values, [](double q, double v) { return 0.2 + 2 * q + v; });
+  FigureOptions o;
+  o.mu = 0.5;
+  const std::string svg = paper_figure(m, o, FigureFormat::svg);
+  expect_well_formed(svg);
+  EXPECT_EQ(marks(svg, "axis-label-y")[0].text, "robot.leg_lengths[1] (m)");
+  EXPECT_EQ(marks(svg, "axis-label-x")[0].text, "q (m)");
+  EXPECT_EQ(marks(svg, "colour-bar-label")[0].text, "μ*");
+  EXPECT_EQ(marks(svg, "cell").size(), 77U);
+  const ReadAxis x = read_axis(svg, "x"), y = read_axis(svg, "y");
+  const auto contour_marks = marks(svg, "contour");
+  ASSERT_FALSE(contour_marks.empty());
+  for (const Mark& c : contour_marks)
+    for (const auto& p : points_of(c))
+      EXPECT_NEAR(2 * x.at(p.first) + y.at(p.second), 0.3,
+                  kSvgPt * 2 * (2 * std::abs(x.b) + std::abs(y.b)));
+}
+
+TEST(PaperFigure, PdfIsOnePageOfTheAskedWidth) {
+  const FigureData d = read_figure_data(kFixtures / "stand.json");
+  for (double width : {89.0, 183.0}) {
+    const std::string pdf = paper_figure(d, options_with(std::nullopt, width), FigureFormat::pdf);
+    ASSERT_EQ(pdf.rfind("%PDF-", 0), 0U);
+    EXPECT_NE(pdf.find("%%EOF", pdf.size() - 16), std::string::npos);
+    std::smatch m;
+    ASSERT_TRUE(
+        std::regex_search(pdf, m, std::regex(R"(/MediaBox \[ *0 +0 +([\d.]+) +([\d.]+) *\])")));
+    EXPECT_NEAR(std::stod(m[1]), width / kMmPerPt, 0.01);
+    EXPECT_EQ(std::count(pdf.begin(), pdf.end(), '\n') > 0, true);
+    EXPECT_EQ(std::regex_search(pdf, std::regex("/Type /Page[^s]")), true);
+    // Same height as the SVG of the same figure.
+    const std::string svg = paper_figure(d, options_with(std::nullopt, width), FigureFormat::svg);
+    std::smatch h;
+    ASSERT_TRUE(std::regex_search(svg, h, std::regex(R"(height="([\d.]+)mm")")));
+    EXPECT_NEAR(std::stod(m[2]) * kMmPerPt, std::stod(h[1]), 0.01);
+  }
+  EXPECT_THROW((void)paper_figure(d, options_with(std::nullopt, 10), FigureFormat::pdf),
+               std::invalid_argument);
+}
+
+// --- the command line ----------------------------------------------------------------------
+
+bool have(const std::string& tool) {
+  return run_shell("command -v " + tool + " >/dev/null").code == 0;
+}
+
+// The PNG's size from its IHDR chunk.
+std::pair<int, int> png_size(const fs::path& p) {
+  const std::string b = slurp(p);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  const auto be = [&](std::size_t at) {
+    return (static_cast<unsigned char>(b[at]) << 24) |
+           (static_cast<unsigned char>(b[at + 1]) << 16) |
+           (static_cast<unsigned char>(b[at + 2]) << 8) | static_cast<unsigned char>(b[at + 3]);
+  };
+  return {be(16), be(20)};
+}
+
+TEST(PlotCommand, DrawsRealSweepsAndMapsAsSvgAndPdf) {
+  const fs::path dir = work_dir();
+  const std::string sc = std::string(FOOTING_SOURCE_DIR) + "/examples/sinusoid.yaml";
+  const std::string low_mu = " --set robot.friction.static=0.3 --set robot.friction.kinetic=0.2";
+  const auto ok = [](const std::string& cmd) {
+    const auto r = run_shell(cmd);
+    EXPECT_EQ(r.code, 0) << cmd << "\n" << r.err;
+  };
+  ok(kFooting + " sweep " + sc + " --q 0:0.4:201 --out " + (dir / "sweep.csv").string() +
+     " --quiet");
+  ok(kFooting + " sweep " + sc + " --q 0:0.4:201 --out " + (dir / "sweep.npy").string() +
+     " --quiet");
+  ok(kFooting + " map " + sc + low_mu +
+     " --q 0:0.4:21 --vary terrain.amplitude=0.005:0.04:8 --out " + (dir / "map.csv").string() +
+     " --quiet");
+  const std::vector<std::pair<std::string, std::string>> figures = {
+      {"sweep.csv", " --scenario " + sc},        {"sweep.npy", " --scenario " + sc},
+      {"map.csv", " --scenario " + sc + low_mu}, {(kFixtures / "stand.json").string(), ""},
+      {(kFixtures / "plan.json").string(), ""},  {(kFixtures / "plan.csv").string(), ""}};
+  for (const auto& [input, extra] : figures) {
+    const fs::path in = input.find('/') == std::string::npos ? dir / input : fs::path(input);
+    const std::string stem = in.stem().string() + "_" + in.extension().string().substr(1);
+    ok(kFooting + " plot " + in.string() + extra + " --out " + (dir / (stem + ".svg")).string());
+    ok(kFooting + " plot " + in.string() + extra + " --width 120 --out " +
+       (dir / (stem + ".pdf")).string());
+    const std::string svg = slurp(dir / (stem + ".svg"));
+    expect_well_formed(svg);
+    EXPECT_NE(svg.find(">q (m)</text>"), std::string::npos) << stem;
+    const std::string pdf = slurp(dir / (stem + ".pdf"));
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0U) << stem;
+    if (have("pdfinfo")) {
+      const auto info = run_shell("pdfinfo " + (dir / (stem + ".pdf")).string());
+      std::smatch m;
+      ASSERT_TRUE(
+          std::regex_search(info.out, m, std::regex(R"(Page size:\s+([\d.]+) x ([\d.]+) pts)")))
+          << info.out;
+      EXPECT_NEAR(std::stod(m[1]), 120 / kMmPerPt, 0.01);
+      EXPECT_TRUE(std::regex_search(info.out, std::regex(R"(Pages:\s+1\n)"))) << info.out;
+    }
+    if (have("pdftoppm")) {
+      // Rendered at 150 dpi for a person to look at: 120 mm is 708.66 px.
+      const fs::path png = dir / stem;
+      ok("pdftoppm -png -r 150 -singlefile " + (dir / (stem + ".pdf")).string() + " " +
+         png.string());
+      EXPECT_NEAR(png_size(png.string() + ".png").first, 120 / 25.4 * 150, 1.0);
+    }
+  }
+  // The sweep's μ line at the scenario's μ = 0.6, read through the figure's own ticks; the
+  // terrain panel beneath it.
+  const std::string sweep = slurp(dir / "sweep_csv.svg");
+  const ReadAxis y = read_axis(sweep, "y");
+  ASSERT_EQ(marks(sweep, "mu").size(), 1U);
+  EXPECT_NEAR(y.at(points_of(marks(sweep, "mu")[0])[0].second), 0.6, kSvgPt * std::abs(y.b) * 2);
+  EXPECT_EQ(marks(sweep, "terrain").size(), 1U);
+  EXPECT_EQ(slurp(dir / "sweep_csv.svg"), slurp(dir / "sweep_npy.svg"));
+  // The map of a μ that some of its points exceed has a contour.
+  EXPECT_FALSE(marks(slurp(dir / "map_csv.svg"), "contour").empty());
+}
+
+TEST(PlotCommand, BadInputIsOneLineExitTwoAndNoFile) {
+  const fs::path dir = work_dir() / "bad";
+  fs::create_directories(dir);
+  std::ofstream(dir / "empty.csv").close();
+  std::ofstream(dir / "other.csv") << "a,b\n1,2\n";
+  std::ofstream(dir / "sweep.csv") << "q,mu_star_A\n0.1,0.2\n";
+  const fs::path out = dir / "fig.svg";
+  const std::vector<std::string> cases = {
+      (dir / "empty.csv").string(),
+      (dir / "other.csv").string(),
+      (dir / "missing.csv").string(),
+      (kFixtures / "README.md").string(),
+      (dir / "sweep.csv").string() + " --width 5",
+      (dir / "sweep.csv").string() + " --scenario " + (dir / "nope.yaml").string(),
+      (dir / "sweep.csv").string() + " --mu -1",
+  };
+  for (const std::string& args : cases) {
+    fs::remove(out);
+    const auto r = run_shell(kFooting + " plot " + args + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.err.rfind("footing: ", 0), 0U) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const auto r = run_shell(kFooting + " plot " + (dir / "sweep.csv").string() + " --out " +
+                           (dir / "fig.png").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(dir / "fig.png"));
+  EXPECT_EQ(run_shell(kFooting + " plot --help").code, 0);
+}
+
+// The map's summary against the map's own rows, summed up here.
+TEST(MapCommand, SummaryIsTheWorstAndMeanMuStarAndTheFractionThatHolds) {
+  const fs::path dir = work_dir();
+  const std::string sc = std::string(FOOTING_SOURCE_DIR) + "/examples/zigzag_valley.yaml";
+  const auto r = run_shell(
+      kFooting + " map " + sc + " --q 0.2:0.45:11 --vary robot.leg_lengths[1]=0.08:0.16:5 --out " +
+      (dir / "zig.csv").string() + " --summary " + (dir / "zig_summary.csv").string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const FigureData d = read_figure_data(dir / "zig.csv");
+  const auto& m = std::get<MapFigureData>(d);
+  std::istringstream map_rows(slurp(dir / "zig.csv"));
+  std::string line;
+  std::getline(map_rows, line);
+  EXPECT_EQ(line,
+            "robot.leg_lengths[1],q,status,mu_star,feasible,margin,vertical_mu_required,"
+            "contact_B_feature,body_contact");
+  std::map<std::string, int> holding;
+  std::vector<std::string> value_text;
+  while (std::getline(map_rows, line)) {
+    const auto first = line.substr(0, line.find(','));
+    if (value_text.empty() || value_text.back() != first) value_text.push_back(first);
+    if (line.find(",true,") != std::string::npos) ++holding[first];
+  }
+  std::istringstream in(slurp(dir / "zig_summary.csv"));
+  std::getline(in, line);
+  EXPECT_EQ(line, "robot.leg_lengths[1],points,posed,worst_mu_star,mean_mu_star,holding_fraction");
+  for (std::size_t r2 = 0; r2 < m.values.size(); ++r2) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::vector<std::string> cell;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cell.push_back(c);
+    ASSERT_EQ(cell.size(), 6U) << line;
+    EXPECT_EQ(cell[0], value_text[r2]);
+    EXPECT_EQ(cell[1], "11");
+    double worst = -1, sum = 0;
+    int n = 0;
+    for (double v : m.mu_star[r2])
+      if (std::isfinite(v)) worst = std::max(worst, v), sum += v, ++n;
+    if (n == 0) {
+      EXPECT_EQ(cell[3], "");
+      continue;
+    }
+    EXPECT_EQ(std::stod(cell[3]), worst);
+    EXPECT_NEAR(std::stod(cell[4]), sum / n, 1e-15 * worst);
+    EXPECT_DOUBLE_EQ(std::stod(cell[5]), holding[value_text[r2]] / 11.0);
+  }
+  // A summary of a shard would cover part of the map: refused.
+  const auto s = run_shell(kFooting + " map " + sc +
+                           " --q 0.2:0.45:11 --vary robot.leg_lengths[1]=0.08:0.16:5 --out " +
+                           (dir / "zig2.csv").string() + " --summary " +
+                           (dir / "zig2_summary.csv").string() + " --shard 1/2 --quiet");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_FALSE(fs::exists(dir / "zig2.csv"));
+}
+
+}  // namespace
