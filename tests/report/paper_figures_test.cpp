@@ -386,6 +386,42 @@ TEST(PaperFigure, PdfIsOnePageOfTheAskedWidth) {
                std::invalid_argument);
 }
 
+TEST(PaperFigure, SweepShadesWhereItHoldsAndDrawsBothFeetWhereTheyDiffer) {
+  // Hand-written rows: q 0 to 0.4, μ* per foot differing on rows 2 and 3, no pose on row 4,
+  // holding on rows 0 to 2.
+  const std::string csv =
+      "q,status,vertical_mu_required,mu_star_A,mu_star_B,feasible,extra\n"
+      "0,ok,0.3,0.2,0.2,true,x\n0.1,ok,0.35,0.25,0.25,true,x\n0.2,ok,0.4,0.3,0.45,true,x\n"
+      "0.3,ok,0.5,0.4,0.6,false,x\n0.4,no_pose,,,,false,x\n";
+  const FigureData d = read_figure_data(csv, "sweep.csv");
+  const std::string svg = paper_figure(d, options_with(), FigureFormat::svg);
+  expect_well_formed(svg);
+  // No scenario: no μ line and no terrain panel (one x axis label, one panel's y label).
+  EXPECT_TRUE(marks(svg, "mu").empty());
+  EXPECT_TRUE(marks(svg, "terrain").empty());
+  EXPECT_EQ(marks(svg, "axis-label-y").size(), 1U);
+  EXPECT_EQ(marks(svg, "mu-star").size(), 1U);
+  EXPECT_EQ(marks(svg, "mu-star-B").size(), 1U);
+  // One band where it holds, rows 0 to 2: from q = 0 to halfway to row 3; the no-pose band from
+  // halfway before row 4 to its q.
+  const ReadAxis x = read_axis(svg, "x");
+  const auto holds = marks(svg, "holds"), none = marks(svg, "no-pose");
+  ASSERT_EQ(holds.size(), 1U);
+  ASSERT_EQ(none.size(), 1U);
+  const double tol = kSvgPt * std::abs(x.b) * 2;
+  EXPECT_NEAR(x.at(points_of(holds[0])[0].first), 0, tol);
+  EXPECT_NEAR(x.at(points_of(holds[0])[1].first), 0.25, tol);
+  EXPECT_NEAR(x.at(points_of(none[0])[0].first), 0.35, tol);
+  EXPECT_NEAR(x.at(points_of(none[0])[1].first), 0.4, tol);
+  // With --mu the line is drawn, at that μ.
+  FigureOptions o;
+  o.mu = 0.42;
+  const std::string with_mu = paper_figure(d, o, FigureFormat::svg);
+  const ReadAxis y = read_axis(with_mu, "y");
+  ASSERT_EQ(marks(with_mu, "mu").size(), 1U);
+  EXPECT_NEAR(y.at(points_of(marks(with_mu, "mu")[0])[0].second), 0.42, kSvgPt * std::abs(y.b) * 2);
+}
+
 // --- the command line ----------------------------------------------------------------------
 
 bool have(const std::string& tool) {
@@ -492,6 +528,23 @@ TEST(PlotCommand, BadInputIsOneLineExitTwoAndNoFile) {
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(fs::exists(dir / "fig.png"));
   EXPECT_EQ(run_shell(kFooting + " plot --help").code, 0);
+}
+
+TEST(MapCommand, SvgHasUnitsOnBothAxesAndTheContourAtMu) {
+  const fs::path dir = work_dir();
+  const std::string sc = std::string(FOOTING_SOURCE_DIR) + "/examples/sinusoid.yaml";
+  const auto r = run_shell(kFooting + " map " + sc +
+                           " --set robot.friction.static=0.3 --set robot.friction.kinetic=0.2"
+                           " --q 0:0.4:21 --vary terrain.amplitude=0.005:0.04:8 --out " +
+                           (dir / "heat.svg").string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string svg = slurp(dir / "heat.svg");
+  expect_well_formed(svg);
+  EXPECT_NE(svg.find(">q (m)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">terrain.amplitude (m)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">μ* = μ = 0.3</text>"), std::string::npos);
+  EXPECT_FALSE(marks(svg, "contour").empty());
+  EXPECT_EQ(marks(svg, "colour-bar-level").size(), 1U);
 }
 
 // The map's summary against the map's own rows, summed up here.
