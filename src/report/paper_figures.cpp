@@ -342,7 +342,7 @@ Drawing sweep_figure(const SweepFigureData& d, const FigureOptions& o) {
   std::vector<LegendEntry> legend;
   const Pen star{kBlue, kDataWidth}, star_B{kSky, kDataWidth, {3, 1.5}},
       vertical{kOrange, kDataWidth, {3.5, 2}}, mu_pen{kInk, 0.6, {1, 1.5}};
-  legend.push_back({per_foot ? "μ* (factor k), foot A" : "μ*", star});
+  if (!mu_star.empty()) legend.push_back({per_foot ? "μ* (factor k), foot A" : "μ*", star});
   if (per_foot) legend.push_back({"foot B", star_B});
   if (!d.vertical_mu_required.empty()) legend.push_back({"vertical solution", vertical});
   if (mu) legend.push_back({mu_text(*mu), mu_pen});
@@ -483,12 +483,16 @@ Drawing map_figure(const MapFigureData& d, const FigureOptions& o) {
   if (!(hi > lo)) hi = lo + (lo != 0 ? std::abs(lo) * 0.1 : 1);
   // Cells centred on the grid points: the axes span the cells' outer edges.
   const auto half = [](const std::vector<double>& v) {
-    return v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1) : 0.5;
+    // One value alone: a cell a tenth of its magnitude wide.
+    return v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)
+                        : std::max(0.05 * std::abs(v[0]), 1e-3);
   };
-  const double hx = half(d.q), hy = half(d.values);
-  const Axis x = make_axis(d.q.front() - hx, d.q.back() + hx, "q (m)", true, 6);
-  const Axis y =
-      make_axis(d.values.front() - hy, d.values.back() + hy, key_axis_label(d.key), true, 5);
+  // A range may run downwards (--q 0.4:0:N): the axes run upwards all the same.
+  const double hx = std::abs(half(d.q)), hy = std::abs(half(d.values));
+  const auto [q0, q1] = std::minmax_element(d.q.begin(), d.q.end());
+  const auto [v0, v1] = std::minmax_element(d.values.begin(), d.values.end());
+  const Axis x = make_axis(*q0 - hx, *q1 + hx, "q (m)", true, 6);
+  const Axis y = make_axis(*v0 - hy, *v1 + hy, key_axis_label(d.key), true, 5);
   const Pen contour_pen{"#ffffff", 1.2, {}, true};
   std::vector<LegendEntry> legend;
   if (mu) legend.push_back({fmt::format("contour μ* = {:g}", *mu), Pen{kInk, 1.2}});
