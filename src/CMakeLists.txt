@@ -8,10 +8,10 @@
 #   report  SVG figures and the HTML report
 #   viewer  the HTTP server and its page
 set(FOOTING_PARTS core io report viewer)
-set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis numeric geometry)
+set(FOOTING_core_MODULES terrain robot pose statics dynamics analysis numeric geometry stand)
 set(FOOTING_core_HEADERS
     analysis.hpp dynamics.hpp error.hpp geometry.hpp model.hpp pose.hpp robot.hpp statics.hpp
-    terrain.hpp)
+    terrain.hpp stand.hpp)
 set(FOOTING_io_MODULES io sweep)
 set(FOOTING_io_HEADERS output.hpp scenario.hpp sweep.hpp table_writer.hpp)
 set(FOOTING_report_MODULES report)

@@ -109,5 +109,6 @@ Action add_map(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_simulate(CLI::App& app);
 Action add_serve(CLI::App& app);
+Action add_stand(CLI::App& app);
 
 }  // namespace footing::cli

@@ -163,8 +163,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", FOOTING_VERSION);
   app.require_subcommand(1, 1);
   std::map<CLI::App*, Action> actions;
-  for (auto add : {add_pose, add_sweep, add_map, add_draw, add_simulate, add_report, add_serve,
-                   add_scenario_keys}) {
+  for (auto add : {add_pose, add_sweep, add_map, add_stand, add_draw, add_simulate, add_report,
+                   add_serve, add_scenario_keys}) {
     const auto before = app.get_subcommands({});
     Action a = add(app);
     for (CLI::App* sub : app.get_subcommands({}))

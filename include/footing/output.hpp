@@ -11,6 +11,7 @@
 
 #include "footing/analysis.hpp"
 #include "footing/dynamics.hpp"
+#include "footing/stand.hpp"
 
 namespace footing {
 
@@ -113,6 +114,14 @@ void append_map_csv_row(const MapPoint& point, std::string& out);
 nlohmann::ordered_json to_json(const MapPoint& point);
 std::string map_npy_header(const std::string& key, long rows);
 void append_map_npy_record(const MapPoint& point, std::string& out);
+
+/// The document of `footing stand --format json` (docs/cli.md): mu (a pair per foot), the
+/// intervals (from, to, holds, reason, no_pose_reason, features, body_contact, mu_star_min,
+/// mu_star_max, margin_min, margin_unbounded) and the analyses computed.
+nlohmann::ordered_json to_json(const Stand& stand);
+/// The intervals as CSV, one row each, header first; as a table a person reads.
+std::string to_csv(const Stand& stand);
+std::string to_table(const Stand& stand);
 
 /// One line naming the terrain and its parameters ("slope θ = 20°").
 std::string describe(const Terrain& terrain);

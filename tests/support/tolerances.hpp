@@ -9,4 +9,6 @@ inline constexpr double kEquilibriumTol = 1e-9;  ///< force/moment residual rela
 inline constexpr double kPenetrationTol =
     1e-9;  ///< a sampled robot point may be this far inside, m
 
+inline constexpr double kStandEndTol = 1e-9;  ///< an end of footing::stand's intervals, m
+
 }  // namespace footing::test

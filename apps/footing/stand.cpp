@@ -1,0 +1,89 @@
+// footing stand: the intervals of q where the robot holds at its friction, and why not elsewhere.
+#include "footing/stand.hpp"
+
+#include <fmt/format.h>
+
+#include "cli.hpp"
+#include "footing/output.hpp"
+#include "footing/sweep.hpp"
+
+namespace footing::cli {
+namespace {
+
+// The default seed count when --q gives FROM:TO alone.
+constexpr long kDefaultSeeds = 401;
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// FROM:TO[:COUNT] with from < to and 2 ≤ COUNT ≤ kMaxStandSeeds.
+Range stand_range(const std::string& text) {
+  const bool two = std::count(text.begin(), text.end(), ':') == 1;
+  const Range r = parse_option("--q", text, [&](const std::string& t) {
+    return parse_range(two ? t + ":" + std::to_string(kDefaultSeeds) : t);
+  });
+  if (!(r.from < r.to)) throw UsageError("--q", text, "needs FROM < TO (FROM:TO[:COUNT])");
+  if (r.count < 2 || r.count > kMaxStandSeeds)
+    throw UsageError("--q", text,
+                     fmt::format("COUNT must be in [2, {}] (FROM:TO[:COUNT])", kMaxStandSeeds));
+  return r;
+}
+
+}  // namespace
+
+Action add_stand(CLI::App& app) {
+  struct Options {
+    ScenarioOptions scenario;
+    std::string q, format, out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "stand", "The intervals of q where the robot holds at its friction, and why not elsewhere");
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--q", o->q,
+                  fmt::format("FROM:TO[:COUNT], m: the range of foot A's place, COUNT seeds "
+                              "(default {}) that start the search for the intervals' ends",
+                              kDefaultSeeds))
+      ->required();
+  cmd->add_option("--format", o->format,
+                  "text, json or csv (default: from --out's .json or .csv, else text)")
+      ->check(CLI::IsMember({"text", "json", "csv"}));
+  cmd->add_option("--out", o->out, "Output file (default: standard output)");
+  return [o] {
+    const Range range = stand_range(o->q);
+    const std::string format = !o->format.empty()           ? o->format
+                               : ends_with(o->out, ".json") ? "json"
+                               : ends_with(o->out, ".csv")  ? "csv"
+                                                            : "text";
+    const Scenario sc = o->scenario.load();
+    const Model model = compile(sc.model);
+    std::optional<OutputFile> file;
+    if (!o->out.empty()) file.emplace(o->out);
+    const Stand st = stand(model, range.from, range.to, range.count);
+    std::string text;
+    if (format == "json") {
+      nlohmann::ordered_json doc = {{"scenario", sc.source},
+                                    {"q", {{"from", range.from}, {"to", range.to}}},
+                                    {"seeds", range.count}};
+      const nlohmann::ordered_json found = to_json(st);
+      for (const auto& [key, value] : found.items()) doc[key] = value;
+      text = doc.dump(2) + "\n";
+    } else if (format == "csv") {
+      text = to_csv(st);
+    } else {
+      text = fmt::format("Scenario: {}\nTerrain: {}\n", sc.source, describe(*model.terrain)) +
+             to_table(st);
+    }
+    if (!file) {
+      fmt::print("{}", text);
+      return kOk;
+    }
+    file->write(text);
+    file->commit();
+    return kOk;
+  };
+}
+
+}  // namespace footing::cli
