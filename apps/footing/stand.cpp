@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli.hpp"
+#include "footing/figures.hpp"
 #include "footing/output.hpp"
 #include "footing/sweep.hpp"
 
@@ -48,14 +49,16 @@ Action add_stand(CLI::App& app) {
                               kDefaultSeeds))
       ->required();
   cmd->add_option("--format", o->format,
-                  "text, json or csv (default: from --out's .json or .csv, else text)")
-      ->check(CLI::IsMember({"text", "json", "csv"}));
+                  "text, json, csv or svg (μ* over q with the holding intervals shaded; "
+                  "default: from --out's .json, .csv or .svg, else text)")
+      ->check(CLI::IsMember({"text", "json", "csv", "svg"}));
   cmd->add_option("--out", o->out, "Output file (default: standard output)");
   return [o] {
     const Range range = stand_range(o->q);
     const std::string format = !o->format.empty()           ? o->format
                                : ends_with(o->out, ".json") ? "json"
                                : ends_with(o->out, ".csv")  ? "csv"
+                               : ends_with(o->out, ".svg")  ? "svg"
                                                             : "text";
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
@@ -64,14 +67,13 @@ Action add_stand(CLI::App& app) {
     const Stand st = stand(model, range.from, range.to, range.count);
     std::string text;
     if (format == "json") {
-      nlohmann::ordered_json doc = {{"scenario", sc.source},
-                                    {"q", {{"from", range.from}, {"to", range.to}}},
-                                    {"seeds", range.count}};
-      const nlohmann::ordered_json found = to_json(st);
-      for (const auto& [key, value] : found.items()) doc[key] = value;
+      nlohmann::ordered_json doc = {{"scenario", sc.source}};
+      doc.update(to_json(st));
       text = doc.dump(2) + "\n";
     } else if (format == "csv") {
       text = to_csv(st);
+    } else if (format == "svg") {
+      text = stand_plot_svg(model, st);
     } else {
       text = fmt::format("Scenario: {}\nTerrain: {}\n", sc.source, describe(*model.terrain)) +
              to_table(st);

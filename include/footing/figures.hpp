@@ -6,6 +6,7 @@
 
 #include "footing/analysis.hpp"
 #include "footing/dynamics.hpp"
+#include "footing/stand.hpp"
 
 namespace footing {
 
@@ -27,14 +28,34 @@ struct Series {
   bool dashed = false;
 };
 
+/// A span of x shaded behind the curves (e.g. an interval of q where the robot holds).
+struct Band {
+  double from = 0, to = 0;
+};
+
 /// A line plot with axes, nice ticks, labels with units and a legend.
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<double> x;
   std::vector<Series> series;
   std::optional<double> marker_x;  ///< a vertical marker (e.g. the current q)
+  std::vector<Band> bands = {};    ///< shaded spans of x, clipped to the plot
+  std::string bands_label = {};    ///< the bands' legend entry (none when empty)
 };
 std::string line_plot_svg(const Plot& plot, int width_px = 620, int height_px = 300);
+
+/// The intervals where the robot holds, as bands.
+std::vector<Band> holding_bands(const Stand& stand);
+
+/// Friction needed over q: μ* and the vertical solution's requirement at `q` (NaN: none), the
+/// configured μ (foot A's) as a line, and the intervals of `stand` where the robot holds shaded.
+Plot friction_needed_plot(const Stand& stand, std::vector<double> q, std::vector<double> mu_star,
+                          std::vector<double> mu_vertical, std::optional<double> marker_x = {});
+
+/// The figure of `footing stand --out FILE.svg`: friction_needed_plot over the stand's range, μ*
+/// and the vertical solution from `points` evenly spaced analyses.
+std::string stand_plot_svg(const Model& model, const Stand& stand, int points = 401,
+                           int width_px = 620, int height_px = 300);
 
 /// A heat map of values on a grid (NaN: no value), with a colour bar.
 struct HeatMap {

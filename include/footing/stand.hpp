@@ -55,6 +55,8 @@ struct StandOptions {
 
 /// What `stand` found over [from, to].
 struct Stand {
+  double from = 0, to = 0;     ///< m, the range asked for
+  long seeds = 0;              ///< the seeds asked for
   std::array<double, 2> mu{};  ///< the coefficients used
   bool per_foot = false;       ///< mu[0] ≠ mu[1]: μ* is the factor k
   /// In order, covering [from, to]: intervals[0].from = from, each interval's `to` the next's

@@ -47,7 +47,9 @@ ojson to_json(const Stand& st) {
                          {"margin_min", opt(i.margin_min)},
                          {"margin_unbounded", unbounded(i)}});
   }
-  return {{"mu", st.per_foot ? ojson(st.mu) : ojson(st.mu[0])},
+  return {{"q", {{"from", st.from}, {"to", st.to}}},
+          {"seeds", st.seeds},
+          {"mu", st.per_foot ? ojson(st.mu) : ojson(st.mu[0])},
           {"intervals", std::move(intervals)},
           {"analyses", st.analyses}};
 }

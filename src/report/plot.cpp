@@ -9,6 +9,8 @@
 namespace footing {
 namespace {
 
+constexpr const char* kBandColour = "#b7e4c7";  // the shade of a band
+
 // Tick positions at 1, 2 or 5 × 10^k covering [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6) {
   // A range that is flat to rounding is widened, so that ticks step through representable values.
@@ -70,12 +72,21 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
   lo = std::min(lo, yt.front());
   hi = std::max(hi, yt.back());
   const double x0 = p.x.empty() ? 0 : p.x.front(), x1 = p.x.empty() ? 1 : p.x.back();
+  const std::size_t entries = p.series.size() + (p.bands_label.empty() ? 0 : 1);
   Frame f{64,          34,
-          W - 64 - 16, H - 34 - 48 - 18.0 * std::ceil(static_cast<double>(p.series.size()) / 3.0),
+          W - 64 - 16, H - 34 - 48 - 18.0 * std::ceil(static_cast<double>(entries) / 3.0),
           x0,          x1 > x0 ? x1 : x0 + 1,
           lo,          hi};
   svg::Canvas c(W, H);
   c.rect(0, 0, W, H, "#ffffff", "none", 0);
+  // The bands lie under the grid and the curves.
+  for (const Band& b : p.bands) {
+    const double from = std::max(b.from, f.x0), to = std::min(b.to, f.x1);
+    if (!(to >= from)) continue;
+    // At least a hairline: an interval narrower than a pixel still shows.
+    c.rect(f.X(from), f.top, std::max(f.X(to) - f.X(from), 0.75), f.height, kBandColour, "none", 0,
+           R"(fill-opacity="0.55")");
+  }
   axes(c, f, p.title, p.x_label, p.y_label, true);
   if (lo < 0 && hi > 0) c.line(f.left, f.Y(0), f.left + f.width, f.Y(0), "#999", 1);
   for (const Series& s : p.series) {
@@ -96,9 +107,14 @@ std::string line_plot_svg(const Plot& p, int width_px, int height_px) {
   if (p.marker_x)
     c.line(f.X(*p.marker_x), f.top, f.X(*p.marker_x), f.top + f.height, "#e63946", 1.5,
            R"(stroke-dasharray="3 3")");
-  for (std::size_t i = 0; i < p.series.size(); ++i) {
+  for (std::size_t i = 0; i < entries; ++i) {
     const double lx = f.left + static_cast<double>(i % 3) * (f.width / 3),
-                 ly = H - 12 - 18.0 * static_cast<double>((p.series.size() - 1) / 3 - i / 3);
+                 ly = H - 12 - 18.0 * static_cast<double>((entries - 1) / 3 - i / 3);
+    if (i == p.series.size()) {
+      c.rect(lx, ly - 10, 22, 12, kBandColour, "none", 0, R"(fill-opacity="0.55")");
+      c.text(lx + 28, ly, p.bands_label, 11);
+      continue;
+    }
     c.line(lx, ly - 4, lx + 22, ly - 4, p.series[i].colour, 3,
            p.series[i].dashed ? R"(stroke-dasharray="6 4")" : "");
     c.text(lx + 28, ly, p.series[i].label, 11);

@@ -9,6 +9,7 @@
 #include "footing/dynamics.hpp"
 #include "footing/figures.hpp"
 #include "footing/output.hpp"
+#include "footing/stand.hpp"
 #include "report/svg.hpp"
 
 namespace footing {
@@ -147,6 +148,21 @@ std::string values_table(const Model& m, const Analysis& a) {
   }
   (void)m;
   return s + "</table>";
+}
+
+// The intervals where the robot holds, in a sentence (the shaded bands of the friction plot).
+std::string where_it_holds(const Stand& st) {
+  std::string spans;
+  int n = 0;
+  for (const StandInterval& i : st.intervals)
+    if (i.holds) spans += fmt::format("{}[{:.6f}, {:.6f}]", n++ ? ", " : "", i.from, i.to);
+  const std::string mu =
+      st.per_foot ? fmt::format("[{:g}, {:g}]", st.mu[0], st.mu[1]) : fmt::format("{:g}", st.mu[0]);
+  if (n == 0) return "At μ = " + mu + " it holds nowhere in this period.";
+  if (n == 1 && st.intervals.size() == 1)
+    return "At μ = " + mu + " it holds over the whole period.";
+  return fmt::format("At μ = {} it holds on {} m (shaded in the friction plot: footing stand).", mu,
+                     spans);
 }
 
 struct SweepSeries {
@@ -338,9 +354,11 @@ std::string report_html(const std::vector<ReportCase>& cases,
     body += "</table>";
     const auto [lo, hi] = period_window(m, c.scenario.q);
     const SweepSeries s = sweep(m, lo, hi);
+    const Stand held = stand(m, lo, hi, kSweepPoints);
     body += fmt::format(
-        "<h3>Over one terrain period: q from {:.4g} to {:.4g} m ({} poses)</h3><div class=\"row\">",
-        lo, hi, kSweepPoints);
+        "<h3>Over one terrain period: q from {:.4g} to {:.4g} m ({} poses)</h3><p "
+        "class=\"sub\">{}</p><div class=\"row\">",
+        lo, hi, kSweepPoints, svg::escape(where_it_holds(held)));
     const auto fig = [&](const Plot& p) {
       body += "<div class=\"figure\">" + line_plot_svg(p) + "</div>";
     };
@@ -362,13 +380,7 @@ std::string report_html(const std::vector<ReportCase>& cases,
           {"f_A at μ*", s.fA_s, "#9b2226", false},
           {"f_B at μ*", s.fB_s, "#1d3557", false}},
          c.scenario.q});
-    fig({"Friction needed",
-         "q (m)",
-         "μ",
-         s.q,
-         {{"vertical solution (the seed)", s.mu_vertical, "#e76f51", true},
-          {"μ* (footing)", s.mu_star, "#1d3557", false}},
-         c.scenario.q});
+    fig(friction_needed_plot(held, s.q, s.mu_star, s.mu_vertical, c.scenario.q));
     fig({"Margin of the CoM",
          "q (m)",
          "margin (mm)",

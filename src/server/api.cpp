@@ -1,6 +1,7 @@
 // The viewer's API: every request is a scenario (base + "set" overrides) and a question about it.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "footing/report.hpp"
 #include "footing/scenario.hpp"
 #include "footing/server.hpp"
+#include "footing/stand.hpp"
 #include "footing/sweep.hpp"
 
 namespace footing {
@@ -155,6 +157,9 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
         rows.push_back({range.at(i), json(mu_star), json(mu_required)});
       });
       out["sweep"] = std::move(rows);
+      // Where it holds over the same range, the sweep's count as the seeds (footing stand).
+      if (range.count >= 2 && from < to)
+        out["stand"] = to_json(stand(model, ws, from, to, range.count))["intervals"];
     }
     return {200, "application/json", out.dump()};
   }
@@ -167,6 +172,16 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
       out += to_json(model, a).dump();
     });
     return {200, "application/json", out + "]"};
+  }
+  if (path == "/api/stand") {
+    const auto [lo, hi] = period_window(model, sc.q);
+    const double from = number(j, "from", lo, -1e6, 1e6), to = number(j, "to", hi, -1e6, 1e6);
+    if (!(from < to))
+      throw BadRequest{"to", fmt::format("to = {}: must be above from = {}", to, from)};
+    const long count = std::max(2L, sweep_count(j, lim));
+    nlohmann::ordered_json out = {{"scenario", sc.source}};
+    out.update(to_json(stand(model, ws, from, to, count)));
+    return {200, "application/json", out.dump()};
   }
   if (path == "/api/simulate" || path == "/api/animate") {
     const double t_end = number(j, "t_end", 2.0, 1e-6, lim.max_t_end);

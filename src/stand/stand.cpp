@@ -227,6 +227,7 @@ Stand stand(const Model& model, Workspace& ws, double from, double to, long coun
   search.bracket_changes();  // the points the last searches visited, in order
 
   Stand out;
+  out.from = from, out.to = to, out.seeds = count;
   out.mu = options.mu.value_or(
       std::array<double, 2>{model.robot.mu_static(kFootA), model.robot.mu_static(kFootB)});
   out.per_foot = out.mu[0] != out.mu[1];
