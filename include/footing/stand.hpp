@@ -65,8 +65,9 @@ struct Stand {
   long analyses = 0;  ///< the analyses computed (seeds, brackets and extremum searches)
 };
 
-/// The most seeds one call takes (each is kept while the intervals are assembled).
-inline constexpr long kMaxStandSeeds = 10'000'000;
+/// The most seeds one call takes: every analysis is kept, about 56 bytes, until the intervals are
+/// assembled.
+inline constexpr long kMaxStandSeeds = 1'000'000;
 
 /// The intervals of q in [from, to] where the robot holds, and where and why it does not.
 /// `count` evenly spaced seeds (both ends included) find the changes; each change between two
