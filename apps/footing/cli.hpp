@@ -111,5 +111,6 @@ Action add_simulate(CLI::App& app);
 Action add_serve(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_plot(CLI::App& app);
+Action add_stand(CLI::App& app);
 
 }  // namespace footing::cli
