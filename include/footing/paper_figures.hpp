@@ -22,14 +22,14 @@ struct SweepFigureData {
 
 /// One interval of a stand report (`footing stand`): q from `from` to `to` (m), whether the robot
 /// holds there and why not, and μ*'s extremes over it (NaN where null).
-struct StandInterval {
+struct StandBand {
   double from = 0, to = 0;
   bool holds = false;
   std::string reason;  ///< empty where holds or where the report gives none
   double mu_star_min = 0, mu_star_max = 0;
 };
 struct StandFigureData {
-  std::vector<StandInterval> intervals;
+  std::vector<StandBand> intervals;
   std::optional<double> mu;  ///< the configured μ, where the report gives one
 };
 

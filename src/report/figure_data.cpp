@@ -318,7 +318,7 @@ StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
     const auto& j = list[i];
     const std::string where = fmt::format("intervals[{}]", i);
     if (!j.is_object()) throw InputError(name, 0, where, "must be an object");
-    StandInterval s;
+    StandBand s;
     s.from = number_at(j, "from", where, name, true);
     s.to = number_at(j, "to", where, name, true);
     s.holds = flag_at(j, "holds", where, name, true);

@@ -384,7 +384,7 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   const std::optional<double> mu = o.mu ? o.mu : d.mu ? d.mu : configured_mu(o);
   double qlo = d.intervals.front().from, qhi = d.intervals.front().to;
   std::vector<double> all;
-  for (const StandInterval& s : d.intervals) {
+  for (const StandBand& s : d.intervals) {
     qlo = std::min(qlo, s.from), qhi = std::max(qhi, s.to);
     all.push_back(s.mu_star_min), all.push_back(s.mu_star_max);
   }
@@ -394,7 +394,7 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   static const char* kReasonColours[] = {kVermilion, kPurple, kOrange, kSky, kGrey};
   std::map<std::string, std::size_t> reason_index;
   std::vector<std::string> reasons;
-  for (const StandInterval& s : d.intervals)
+  for (const StandBand& s : d.intervals)
     if (!s.holds && !reason_index.count(s.reason)) {
       reason_index[s.reason] = std::min<std::size_t>(reasons.size(), 4);
       reasons.push_back(s.reason);
@@ -412,7 +412,7 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   if (mu) legend.push_back({mu_text(*mu), mu_pen});
   Page page(o.width_mm, x, {y}, {0.55 * o.width_mm * kPtPerMm}, legend);
   const Frame& f = page.frame(0);
-  for (const StandInterval& s : d.intervals) {
+  for (const StandBand& s : d.intervals) {
     const std::string colour = s.holds ? kGreen : kReasonColours[reason_index[s.reason]];
     page.band(s.from, s.to, colour, 0.22, s.holds ? "holds" : "does-not-hold");
     if (std::isfinite(s.mu_star_min) && std::isfinite(s.mu_star_max)) {
