@@ -1,5 +1,6 @@
 // Stage `pose_derivatives`: β(q) is defined implicitly by the second contact's constraint
 // F(q, β) = 0 with foot A at (q, h(q)); the one kinematics (kinematics.hpp) differentiates it.
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -74,9 +75,19 @@ std::optional<PoseDerivatives> derivatives(const Model& m, std::span<const Piece
           ((c.point_W - pose.hips_W[0]).norm() < 1e-9 ? r.hip_B(kFootA) : r.hip_B(kFootB)) - tipA;
     w = to_world(rel_contact);
     const double x = c.point_W.x();
-    const auto jP = kinematics::graph_jet(t, pieces_about(t, near, x, fetched), x, known);
-    if (!jP) return std::nullopt;
-    F = kinematics::point_on_curve(*jA, *jP, w);
+    const std::span<const Piece> about = pieces_about(t, near, x, fetched);
+    // A vertical face (a step's, a cliff's) is no graph over x: the constraint along the face's
+    // own normal there. Elsewhere the graph's, whose slopes cancel exactly on one straight piece.
+    const auto face = std::find_if(about.begin(), about.end(), [&](const Piece& pc) {
+      return pc.index == c.piece && piece::vertical(pc);
+    });
+    if (face != about.end()) {
+      F = kinematics::point_on_line(*jA, perp((face->p1 - face->p0).normalized()), w);
+    } else {
+      const auto jP = kinematics::graph_jet(t, about, x, known);
+      if (!jP) return std::nullopt;
+      F = kinematics::point_on_curve(*jA, *jP, w);
+    }
   } else {
     // A robot side on a circle: an arc's centre at its radius, or a convex vertex (radius 0).
     Vec2 centre = c.point_W;

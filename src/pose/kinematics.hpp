@@ -26,6 +26,12 @@ inline Partials point_on_curve(const Jet& jA, const Jet& jP, const Vec2& w) {
           -w.y() - jP.d2h * w.y() * w.y() + jP.dh * w.x()};
 }
 
+/// A body point P at world offset w = R(β)·(P − A) from tip A on a straight face of unit normal n
+/// (any direction, vertical included): F = n·(p_A(q) + w − X₀), X₀ a point of the face.
+inline Partials point_on_line(const Jet& jA, const Vec2& n, const Vec2& w) {
+  return {n.x() + n.y() * jA.dh, n.dot(perp(w)), n.y() * jA.d2h, 0.0, -n.dot(w)};
+}
+
 /// A robot side resting on a circle of centre C (an arc, or a convex vertex of radius 0):
 /// F = n(β)·(C − p_A(q)) − const, n the side's unit normal, dn/dβ = perp(n); D = C − p_A.
 /// The constant (the side's offset and the radius) drops out of every derivative.

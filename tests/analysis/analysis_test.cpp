@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <new>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "footing/scenario.hpp"
+#include "support/differences.hpp"
 #include "support/examples.hpp"
 #include "support/tolerances.hpp"
 
@@ -120,6 +122,59 @@ TEST(Potential, DerivativesMatchTheRestPoseAlongQ) {
     EXPECT_NEAR(*a.d2V, mg * (yp - 2 * y0 + ym) / (h * h), 1e-3 * std::max(1.0, std::abs(*a.d2V)))
         << name;
   }
+}
+
+// A tip pressed against a vertical face slides along it (docs/model.md §8): V′ and V″ are those of
+// m·g·y_G of the rest pose itself, on a step up (the face looks back at the robot), a deep step
+// down (the face looks forward, tip B caught under its edge) and random polylines with vertical
+// faces, both ways.
+TEST(Potential, TipOnAVerticalFaceSlidesAlongIt) {
+  std::vector<std::vector<Vec2>> profiles = {{{-1.0, 0.0}, {0.2, 0.0}, {0.2, 0.05}, {1.0, 0.05}},
+                                             {{-1.0, 0.3}, {0.0, 0.3}, {0.0, 0.0}, {1.0, 0.0}}};
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 6; ++k) {
+    std::vector<Vec2> pts{{-1.0, 0.0}};
+    while (pts.back().x() < 1.0) {
+      const Vec2 last = pts.back();
+      if (unit(rng) < 0.6) {
+        const double rise = (unit(rng) < 0.5 ? -1 : 1) * (0.02 + 0.25 * unit(rng));
+        pts.push_back({last.x(), last.y() + rise});
+      }
+      pts.push_back(
+          {pts.back().x() + 0.08 + 0.3 * unit(rng), pts.back().y() + 0.1 * (unit(rng) - 0.5)});
+    }
+    profiles.push_back(pts);
+  }
+  std::array<int, 2> checked{};  // faces looking back (n_x < 0), forward (n_x > 0)
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
+    ModelSpec s;
+    s.robot.spine_length = 0.30;
+    s.robot.leg_lengths = {0.10, 0.12};
+    s.terrain = PolylineSpec{profiles[k]};
+    const Model m = compile(s);
+    const double mg = m.weight();
+    const auto y_G = [&m](double q) {
+      Workspace w;
+      return analyze(m, w, q).pose.com_W.y();
+    };
+    Workspace ws;
+    for (double q = profiles[k].front().x() + 0.01; q < profiles[k].back().x(); q += 0.0031) {
+      const Analysis a = analyze(m, ws, q);
+      if (a.pose.status != PoseStatus::ok) continue;
+      const Contact& c = a.pose.contacts[1];
+      if (c.feature != Feature::B_tip || c.on_vertex || c.normal_W.y() != 0.0) continue;
+      if (!test::same_contacts(m, ws, q)) continue;
+      const std::string where = fmt::format("profile {} q = {}", k, q);
+      ASSERT_TRUE(a.dV && a.d2V) << where;
+      const test::Difference d1 = test::first(y_G, q), d2 = test::second(y_G, q);
+      EXPECT_LE(std::abs(*a.dV - mg * d1.value), mg * d1.bound) << where << " V′ " << *a.dV;
+      EXPECT_LE(std::abs(*a.d2V - mg * d2.value), mg * d2.bound) << where << " V″ " << *a.d2V;
+      ++checked[c.normal_W.x() > 0 ? 1 : 0];
+    }
+  }
+  EXPECT_GT(checked[0], 10);
+  EXPECT_GT(checked[1], 10);
 }
 
 // The derivatives read from the rest pose's pieces are those of a fresh fetch, on every example
