@@ -10,6 +10,7 @@
 
 #include <array>
 #include <optional>
+#include <string_view>
 
 #include "footing/geometry.hpp"
 #include "footing/model.hpp"
@@ -271,6 +272,11 @@ struct Statics {
   // Item 7 (docs/model.md §8 `critical_tilt` = [down, up]).
   std::optional<double> critical_tilt_down, critical_tilt_up;  ///< rad
 };
+
+/// Why the forces are what they are when the two contacts are one point (ParticularKind
+/// coincident or none, docs/model.md §8): no contact force has a lever about it, so equilibrium
+/// needs the weight's line through it. Empty when the contacts are two points.
+std::string_view one_point_note(ParticularKind kind);
 
 /// Stage `statics` for a pose with status ok (throws std::invalid_argument otherwise, or for a
 /// negative or non-finite coefficient).

@@ -159,6 +159,8 @@ ojson to_json(const Model& model, const Analysis& a) {
     return j;
   }
   const Statics& s = *a.statics;
+  if (const std::string_view note = one_point_note(s.particular_kind); !note.empty())
+    j["message"] = fmt::format("{}; {}", describe(a.pose), note);
   ojson st;
   ojson vertical;
   vertical["forces"] =
@@ -215,6 +217,8 @@ std::string to_table(const Model& m, const Analysis& a) {
                           nb, tb));
   };
   s += "\nStatics (weight m·g = " + fmt::format("{:g} N, μ = {})\n", m.weight(), pair(st.mu));
+  if (const std::string_view note = one_point_note(st.particular_kind); !note.empty())
+    row("one contact point", std::string(note));
   if (st.vertical_defined && st.particular)
     force_row("vertical (lever rule) forces", *st.particular);
   row("friction the vertical solution needs", val(st.vertical_mu_required, ""));

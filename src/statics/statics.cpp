@@ -56,6 +56,21 @@ std::optional<Foot> leg_of(Feature f) {
   return std::nullopt;
 }
 
+std::string_view one_point_note(ParticularKind kind) {
+  switch (kind) {
+    case ParticularKind::coincident:
+      return "the second contact is foot A's own point: no contact force has a lever about it; "
+             "the weight's line passes through it";
+    case ParticularKind::none:
+      return "the second contact is foot A's own point: no contact force has a lever about it "
+             "and the weight's line misses it, so no friction holds";
+    case ParticularKind::vertical:
+    case ParticularKind::min_norm:
+      break;
+  }
+  return {};
+}
+
 Statics statics(const Model& model, const Pose& pose, const StaticsOptions& options) {
   Statics s;
   s.mu = options.mu

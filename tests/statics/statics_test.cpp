@@ -744,6 +744,49 @@ TEST(StaticsDegenerate, CoincidentContactPoints) {
   EXPECT_NEAR(*support_margin(si, 0.1), -0.1, kClosedFormTol);
 }
 
+// Foot A in the corner where a disc meets the ground, leg A standing against the disc: the disc's
+// tangent at its foot is vertical, so with leg B shorter the nose comes down on leg A itself at
+// β = 0 (B's tip is still 2 cm above the ground, the next disc a metre away). The second contact
+// is foot A's own point (docs/model.md §8): equilibrium only with G above it.
+TEST(StaticsDegenerate, LegATangentToADiscAtItsOwnFootHasNoLever) {
+  for (const double along : {0.0, -0.15}) {  // G at x = 0.1 (off the point), at x = −0.05 (on it)
+    ModelSpec spec;
+    spec.robot.spine_length = 0.30;
+    spec.robot.leg_lengths = {0.12, 0.10};
+    spec.robot.com_offset = {along, 0.0};
+    spec.terrain = CylindersSpec{0.05, 1.0, {}};
+    const Model model = compile(spec);
+    Workspace ws;
+    const Pose pose = rest_pose(model, ws, -0.05);
+    ASSERT_EQ(pose.status, PoseStatus::ok);
+    EXPECT_EQ(pose.pitch, 0.0);
+    EXPECT_EQ(pose.contacts[1].feature, Feature::A_leg);
+    ASSERT_EQ(pose.contacts[1].point_W, pose.contacts[0].point_W);
+    EXPECT_NEAR(pose.com_W.x(), 0.1 + along, kClosedFormTol);
+    const Statics st = statics(model, pose);
+    EXPECT_FALSE(st.vertical_defined);
+    EXPECT_FALSE(st.vertical_mu_required);
+    if (along == 0.0) {
+      EXPECT_EQ(st.particular_kind, ParticularKind::none);
+      EXPECT_FALSE(st.feasible);
+      EXPECT_FALSE(st.mu_star);
+      EXPECT_FALSE(st.mu_star_forces);
+      EXPECT_NE(one_point_note(st.particular_kind).find("misses"), std::string_view::npos);
+    } else {
+      // The weight's line through the corner, whose cone holds the weight frictionless.
+      EXPECT_EQ(st.particular_kind, ParticularKind::coincident);
+      EXPECT_TRUE(st.feasible);
+      ASSERT_TRUE(st.mu_star && st.mu_star_forces);
+      EXPECT_EQ((*st.mu_star)[0], 0.0);
+      EXPECT_LT(equilibrium_residual(statics_problem(model, pose, st.mu), *st.mu_star_forces),
+                kEquilibriumTol);
+      EXPECT_NE(one_point_note(st.particular_kind).find("passes"), std::string_view::npos);
+    }
+  }
+  EXPECT_TRUE(one_point_note(ParticularKind::vertical).empty());
+  EXPECT_TRUE(one_point_note(ParticularKind::min_norm).empty());
+}
+
 TEST(StaticsDegenerate, CornerContacts) {
   // Foot A in a concave corner (floor, wall on its left), foot B on the floor, same height.
   const double mg = 9.81, mu = 0.25;
