@@ -1,6 +1,7 @@
 // The hybrid simulation (docs/model.md §5): sliding phases with fixed slip signs integrated with
 // dense output, the events of a named table located by bisection, and the static test at rest.
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <functional>
@@ -9,6 +10,7 @@
 #include "footing/dynamics.hpp"
 #include "footing/statics.hpp"
 #include "numeric/text.hpp"
+#include "pose/kinematics.hpp"
 #include "terrain/piece_geometry.hpp"
 
 namespace footing {
@@ -65,6 +67,61 @@ Pose static_pose(const Model& m, const Kinematics& k) {
   return p;
 }
 
+// B's branch with the pitch as its coordinate, for the motion near the branch's end: there
+// F_β → 0, β′ and M(q) grow without bound and q̇ → 0 (q* − q shrinks like (t* − t)²), while β moves
+// at a finite rate through the fold and F_β(β) has a simple root. q(β) solves F(q, β) = 0 by
+// Newton's method on q (F_q = h′_A − h′_B, away from 0 at a fold where F_ββ is not); the
+// derivatives are along β (β′ = 1), so sliding_dynamics returns β̈ and energy() uses β̇.
+constexpr double kChartWindow = 0.5;  // terrain fetched about each tip, m
+std::optional<Kinematics> pitch_chart(const Model& m, double beta, double q_guess,
+                                      std::vector<Piece>& scratch) {
+  const Terrain& t = *m.terrain;
+  const Robot& r = m.robot;
+  const Vec2 w = rotate(r.tip_B(kFootB) - r.tip_B(kFootA), beta);
+  const auto jet = [&](double x) -> std::optional<Jet> {
+    if (!(x >= t.x_min() && x <= t.x_max())) return std::nullopt;
+    t.pieces(x - kChartWindow, x + kChartWindow, scratch);
+    return kinematics::graph_jet(t, scratch, x);
+  };
+  double q = q_guess;
+  std::optional<Jet> jA, jB;
+  bool converged = false;
+  for (int i = 0; i < 60 && !converged; ++i) {
+    jA = jet(q), jB = jet(q + w.x());
+    if (!jA || !jB) return std::nullopt;
+    const double F = jA->h + w.y() - jB->h, F_q = jA->dh - jB->dh;
+    if (F_q == 0.0 || !std::isfinite(F_q)) return std::nullopt;
+    q -= F / F_q;
+    converged = std::abs(F / F_q) <= 1e-15 * std::max(1.0, std::abs(q));
+  }
+  if (!converged) return std::nullopt;
+  jA = jet(q), jB = jet(q + w.x());
+  if (!jA || !jB) return std::nullopt;
+  const kinematics::Partials F = kinematics::point_on_curve(*jA, *jB, w);
+  // q_β = −F_β/F_q and q_ββ = −(F_ββ + 2F_qβ·q_β + F_qq·q_β²)/F_q: pitch_slopes with the roles of
+  // q and β exchanged.
+  const auto [q_b, q_bb] = kinematics::pitch_slopes({F.b, F.q, F.bb, F.qb, F.qq});
+  const Vec2 g = rotate(r.com_B() - r.tip_B(kFootA), beta), dp_A(1.0, jA->dh);
+  Kinematics k;
+  k.q = q;
+  k.pitch = beta;
+  k.p_A = {q, jA->h};
+  k.p_B = k.p_A + w;
+  k.com = k.p_A + g;
+  k.t_A = Vec2(1.0, jA->dh).normalized();
+  k.t_B = Vec2(1.0, jB->dh).normalized();
+  k.n_A = perp(k.t_A);
+  k.n_B = perp(k.t_B);
+  k.F_beta = F.b;
+  k.dpitch = 1.0;
+  k.d2pitch = 0.0;
+  k.dp_A = dp_A * q_b;
+  k.dp_B = k.dp_A + perp(w);
+  k.dcom = k.dp_A + perp(g);
+  k.d2com = dp_A * q_bb + Vec2(0.0, jA->d2h * q_b * q_b) - g;
+  return k;
+}
+
 class Simulator {
  public:
   Simulator(const Model& m, double t_end, double every, const DynamicsOptions& o)
@@ -105,6 +162,14 @@ class Simulator {
   // One slot's value at a state.
   double value_at(const State& x, std::size_t i);
   bool phase(double& t, State& x, int dir);
+  // Keeps (t, x) as the place the end of B's branch is integrated from along β, where the branch
+  // in q is well conditioned.
+  void keep_chart_point(double t, const State& x);
+  // The end of B's branch along β from the chart point, searched up to t_limit: the fold's time
+  // and its sample. nullopt when no fold is found there.
+  std::optional<SimulationSample> fold_along_pitch(double t_limit);
+  // Reports B's jump, found in q at (t, x), at the fold along β where that finds it.
+  void jump(double& t, State& x, const char* detail);
   // Reports the event of slot i at (t, x), reached within a phase; true to go on with a new phase.
   bool reached(std::size_t i, double t, State& x);
 
@@ -120,7 +185,112 @@ class Simulator {
   std::vector<Piece> pieces_;  // scratch: the terrain near the tips
   std::vector<Piece> reach_;   // scratch: the terrain within a phase's reach
   std::vector<Vertex> vertices_;
+  struct ChartPoint {
+    double t = 0, pitch = 0, pitch_rate = 0;  // s, rad, rad/s
+    double q = 0;
+    std::array<int, 2> slip{};
+  };
+  std::optional<ChartPoint> chart_;
 };
+
+// A tip this close to a vertex or an end of the terrain where the branch is lost has reached it,
+// m: the contact points' accuracy (docs/model.md §3).
+constexpr double kReachTol = 1e-10;
+// |β′|·L_AB up to which the branch in q is well conditioned (M(q) and the rounding of the
+// one-coordinate system grow like β′²).
+constexpr double kWellConditioned = 10.0;
+// Steps of the integration along β to the fold, s: its RK4 error is far below the event
+// tolerance.
+constexpr double kFoldStepMax = 1e-5, kFoldStepMin = 1e-8;
+
+void Simulator::keep_chart_point(double t, const State& x) {
+  const auto k = kin(x[0]);
+  if (!k || !(std::abs(k->dpitch) * m_.robot.tip_distance() <= kWellConditioned)) return;
+  chart_ = ChartPoint{t, k->pitch, k->dpitch * x[1], x[0], slip_};
+}
+
+std::optional<SimulationSample> Simulator::fold_along_pitch(double t_limit) {
+  if (!chart_) return std::nullopt;
+  const ChartPoint c = *chart_;
+  using Y = std::array<double, 2>;  // β, β̇
+  double q_guess = c.q;
+  const auto at = [&](double beta) {
+    auto k = pitch_chart(m_, beta, q_guess, pieces_);
+    if (k) q_guess = k->q;
+    return k;
+  };
+  const auto accel = [&](const Y& y) -> std::optional<Y> {
+    const auto k = at(y[0]);
+    if (!k) return std::nullopt;
+    const Sliding sl = sliding_dynamics(m_, *k, y[1], c.slip);
+    if (!sl.solvable) return std::nullopt;
+    return Y{y[1], sl.qdd};
+  };
+  const auto rk4 = [&](const Y& y, double h) -> std::optional<Y> {
+    const auto k1 = accel(y);
+    if (!k1) return std::nullopt;
+    const auto k2 = accel({y[0] + 0.5 * h * (*k1)[0], y[1] + 0.5 * h * (*k1)[1]});
+    if (!k2) return std::nullopt;
+    const auto k3 = accel({y[0] + 0.5 * h * (*k2)[0], y[1] + 0.5 * h * (*k2)[1]});
+    if (!k3) return std::nullopt;
+    const auto k4 = accel({y[0] + h * (*k3)[0], y[1] + h * (*k3)[1]});
+    if (!k4) return std::nullopt;
+    return Y{y[0] + h / 6 * ((*k1)[0] + 2 * (*k2)[0] + 2 * (*k3)[0] + (*k4)[0]),
+             y[1] + h / 6 * ((*k1)[1] + 2 * (*k2)[1] + 2 * (*k3)[1] + (*k4)[1])};
+  };
+  const auto k0 = at(c.pitch);
+  if (!k0 || k0->F_beta == 0.0) return std::nullopt;
+  const bool s0 = k0->F_beta > 0;
+  // Past the fold F_β has the other sign (or the chart has no q there).
+  const auto past = [&](const std::optional<Y>& y) {
+    if (!y) return true;
+    const auto k = at((*y)[0]);
+    return !k || (k->F_beta > 0) != s0;
+  };
+  const double h = std::clamp((t_limit - c.t) / 64, kFoldStepMin, kFoldStepMax);
+  Y y{c.pitch, c.pitch_rate};
+  for (double t = c.t; t < t_limit + h;) {
+    const auto next = rk4(y, h);
+    if (!past(next)) {
+      y = *next, t += h;
+      continue;
+    }
+    double lo = 0, hi = h;
+    while (hi - lo > opt_.event_tol && lo < 0.5 * (lo + hi) && 0.5 * (lo + hi) < hi) {
+      const double mid = 0.5 * (lo + hi);
+      (past(rk4(y, mid)) ? hi : lo) = mid;
+    }
+    const auto end = rk4(y, lo);
+    if (!end) return std::nullopt;
+    const auto k = at((*end)[0]);
+    if (!k) return std::nullopt;
+    SimulationSample s;
+    s.t = t + lo;
+    s.q = k->q;
+    s.v = k->dp_A.x() * (*end)[1];  // q̇ = q_β·β̇
+    s.energy = energy(m_, *k, (*end)[1]);
+    s.normal_forces = sliding_dynamics(m_, *k, (*end)[1], c.slip).normal;
+    return s;
+  }
+  return std::nullopt;
+}
+
+void Simulator::jump(double& t, State& x, const char* detail) {
+  // The fold is searched as far past the place found in q as that is from the chart point.
+  const auto fold = chart_ ? fold_along_pitch(t + (t - chart_->t) + 1e-6) : std::nullopt;
+  if (fold) {
+    t = fold->t;
+    x = {fold->q, fold->v};
+    if (t > last_sample_t_) {
+      sim_.samples.push_back(*fold);
+      last_sample_t_ = t;
+    }
+  } else if (t > last_sample_t_) {
+    sample(t, x, false);
+  }
+  event(t, EventKind::jump, detail);
+  finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
+}
 
 void Simulator::sample(double t, const State& x, bool stuck,
                        const std::optional<std::array<double, 2>>& normal) {
@@ -146,6 +316,8 @@ void Simulator::watch_from(double q) {
   vertices_.clear();
   piece::vertices_between(*m_.terrain, reach_, vertices_);
   for (const Vertex& v : vertices_) {
+    // The top of a polyline's end cliff is the terrain's end, watched by its own slot.
+    if (v.point.x() <= m_.terrain->x_min() || v.point.x() >= m_.terrain->x_max()) continue;
     slots_.push_back({Watch::vertex_A, v.point.x()});
     slots_.push_back({Watch::vertex_B, v.point.x()});
   }
@@ -203,6 +375,10 @@ bool Simulator::reached(std::size_t i, double t, State& x) {
     event(t, EventKind::stop, "q̇ = 0");
     return true;
   }
+  if (s.watch == Watch::branch_end) {
+    jump(t, x, "the circle about A is tangent to the terrain at B");
+    return false;
+  }
   sample(t, x, false);
   switch (s.watch) {
     case Watch::lift_off_A:
@@ -211,10 +387,6 @@ bool Simulator::reached(std::size_t i, double t, State& x) {
           t, EventKind::lift_off,
           s.watch == Watch::lift_off_A ? "N_A = 0: foot A lifts off" : "N_B = 0: foot B lifts off");
       finish(SimulationStatus::lift_off, "a foot lifts off: the one-coordinate model ends");
-      return false;
-    case Watch::branch_end:
-      event(t, EventKind::jump, "the circle about A is tangent to the terrain at B");
-      finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
       return false;
     case Watch::slip_B:
       event(t, EventKind::slide, "tip B's slip reverses");
@@ -227,6 +399,7 @@ bool Simulator::reached(std::size_t i, double t, State& x) {
       finish(SimulationStatus::vertex, "a tip reaches a non-smooth point of the terrain");
       return false;
     case Watch::stop:
+    case Watch::branch_end:
     case Watch::terrain_lo:
     case Watch::terrain_hi:
       break;
@@ -247,6 +420,7 @@ bool Simulator::phase(double& t, State& x, int dir) {
   };
   (void)kin(x[0]);  // the branch at the phase's start guesses the next pitch
   watch_from(x[0]);
+  keep_chart_point(t, x);
   auto stepper =
       ode::make_dense_output(opt_.atol, opt_.rtol, opt_.max_step, ode::runge_kutta_dopri5<State>());
   stepper.initialize(x, t, std::min(1e-4, opt_.max_step));
@@ -274,8 +448,21 @@ bool Simulator::phase(double& t, State& x, int dir) {
       }
       t = at;
       x = from;
-      event(t, EventKind::jump, "tip B cannot stay on the terrain (its branch ends)");
-      finish(SimulationStatus::jump, "tip B would jump: the one-coordinate model ends");
+      // The branch is also lost where a tip passes a vertex or an end of the terrain: a tip
+      // within a few such steps of one has reached it.
+      if (const auto k = kin(x[0])) {
+        const double reach =
+            4 * step * std::max(std::abs(k->dp_A.x()), std::abs(k->dp_B.x())) * std::abs(x[1]) +
+            kReachTol;
+        std::vector<double> g;
+        values_at(x, g);
+        for (std::size_t i = kFixedSlots; i < slots_.size(); ++i)
+          if (std::abs(g[i]) <= reach) {
+            reached(i, t, x);
+            return true;
+          }
+      }
+      jump(t, x, "tip B cannot stay on the terrain (its branch ends)");
       return true;
     };
     try {
@@ -292,6 +479,7 @@ bool Simulator::phase(double& t, State& x, int dir) {
       if (branch_ends(state_at(t0), t0, t1 - t0)) return false;
       continue;
     }
+    keep_chart_point(t1, stepper.current_state());
     // The earliest event function to change sign in the step, located by bisection on the
     // dense output.
     double te = std::numeric_limits<double>::infinity();

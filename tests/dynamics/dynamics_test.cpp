@@ -1397,8 +1397,20 @@ TEST(Events, JumpAtTheEndOfBsBranchAtTheReferenceTime) {
   EXPECT_EQ(sim.status, SimulationStatus::jump) << describe(sim);
   expect_same_events(sim, ref);
   ASSERT_FALSE(sim.samples.empty());
-  EXPECT_NEAR(sim.samples.back().t, ref.events[1].second, kEventTimeTol);
   EXPECT_NEAR(sim.samples.back().q, pose_of(b, h, ref.final).q, 1e-6);
+  // To 1e-9 s (docs/model.md §5) against the reference at steps of 0.25 and 0.125 ms, whose
+  // difference (RK4: error ∝ dt⁴) bounds the finer one's error.
+  const double t4 = ref_simulate(b, h, start, 0.0, t_end, kReferenceStep / 4).events[1].second;
+  const double t8 = ref_simulate(b, h, start, 0.0, t_end, kReferenceStep / 8).events[1].second;
+  ASSERT_NEAR(t4, t8, 0.01 * kEventExactTol);
+  ASSERT_EQ(sim.events.back().kind, EventKind::jump);
+  EXPECT_NEAR(sim.events.back().t, t8, kEventExactTol);
+  record("jump_time_error_s", std::abs(sim.events.back().t - t8));
+  // The jump is sampled at the fold: q̇ = 0 there, and T + V is still the start's (frictionless).
+  EXPECT_EQ(sim.samples.back().t, sim.events.back().t);
+  EXPECT_NEAR(sim.samples.back().v, 0.0, 1e-9);
+  EXPECT_NEAR(sim.samples.back().energy, sim.samples.front().energy,
+              kEnergyDriftTol * std::abs(sim.samples.front().energy));
 }
 
 // The same fold with loose tolerances and steps up to 0.2 s: a step whose stages pass the end of
@@ -1485,6 +1497,32 @@ TEST(Events, VertexWhenATipReachesAPolylineKink) {
       const double q = cs.q0 + cs.v0 * s.t + 0.5 * cs.a * s.t * s.t;
       EXPECT_NEAR(s.q, q, kDynamicsTol * std::max(1.0, std::abs(q))) << "t = " << s.t;
     }
+  }
+}
+
+// Frictionless at a constant speed v0 on the treads of examples/step.yaml, both tips level and
+// L_AB apart: a tip reaches the step's face or an end of the terrain at a closed-form time. Past
+// any of them the branch has no pitch, so each must be reported as what it is, not as B's jump.
+TEST(Events, ATipReachingAStepOrTheTerrainsEndOnAFlatTreadIsNoJump) {
+  const ModelSpec spec =
+      make_spec(PolylineSpec{{{-1.0, 0.0}, {0.2, 0.0}, {0.2, 0.05}, {1.0, 0.05}}}, 0.30,
+                {0.10, 0.10}, 1.0, 0.0075, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0});
+  const Model model = compile(spec);
+  const double L = 0.30;  // equal legs: L_AB = Ls
+  struct Case {
+    double q0, v0;
+    SimulationStatus status;
+    double distance;  // travelled by foot A until the event
+  };
+  for (const Case& c : {Case{0.3, 2.0, SimulationStatus::terrain_end, 1.0 - L - 0.3},
+                        Case{-0.5, -2.0, SimulationStatus::terrain_end, 0.5},
+                        Case{-0.7, 2.0, SimulationStatus::vertex, 0.2 - L + 0.7},
+                        Case{0.6, -2.0, SimulationStatus::vertex, 0.4}}) {
+    const Simulation sim = simulate(model, c.q0, c.v0, 1.0, 0.05);
+    SCOPED_TRACE(describe(sim));
+    EXPECT_EQ(sim.status, c.status);
+    ASSERT_FALSE(sim.events.empty());
+    EXPECT_NEAR(sim.events.back().t, c.distance / std::abs(c.v0), kEventExactTol);
   }
 }
 
