@@ -69,6 +69,8 @@ void remove_output_files_on_signals();
 /// interval) and integration steps of the largest size (t_end / dynamics.max_step).
 inline constexpr double kMaxSampleIntervals = 1e6;
 inline constexpr double kMaxSimulationSteps = 1e6;
+/// A map's values M (--vary KEY=FROM:TO:M): one model is compiled and kept per value.
+inline constexpr long kMaxMapValues = 10'000;
 
 /// Why a simulation of `t_end` s sampled every `every` s is refused, or nothing.
 std::optional<std::string> too_many_samples(double t_end, double every);

@@ -52,6 +52,11 @@ Action add_map(CLI::App& app) {
     const std::string key = o->vary.substr(0, eq);
     const Range qr = parse_option("--q", o->q, parse_range);
     const Range vr = parse_option("--vary", o->vary.substr(eq + 1), parse_range);
+    // The map compiles and keeps one model per value before it computes any point.
+    if (vr.count > kMaxMapValues)
+      throw InputError("--vary " + o->vary, 0, "--vary",
+                       fmt::format("M = {} values; at most {} (the map values limit, docs/cli.md)",
+                                   vr.count, kMaxMapValues));
     const Shard shard = parse_option("--shard", o->shard, parse_shard);
     if (ext == ".svg" && shard.count != 1)
       throw InputError("--shard " + o->shard, 0, "--shard", "an SVG map cannot be sharded");

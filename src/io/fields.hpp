@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "footing/error.hpp"
 #include "footing/model.hpp"
 
 namespace footing::detail {
@@ -17,5 +18,13 @@ bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::
 
 /// The scenario key nearest to `key`, for "did you mean" messages.
 std::string nearest_field(const std::string& key);
+
+/// Why an indexed key KEY[i] with i not 0 or 1 is refused when KEY is a pair; empty otherwise.
+std::string pair_index_rule(const std::string& key);
+
+/// The rule of a SpecError from compile() as the user reads it, for the key `at` it is reported
+/// against and the text the user gave there (empty: none): an angle given in degrees quoted in
+/// degrees, one in radians told so.
+std::string compile_rule(const SpecError& e, const std::string& at, const std::string& given);
 
 }  // namespace footing::detail

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -20,6 +21,7 @@
 #include "io/limits.hpp"
 #include "io/polyline_csv.hpp"
 #include "io/yaml_reader.hpp"
+#include "numeric/text.hpp"
 
 namespace footing {
 
@@ -100,6 +102,8 @@ struct Reader {
   }
   // A number for both feet, or [foot A, foot B].
   std::array<double, 2> pair() const {
+    if (key == "robot.com_offset" && !g.node.IsSequence())
+      fail("must be a vector [along, normal] of two numbers (m), not one number");
     if (g.node.IsScalar()) {
       const double v = number();
       return {v, v};
@@ -211,9 +215,11 @@ const std::vector<Field>& fields() {
     add_pair({"robot.friction.static", "pair", "", num(r.mu_static[0]), "",
               "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
              &RobotSpec::mu_static);
-    add_pair({"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
-              "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]."},
-             &RobotSpec::mu_kinetic);
+    add_pair(
+        {"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
+         "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]. When "
+         "only the static coefficient is given, μ_k = min(0.5, μ_s) for each foot."},
+        &RobotSpec::mu_kinetic);
     add({"terrain.type", "text", "", "slope", "",
          "flat, slope, zigzag, zigzag_fourier, sinusoid, cylinders or polyline."},
         {}, [](ModelSpec&, const Reader&) {});
@@ -436,6 +442,8 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
     const std::string base = indexed ? key.substr(0, key.size() - 3) : key;
     const auto pf = std::find_if(fs.begin(), fs.end(),
                                  [&](const Field& f) { return f.doc.key == base && f.pair; });
+    if (const std::string rule = detail::pair_index_rule(key); !indexed && !rule.empty())
+      throw InputError(it->second.source, it->second.line, key, rule);
     if (!indexed || pf == fs.end())
       throw InputError(
           it->second.source, it->second.line, key,
@@ -475,6 +483,15 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
     field->pair(sc.model)[index] = r.number();
     given[key] = g;
   }
+  // Only the static coefficient given: the kinetic one is the default, or μ_s where that is
+  // smaller (μ_k ≤ μ_s).
+  const auto any_given = [&](const std::string& k) {
+    return given.count(k) || given.count(k + "[0]") || given.count(k + "[1]");
+  };
+  if (any_given("robot.friction.static") && !any_given("robot.friction.kinetic"))
+    for (int i = 0; i < 2; ++i)
+      sc.model.robot.mu_kinetic[i] =
+          std::min(RobotSpec{}.mu_kinetic[i], sc.model.robot.mu_static[i]);
   for (auto [key, target] : {std::pair{"dynamics.rtol", &sc.dynamics.rtol},
                              std::pair{"dynamics.atol", &sc.dynamics.atol},
                              std::pair{"dynamics.max_step", &sc.dynamics.max_step}}) {
@@ -514,7 +531,8 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
     if (key == "terrain.phase" && !given.count(key)) key = "terrain.phase_deg";
     if (key.rfind("terrain.points", 0) == 0 && given.count("terrain.file")) key = "terrain.file";
     const auto it = given.find(key);
-    const std::string rule = fmt::format("{} = {}: {}", e.field(), e.value(), e.rule());
+    const std::string rule = detail::compile_rule(
+        e, key, it != given.end() && it->second.node.IsScalar() ? it->second.node.Scalar() : "");
     // A point read from the CSV file: reported at its own line there.
     if (key == "terrain.file" && !csv.lines.empty()) {
       std::size_t i = 0;
@@ -595,6 +613,29 @@ bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::
 }
 
 std::string nearest_field(const std::string& key) { return nearest_key(key); }
+
+std::string pair_index_rule(const std::string& key) {
+  const auto open = key.find('[');
+  if (open == std::string::npos || key.back() != ']') return {};
+  const std::string stem = key.substr(0, open);
+  const auto& fs = fields();
+  if (std::none_of(fs.begin(), fs.end(),
+                   [&](const Field& f) { return f.doc.key == stem && f.pair; }))
+    return {};
+  return fmt::format("the index must be 0 (foot A) or 1 (foot B): {} is a pair", stem);
+}
+
+std::string compile_rule(const SpecError& e, const std::string& at, const std::string& given) {
+  if (e.field() == "terrain.angle" && !given.empty()) {
+    if (at == "terrain.angle_deg") return fmt::format("{} = {}°: {}", at, excerpt(given), e.rule());
+    if (const double v = std::strtod(e.value().c_str(), nullptr); std::isfinite(v))
+      return fmt::format(
+          "{} = {}: {} (terrain.angle is in radians: {} rad is {}°; terrain.angle_deg takes "
+          "degrees)",
+          e.field(), e.value(), e.rule(), e.value(), numeric::general(v / kDeg, 6));
+  }
+  return fmt::format("{} = {}: {}", e.field(), e.value(), e.rule());
+}
 
 }  // namespace detail
 

@@ -19,6 +19,8 @@ void set_field(ModelSpec& spec, const std::string& key, double value, const std:
   const bool indexed = key.size() > 3 && key[key.size() - 3] == '[' && key.back() == ']' &&
                        (key[key.size() - 2] == '0' || key[key.size() - 2] == '1');
   const std::string base = indexed ? key.substr(0, key.size() - 3) : key;
+  if (const std::string rule = detail::pair_index_rule(key); !indexed && !rule.empty())
+    throw InputError(src, 0, key, rule);
   ModelSpec changed = spec;
   if (!detail::apply_field(changed, base, indexed ? key[key.size() - 2] - '0' : -1, text, src))
     throw InputError(src, 0, key,
@@ -32,7 +34,7 @@ void set_field(ModelSpec& spec, const std::string& key, double value, const std:
     if (at == "terrain.angle" && key != at) at = "terrain.angle_deg";
     if (at == "terrain.phase" && key != at) at = "terrain.phase_deg";
     if (at.rfind("terrain.points", 0) == 0 && key == "terrain.file") at = "terrain.file";
-    throw InputError(src, 0, at, fmt::format("{} = {}: {}", e.field(), e.value(), e.rule()));
+    throw InputError(src, 0, at, detail::compile_rule(e, at, text));
   }
   spec = std::move(changed);
 }

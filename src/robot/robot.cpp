@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <variant>
 
 #include "footing/error.hpp"
 #include "footing/model.hpp"
@@ -9,6 +13,14 @@
 #include "robot/validate.hpp"
 
 namespace footing {
+namespace {
+
+// Limits that keep one pose's work bounded (docs/cli.md, "Limits").
+constexpr double kComOffsetSizes = 10;                   // |com_offset| per component, robot sizes
+constexpr double kPeriodsWithinReach = 1e4;              // terrain periods across ±reach of foot A
+constexpr double kGravityMin = 1e-6, kGravityMax = 1e6;  // m/s²
+
+}  // namespace
 
 SpecError::SpecError(std::string field, std::string value, std::string rule)
     : std::runtime_error(numeric::text(field, " = ", value, ": ", rule)),
@@ -62,6 +74,16 @@ Robot compile(const RobotSpec& s) {
     finite(idx("com_offset"), s.com_offset[i]);
   }
   if (s.inertia) non_negative("robot.inertia", *s.inertia);
+  // A centre of mass lies within the hull of the robot's mass: far beyond the robot it is a typo,
+  // and the drawings, which frame it, would span that far.
+  const double size = s.spine_length + std::max(s.leg_lengths[0], s.leg_lengths[1]);
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(s.com_offset[i]) > kComOffsetSizes * size)
+      throw SpecError(
+          numeric::text("robot.com_offset[", i, "]"), numeric::shortest(s.com_offset[i]),
+          numeric::text("must be within ", kComOffsetSizes,
+                        " times the robot's size (spine_length + the longer leg = ", size,
+                        " m) of the spine's middle"));
 
   Robot r;
   r.spec_ = s;
@@ -101,9 +123,62 @@ Robot compile(const RobotSpec& s) {
   return r;
 }
 
+namespace {
+
+// The terrain's detail across the robot's reach, which bounds the work of one pose (the terrain
+// detail limit of docs/cli.md): the periods of a periodic terrain within ±reach of foot A, and
+// for the Fourier zig-zag those of its highest harmonic.
+void check_detail_within_reach(const Robot& r, const TerrainSpec& spec) {
+  const auto& rho = r.from_tip_A().distance;
+  const double reach = std::max({rho[0], rho[1], rho[2], r.from_tip_A().com.norm()});
+  struct Period {
+    std::string field;
+    double value, length;
+    std::string what;
+  };
+  const std::optional<Period> p = std::visit(
+      [](const auto& t) -> std::optional<Period> {
+        using T = std::decay_t<decltype(t)>;
+        if constexpr (std::is_same_v<T, ZigzagSpec>)
+          return Period{"terrain.half_base", t.half_base, 2 * t.half_base + t.gap,
+                        "its period 2·half_base + gap"};
+        else if constexpr (std::is_same_v<T, ZigzagFourierSpec>)
+          return Period{"terrain.harmonics", static_cast<double>(t.harmonics),
+                        (2 * t.half_base + t.gap) / t.harmonics,
+                        "the period of its highest harmonic (2·half_base + gap)/harmonics"};
+        else if constexpr (std::is_same_v<T, SinusoidSpec>)
+          return Period{"terrain.period", t.period, t.period, "its period"};
+        else if constexpr (std::is_same_v<T, CylindersSpec>)
+          return t.discs.empty() ? std::optional<Period>(Period{"terrain.radius", t.radius,
+                                                                2 * t.radius + t.gap,
+                                                                "its period 2·radius + gap"})
+                                 : std::nullopt;
+        else
+          return std::nullopt;
+      },
+      spec);
+  if (!p) return;
+  const double periods = 2 * reach / p->length;
+  if (periods <= kPeriodsWithinReach) return;
+  throw SpecError(
+      p->field, numeric::shortest(p->value),
+      numeric::text("the terrain repeats ", numeric::general(periods, 3),
+                    " times across the robot's reach (2 × ", numeric::general(reach, 6), " m) at ",
+                    p->what, " = ", numeric::general(p->length, 6), " m; at most ",
+                    kPeriodsWithinReach, " (the terrain detail limit, docs/cli.md)"));
+}
+
+}  // namespace
+
 Model compile(const ModelSpec& spec) {
   validate::positive("gravity", spec.gravity);
+  // A normal number far from both ends of the doubles: the weight, its moments and the drawings'
+  // scales stay finite and non-zero.
+  if (!(spec.gravity >= kGravityMin && spec.gravity <= kGravityMax))
+    throw SpecError("gravity", numeric::shortest(spec.gravity),
+                    numeric::text("must be in [", kGravityMin, ", ", kGravityMax, "] m/s²"));
   Model m{compile(spec.robot), compile(spec.terrain), spec.gravity};
+  check_detail_within_reach(m.robot, spec.terrain);
   return m;
 }
 

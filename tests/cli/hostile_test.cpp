@@ -112,6 +112,29 @@ TEST(Hostile, EveryReproducerIsOneLineOfBadInput) {
       {"sweep " + write("sweepalias.yaml", "a: &x [*x]\n").string() + " --q 0:0.1:3 --out " +
            (work() / "alias.out.csv").string(),
        {"sweepalias.yaml:1:", "alias"}},
+      // Plausible-looking values whose work would grow without bound, and absurd ones.
+      {"pose --set terrain.type=zigzag --set terrain.half_base=1e-9 --set terrain.gap=0",
+       {"terrain.half_base = 1e-09", "at most 10000 (the terrain detail limit"}},
+      {"sweep --set terrain.type=sinusoid --set terrain.period=1e-7 --q 0:1:3 --out " +
+           (work() / "period.out.csv").string(),
+       {"terrain.period = 1e-07", "the terrain detail limit"}},
+      {"pose --set terrain.type=zigzag_fourier --set terrain.harmonics=10000",
+       {"terrain.harmonics = 10000", "highest harmonic", "the terrain detail limit"}},
+      {"draw --set terrain.type=zigzag --set robot.spine_length=1e6 --out " +
+           (work() / "spine.out.svg").string(),
+       {"robot's reach (2 × 1e+06 m)", "the terrain detail limit"}},
+      {"draw --set robot.com_offset=[1000,0] --out " + (work() / "com.out.svg").string(),
+       {"robot.com_offset[0] = 1000", "within 10 times the robot's size"}},
+      {"draw --set gravity=1e-320 --out " + (work() / "gravity.out.svg").string(),
+       {"gravity = 1e-320", "must be in [1e-06, 1000000]"}},
+      {"map --q 0:0.1:3 --vary robot.mass=1:2:100000000 --out " +
+           (work() / "vary.out.csv").string(),
+       {"--vary", "at most 10000 (the map values limit"}},
+      // Values of the wrong shape, and messages in the user's own terms.
+      {"pose --set robot.com_offset=0.1", {"robot.com_offset:", "a vector [along, normal]"}},
+      {"pose --set robot.leg_lengths[2]=0.1", {"robot.leg_lengths[2]:", "index must be 0"}},
+      {"pose --set terrain.angle_deg=95", {"terrain.angle_deg = 95°", "(-90°, 90°)"}},
+      {"pose --set terrain.angle=25", {"terrain.angle = 25", "in radians", "angle_deg"}},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args.substr(0, 200));

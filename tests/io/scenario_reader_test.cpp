@@ -134,3 +134,41 @@ TEST(ScenarioFile, OnlyARegularFileWithinTheLimitIsRead) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace footing;
+
+// Only μ_s given: μ_k is the default 0.5, or μ_s where that is smaller, foot by foot; given, it is
+// kept (and must not exceed μ_s).
+TEST(ScenarioKeys, KineticFrictionFollowsAStaticOneGivenAlone) {
+  const auto kinetic = [](const std::vector<std::string>& sets) {
+    return load_scenario_text("", "s.yaml", {}, sets).model.robot.mu_kinetic;
+  };
+  EXPECT_EQ(kinetic({"robot.friction.static=0.4"}), (std::array<double, 2>{0.4, 0.4}));
+  EXPECT_EQ(kinetic({"robot.friction.static=0.8"}), (std::array<double, 2>{0.5, 0.5}));
+  EXPECT_EQ(kinetic({"robot.friction.static=[0.3, 0.9]"}), (std::array<double, 2>{0.3, 0.5}));
+  EXPECT_EQ(kinetic({"robot.friction.static[1]=0.2"}), (std::array<double, 2>{0.5, 0.2}));
+  EXPECT_EQ(kinetic({"robot.friction.static=0.4", "robot.friction.kinetic=0.1"}),
+            (std::array<double, 2>{0.1, 0.1}));
+  EXPECT_TRUE(mentions(refused("", {"robot.friction.static=0.4", "robot.friction.kinetic=0.45"}),
+                       "must be <= the static coefficient"));
+}
+
+TEST(ScenarioKeys, AVectorKeyRefusesOneNumberAndAPairKeyAnIndexBeyondOne) {
+  EXPECT_TRUE(mentions(refused("robot: {com_offset: 0.1}\n"), "a vector [along, normal]"));
+  EXPECT_NO_THROW(
+      (void)load_scenario_text("robot: {com_offset: [0.01, 0.02]}\n", "s.yaml", {}, {}));
+  const InputError e = refused("", {"robot.leg_lengths[2]=0.1"});
+  EXPECT_EQ(e.key(), "robot.leg_lengths[2]");
+  EXPECT_TRUE(mentions(e, "the index must be 0 (foot A) or 1 (foot B)"));
+}
+
+TEST(ScenarioKeys, AnAngleOutOfRangeIsReportedInTheUnitsItWasGivenIn) {
+  EXPECT_TRUE(mentions(refused("", {"terrain.angle_deg=95"}), "terrain.angle_deg = 95°: must be"));
+  const InputError rad = refused("", {"terrain.angle=25"});
+  EXPECT_TRUE(mentions(rad, "terrain.angle = 25: must be"));
+  EXPECT_TRUE(mentions(rad, "25 rad is 1432.39°; terrain.angle_deg takes degrees"));
+}
+
+}  // namespace

@@ -153,8 +153,55 @@ TEST(RobotCompile, RejectsNonFiniteComOffsetAndBadInertia) {
   EXPECT_EQ(r.inertia(), 0.0);
 }
 
+TEST(RobotCompile, RejectsACentreOfMassFarBeyondTheRobot) {
+  // Ten robot sizes (spine + longer leg = 0.3 + 0.12 m) either way, and no further.
+  for (int i = 0; i < 2; ++i) {
+    for (double v : {4.3, -4.3, 1000.0})
+      expect_rejected(with([&](RobotSpec& s) { s.com_offset[i] = v; }),
+                      indexed("robot.com_offset", i));
+    for (double v : {4.1, -4.1})
+      EXPECT_NO_THROW((void)compile(with([&](RobotSpec& s) { s.com_offset[i] = v; })));
+  }
+}
+
+// One pose's work grows with the terrain's periods across the robot's reach: more than 10⁴ are
+// refused, naming the terrain's key. The default robot reaches √(0.3² + 0.1²) = 0.316 m from A.
+TEST(ModelCompile, RejectsTerrainDetailBeyondTheLimitAcrossTheRobotsReach) {
+  const double reach = std::sqrt(0.3 * 0.3 + 0.1 * 0.1);
+  const auto field_of = [](const ModelSpec& ms) -> std::string {
+    try {
+      (void)compile(ms);
+    } catch (const SpecError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  const double period = 2 * reach / 1e4;  // exactly at the limit
+  for (const double f : {0.99, 1.01}) {
+    const bool refused = f < 1.0;
+    ModelSpec ms;
+    ms.terrain = SinusoidSpec{0.02, period * f, 0.0, 0.01};
+    EXPECT_EQ(field_of(ms), refused ? "terrain.period" : "") << f;
+    ms.terrain = ZigzagSpec{0.5, period * f / 2, 0.0};
+    EXPECT_EQ(field_of(ms), refused ? "terrain.half_base" : "") << f;
+    ms.terrain = CylindersSpec{period * f / 2, 0.0, {}};
+    EXPECT_EQ(field_of(ms), refused ? "terrain.radius" : "") << f;
+  }
+  ModelSpec ms;
+  ms.terrain = ZigzagFourierSpec{0.5, 0.1, 0.05, 10000};  // highest harmonic: 25 µm
+  EXPECT_EQ(field_of(ms), "terrain.harmonics");
+  ms.terrain = ZigzagFourierSpec{0.5, 0.1, 0.05, 3900};
+  EXPECT_EQ(field_of(ms), "");
+  // A long spine reaches over more periods; on flat ground it has none.
+  ms.robot.spine_length = 1e6;
+  ms.terrain = ZigzagSpec{};
+  EXPECT_EQ(field_of(ms), "terrain.half_base");
+  ms.terrain = FlatSpec{};
+  EXPECT_EQ(field_of(ms), "");
+}
+
 TEST(ModelCompile, RejectsBadGravityAndPassesRobotErrorsThrough) {
-  for (double g : {0.0, -9.81, kNaN}) {
+  for (double g : {0.0, -9.81, kNaN, 1e-320, 1e-7, 2e6, kInf}) {
     ModelSpec ms;
     ms.gravity = g;
     try {

@@ -106,10 +106,10 @@ inline bool children_become(pid_t pid, int n, std::chrono::milliseconds wait) {
   return true;
 }
 
-/// A request that computes for many seconds within every limit: a Fourier zig-zag of 10⁴
-/// harmonics swept over 1000 poses.
+/// A request that computes for many seconds within every limit: a Fourier zig-zag of 3900
+/// harmonics (near the terrain detail limit for the default robot) swept over 1000 poses.
 inline const std::string kSlowRequest = post(
     "/api/sweep",
-    R"({"count": 1000, "base": "default", "set": ["terrain.type=zigzag_fourier", "terrain.harmonics=10000"]})");
+    R"({"count": 1000, "base": "default", "set": ["terrain.type=zigzag_fourier", "terrain.harmonics=3900"]})");
 
 }  // namespace footing::test
