@@ -278,6 +278,10 @@ struct Statics {
 /// needs the weight's line through it. Empty when the contacts are two points.
 std::string_view one_point_note(ParticularKind kind);
 
+/// Why the vertical solution's friction requirement is null: it pulls (a foot would have to
+/// pull), or there is no vertical solution (the contacts share an x). Empty when it exists.
+std::string_view no_vertical_requirement(const Statics& s);
+
 /// Stage `statics` for a pose with status ok (throws std::invalid_argument otherwise, or for a
 /// negative or non-finite coefficient).
 Statics statics(const Model& model, const Pose& pose, const StaticsOptions& options = {});

@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "footing/sweep.hpp"
@@ -21,9 +22,20 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-nlohmann::ordered_json xy(const Vec2& v) { return nlohmann::ordered_json::array({v.x(), v.y()}); }
+// A number as written: −0 as 0 (x + 0.0 is +0 for x = ±0), and in a fixed-point text a value
+// that rounds to zero at `decimals` as 0 too, never "-0.000000".
+double unsigned_zero(double v) { return v + 0.0; }
+double shown(double v, int decimals) {
+  return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;
+}
 
-std::string fmt_xy(const Vec2& v) { return fmt::format("({:+.9f}, {:+.9f})", v.x(), v.y()); }
+nlohmann::ordered_json xy(const Vec2& v) {
+  return nlohmann::ordered_json::array({unsigned_zero(v.x()), unsigned_zero(v.y())});
+}
+
+std::string fmt_xy(const Vec2& v) {
+  return fmt::format("({:+.9f}, {:+.9f})", shown(v.x(), 9), shown(v.y(), 9));
+}
 
 }  // namespace
 
@@ -105,7 +117,8 @@ std::string to_table(const Model& m, const Pose& p) {
                     ? std::string("ok")
                     : fmt::format("{}: {}", to_string(p.status), describe(p)));
   if (p.status != PoseStatus::ok) return s;
-  row("pitch β", fmt::format("{:+.12f} rad  ({:+.6f}°)", p.pitch, p.pitch * kDeg));
+  row("pitch β",
+      fmt::format("{:+.12f} rad  ({:+.6f}°)", shown(p.pitch, 12), shown(p.pitch * kDeg, 6)));
   row("centre of mass G", fmt_xy(p.com_W) + " m");
   row("hip H1, hip H2", fmt_xy(p.hips_W[0]) + "  " + fmt_xy(p.hips_W[1]) + " m");
   row("foot A, foot B", fmt_xy(p.feet_W[0]) + "  " + fmt_xy(p.feet_W[1]) + " m");
@@ -116,10 +129,11 @@ std::string to_table(const Model& m, const Pose& p) {
   s += fmt::format("\n  {:<8} {:<30} {:<34} {}\n", "contact", "point (m)", "outward normal",
                    "tangent angle");
   for (const Contact& c : p.contacts) {
-    std::string normal = fmt::format("({:+.6f}, {:+.6f})", c.normal_W.x(), c.normal_W.y());
+    std::string normal =
+        fmt::format("({:+.6f}, {:+.6f})", shown(c.normal_W.x(), 6), shown(c.normal_W.y(), 6));
     if (c.normal_count == 2) normal += " vertex";
     s += fmt::format("  {:<8} {:<30} {:<34} {:+.6f}°\n", to_string(c.feature), fmt_xy(c.point_W),
-                     normal, c.tangent_angle * kDeg);
+                     normal, shown(c.tangent_angle * kDeg, 6));
   }
   return s;
 }
@@ -133,9 +147,12 @@ using ojson = nlohmann::ordered_json;
 
 template <class T>
 ojson opt(const std::optional<T>& v) {
-  return v ? ojson(*v) : ojson(nullptr);
+  if constexpr (std::is_floating_point_v<T>)
+    return v ? ojson(unsigned_zero(*v)) : ojson(nullptr);
+  else
+    return v ? ojson(*v) : ojson(nullptr);
 }
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+ojson number(double v) { return std::isfinite(v) ? ojson(unsigned_zero(v)) : ojson(nullptr); }
 
 ojson forces_json(const std::array<Vec2, 2>& f) { return ojson::array({xy(f[0]), xy(f[1])}); }
 
@@ -205,7 +222,8 @@ std::string to_table(const Model& m, const Analysis& a) {
     s += fmt::format("  {:<38} {}\n", name, value);
   };
   const auto val = [](const std::optional<double>& v, std::string_view unit) {
-    return v ? fmt::format("{:.9g}{}{}", *v, unit.empty() ? "" : " ", unit) : std::string("none");
+    return v ? fmt::format("{:.9g}{}{}", unsigned_zero(*v), unit.empty() ? "" : " ", unit)
+             : std::string("none");
   };
   const auto pair = [&](const std::array<double, 2>& v) {
     return st.per_foot ? fmt::format("[{:.9g}, {:.9g}]", v[0], v[1]) : fmt::format("{:.9g}", v[0]);
@@ -213,15 +231,17 @@ std::string to_table(const Model& m, const Analysis& a) {
   const auto force_row = [&](std::string_view name, const std::array<Vec2, 2>& f) {
     const auto [na, ta] = components(a.pose.contacts[0], f[0]);
     const auto [nb, tb] = components(a.pose.contacts[1], f[1]);
-    row(name, fmt::format("A: N = {:.6f} N, f = {:+.6f} N   B: N = {:.6f} N, f = {:+.6f} N", na, ta,
-                          nb, tb));
+    row(name, fmt::format("A: N = {:.6f} N, f = {:+.6f} N   B: N = {:.6f} N, f = {:+.6f} N",
+                          shown(na, 6), shown(ta, 6), shown(nb, 6), shown(tb, 6)));
   };
   s += "\nStatics (weight m·g = " + fmt::format("{:g} N, μ = {})\n", m.weight(), pair(st.mu));
   if (const std::string_view note = one_point_note(st.particular_kind); !note.empty())
     row("one contact point", std::string(note));
   if (st.vertical_defined && st.particular)
     force_row("vertical (lever rule) forces", *st.particular);
-  row("friction the vertical solution needs", val(st.vertical_mu_required, ""));
+  row("friction the vertical solution needs",
+      st.vertical_mu_required ? val(st.vertical_mu_required, "")
+                              : fmt::format("none: {}", no_vertical_requirement(st)));
   row("μ* (least friction that holds)",
       st.mu_star ? pair(*st.mu_star) + (st.mu_star_attained ? "" : " (approached, not attained)")
                  : "none: no friction holds");
@@ -248,12 +268,14 @@ std::string to_table(const Model& m, const Analysis& a) {
   if (st.legs)
     for (int i = 0; i < 2; ++i)
       row(i == 0 ? "leg A: axial, lateral, hip moment" : "leg B: axial, lateral, hip moment",
-          fmt::format("{:+.6f} N, {:+.6f} N, {:+.6f} N·m", (*st.legs)[i].axial,
-                      (*st.legs)[i].lateral, (*st.legs)[i].hip_moment));
-  row("V′, V″ along q", a.dV ? fmt::format("{:+.9g} N, {:+.9g} N/m", *a.dV, *a.d2V)
-                             : "none (not differentiable here)");
+          fmt::format("{:+.6f} N, {:+.6f} N, {:+.6f} N·m", shown((*st.legs)[i].axial, 6),
+                      shown((*st.legs)[i].lateral, 6), shown((*st.legs)[i].hip_moment, 6)));
+  row("V′, V″ along q",
+      a.dV ? fmt::format("{:+.9g} N, {:+.9g} N/m", unsigned_zero(*a.dV), unsigned_zero(*a.d2V))
+           : "none (not differentiable here)");
   const auto tilt = [&](const std::optional<double>& t) {
-    return t ? fmt::format("{:.6f}°", *t * kDeg) : std::string(st.feasible ? "beyond 90°" : "-");
+    return t ? fmt::format("{:.6f}°", shown(*t * kDeg, 6))
+             : std::string(st.feasible ? "beyond 90°" : "-");
   };
   row("critical tilt (down, up)", tilt(st.critical_tilt_down) + ", " + tilt(st.critical_tilt_up));
   return s;

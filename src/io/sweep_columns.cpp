@@ -178,10 +178,10 @@ void fill_cells(const Analysis& a, Cells& cells) {
 }
 
 // The shortest text that reads back to the same double (std::to_chars: no allocation, no format
-// string to parse; the sweep writes millions of these).
+// string to parse; the sweep writes millions of these). −0 is written 0 (−0 + 0.0 is +0).
 void append_shortest(double v, std::string& out) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);
   out.append(buf, r.ptr);
 }
 

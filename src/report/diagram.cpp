@@ -386,13 +386,15 @@ std::string free_body_diagram_svg(const Model& model, const Analysis& a, int wid
             : fmt::format("[{}, {}] N",
                           st->lambda_lo ? fmt::format("{:.4g}", *st->lambda_lo) : "−∞",
                           st->lambda_hi ? fmt::format("{:.4g}", *st->lambda_hi) : "+∞");
-    c.text(
-        12, cy + 22,
-        fmt::format("μ* = {}  ·  the vertical solution needs μ ≥ {}  ·  holds at μ = {:.3g}: {}  · "
-                    " λ interval {}",
-                    st->mu_star ? fmt::format("{:.4g}", (*st->mu_star)[0]) : "none",
-                    o(st->vertical_mu_required, ""), st->mu[0], st->feasible ? "yes" : "no", lam),
-        13);
+    c.text(12, cy + 22,
+           fmt::format("μ* = {}  ·  {}  ·  holds at μ = {:.3g}: {}  · "
+                       " λ interval {}",
+                       st->mu_star ? fmt::format("{:.4g}", (*st->mu_star)[0]) : "none",
+                       st->vertical_mu_required ? fmt::format("the vertical solution needs μ ≥ {}",
+                                                              o(st->vertical_mu_required, ""))
+                                                : std::string(no_vertical_requirement(*st)),
+                       st->mu[0], st->feasible ? "yes" : "no", lam),
+           13);
     c.text(
         12, cy + 44,
         fmt::format(

@@ -71,6 +71,14 @@ std::string_view one_point_note(ParticularKind kind) {
   return {};
 }
 
+std::string_view no_vertical_requirement(const Statics& s) {
+  if (!s.vertical_defined) return "there is no vertical solution: the two contacts share an x";
+  if (!s.vertical_mu_required)
+    return "no friction holds the vertical solution: a foot would have to pull, or has no normal "
+           "force";
+  return {};
+}
+
 Statics statics(const Model& model, const Pose& pose, const StaticsOptions& options) {
   Statics s;
   s.mu = options.mu

@@ -126,3 +126,28 @@ TEST(MapPoint, TheMapsAnalysisGivesTheFullAnalysisPoint) {
 }
 
 }  // namespace
+
+namespace {
+
+// No output shows a negative zero: on the step (foot A on the tread, tip B against the face) the
+// tread's normal is (−0, 1) and the statics hold zeros computed as −0 and as −1e-17.
+TEST(Output, NoNegativeZeroInTextOrJson) {
+  int poses = 0;
+  test::for_each_example(
+      [&](const std::filesystem::path& path, const Scenario& sc, const Model& m) {
+        Workspace ws;
+        for (int i = -10; i <= 10; ++i) {
+          const Analysis a = analyze(m, ws, sc.q + 0.0098 * i);
+          const std::string json = to_json(m, a).dump(), text = to_table(m, a);
+          EXPECT_EQ(json.find("-0.0,"), std::string::npos) << path << " " << json;
+          EXPECT_EQ(json.find("-0.0]"), std::string::npos) << path << " " << json;
+          EXPECT_EQ(json.find("-0.0}"), std::string::npos) << path << " " << json;
+          for (const char* zero : {"-0.000000,", "-0.000000)", "-0.000000 ", "-0.000000°", "-0 N"})
+            EXPECT_EQ(text.find(zero), std::string::npos) << path << " " << zero << "\n" << text;
+          ++poses;
+        }
+      });
+  EXPECT_GT(poses, 100);
+}
+
+}  // namespace

@@ -117,7 +117,9 @@ function expectedTable(j) {
   if (!s) return rows;
   if (s.vertical.forces) rows.push(["vertical forces (N)", s.vertical.forces.map((f) => `(${fmt(f[0], 4)}, ${fmt(f[1], 4)})`).join(" ")]);
   const end = (v, inf) => v === null ? inf : fmt(v);
-  rows.push(["vertical solution needs μ ≥", fmt(s.vertical.mu_required)], ["μ*", mu(s.mu_star)],
+  rows.push(s.vertical.mu_required === null
+              ? ["vertical solution", s.vertical.forces ? "no friction holds it: a foot would have to pull, or has no normal force" : "none: the two contacts share an x"]
+              : ["vertical solution needs μ ≥", fmt(s.vertical.mu_required)], ["μ*", mu(s.mu_star)],
             ["λ at μ*", s.lambda_at_mu_star === null ? "none" : fmt(s.lambda_at_mu_star) + " N"],
             [`holds at μ = ${mu(s.mu)}`, s.feasible ? "yes" : "no"],
             ["λ interval", s.lambda_interval ? `[${end(s.lambda_interval[0], "−∞")}, ${end(s.lambda_interval[1], "+∞")}] N` : "empty"],
