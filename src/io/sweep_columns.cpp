@@ -177,10 +177,11 @@ void fill_cells(const Analysis& a, Cells& cells) {
   w.finish();
 }
 
-// The shortest text that reads back to the same double, std::to_chars's (io::put_shortest).
+// The shortest text that reads back to the same double, std::to_chars's (io::put_shortest). −0 is
+// written 0 (−0 + 0.0 is +0).
 void append_shortest(double v, std::string& out) {
   char buf[io::kShortestRoom];
-  out.append(buf, io::put_shortest(v, buf));
+  out.append(buf, io::put_shortest(v + 0.0, buf));
 }
 
 // The chosen columns' indices: all of them, in order, when none were chosen.
@@ -338,8 +339,8 @@ void append_csv_rows(const SweepBlock& b, std::string& out) {
       if (j > 0) *p++ = ',';
       const ColumnSpec& c = column(l.columns[j]);
       if (c.kind == Kind::number) {
-        const double v = b.number(r, l.slot[j]);
-        if (std::isfinite(v)) p = io::put_shortest(v, p);
+        const double v = b.number(r, l.slot[j]);  // −0 is written 0
+        if (std::isfinite(v)) p = io::put_shortest(v + 0.0, p);
         continue;
       }
       const int code = b.code(r, l.slot[j]);
@@ -414,7 +415,7 @@ void append_npy_records(const SweepBlock& b, std::string& out) {
     for (std::size_t j = 0; j < l.columns.size(); ++j) {
       const ColumnSpec& c = column(l.columns[j]);
       if (c.kind == Kind::number) {
-        const double v = b.number(r, l.slot[j]);
+        const double v = b.number(r, l.slot[j]);  // −0 is written 0
         std::memcpy(p, &v, sizeof v);
       } else if (c.kind == Kind::word) {
         const int code = b.code(r, l.slot[j]);
