@@ -15,7 +15,7 @@ target_sources(footing_python PRIVATE $<TARGET_OBJECTS:footing_core> $<TARGET_OB
                                       $<TARGET_OBJECTS:footing_report>)
 target_include_directories(footing_python PRIVATE "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(footing_python PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
-                                             yaml-cpp ${FOOTING_FMT} Threads::Threads)
+                                             yaml-cpp ${FOOTING_FMT} Threads::Threads PkgConfig::CAIRO)
 footing_target_options(footing_python)
 target_compile_definitions(footing_python PRIVATE FOOTING_VERSION="${PROJECT_VERSION}")
 footing_lto(footing_python)

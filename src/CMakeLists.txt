@@ -90,7 +90,7 @@ endif()
 
 # report: its header takes io's Scenario; cairo (Debian's libcairo2-dev) writes the PDF figures.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 target_link_libraries(footing_report PUBLIC footing_io PRIVATE ${FOOTING_FMT} PkgConfig::CAIRO)
 
 # viewer: Boost.Beast over Boost.Asio, with its page carried in.

@@ -27,7 +27,7 @@ Range plan_range(const std::string& text) {
 Action add_plan(CLI::App& app) {
   struct Options {
     ScenarioOptions scenario;
-    std::string q, objective = "mu_star", format = "text", out;
+    std::string q, objective = "mu_star", format, out;
     std::optional<int> fix_leg;
     bool fixed_sum = false, robust = false, quiet = false;
     int threads = 0;
@@ -48,7 +48,9 @@ Action add_plan(CLI::App& app) {
   cmd->add_flag("--fixed-sum", o->fixed_sum, "Keep L1 + L2 as it is");
   cmd->add_flag("--robust", o->robust,
                 "Also the one pair of lengths best in the worst case over the q");
-  cmd->add_option("--format", o->format, "text, json, csv or npy (npy needs --out)")
+  cmd->add_option(
+         "--format", o->format,
+         "text, json, csv or npy (npy needs --out); default: from the --out extension, else text")
       ->check(CLI::IsMember({"text", "json", "csv", "npy"}));
   cmd->add_option("--out", o->out, "Output file (default: standard output)");
   cmd->add_option("--threads", o->threads, "Threads (0: every core)")
@@ -57,8 +59,12 @@ Action add_plan(CLI::App& app) {
   return [o] {
     if (o->fix_leg && o->fixed_sum)
       throw UsageError("--fixed-sum", "with --fix-leg", "no length is left free");
-    if (o->format == "npy" && o->out.empty())
-      throw UsageError("--format", "npy", "needs --out FILE");
+    const std::string format = !o->format.empty()          ? o->format
+                               : o->out.ends_with(".json") ? "json"
+                               : o->out.ends_with(".csv")  ? "csv"
+                               : o->out.ends_with(".npy")  ? "npy"
+                                                           : "text";
+    if (format == "npy" && o->out.empty()) throw UsageError("--format", "npy", "needs --out FILE");
     const Scenario sc = o->scenario.load();
     const Range range = o->q.empty() ? Range{sc.q, sc.q, 1} : parse_option("--q", o->q, plan_range);
     if (range.count > kMaxPlanQ)
@@ -82,10 +88,10 @@ Action add_plan(CLI::App& app) {
     run.threads = o->threads;
     run.progress = [&](long done, long total) { progress(done, total); };
     const PlanReport report = plan_report(model, range, options, o->robust, run);
-    const std::string text = o->format == "json"  ? to_json(model, report).dump(2) + "\n"
-                             : o->format == "csv" ? plan_csv(report)
-                             : o->format == "npy" ? plan_npy(report)
-                                                  : plan_table(model, report);
+    const std::string text = format == "json"  ? to_json(model, report).dump(2) + "\n"
+                             : format == "csv" ? plan_csv(report)
+                             : format == "npy" ? plan_npy(report)
+                                               : plan_table(model, report);
     if (file) {
       file->write(text);
       file->commit();

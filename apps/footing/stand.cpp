@@ -14,11 +14,6 @@ namespace {
 // The default seed count when --q gives FROM:TO alone.
 constexpr long kDefaultSeeds = 401;
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // FROM:TO[:COUNT] with from < to and 2 ≤ COUNT ≤ kMaxStandSeeds.
 Range stand_range(const std::string& text) {
   const bool two = std::count(text.begin(), text.end(), ':') == 1;
@@ -55,11 +50,11 @@ Action add_stand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output file (default: standard output)");
   return [o] {
     const Range range = stand_range(o->q);
-    const std::string format = !o->format.empty()           ? o->format
-                               : ends_with(o->out, ".json") ? "json"
-                               : ends_with(o->out, ".csv")  ? "csv"
-                               : ends_with(o->out, ".svg")  ? "svg"
-                                                            : "text";
+    const std::string format = !o->format.empty()          ? o->format
+                               : o->out.ends_with(".json") ? "json"
+                               : o->out.ends_with(".csv")  ? "csv"
+                               : o->out.ends_with(".svg")  ? "svg"
+                                                           : "text";
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     std::optional<OutputFile> file;

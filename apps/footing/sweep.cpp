@@ -10,14 +10,7 @@
 #include "footing/table_writer.hpp"
 
 namespace footing::cli {
-namespace {
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Action add_sweep(CLI::App& app) {
   struct Options {
@@ -44,9 +37,9 @@ Action add_sweep(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   return [o] {
     const TableFormat format =
-        ends_with(o->out, ".json")  ? TableFormat::json
-        : ends_with(o->out, ".npy") ? TableFormat::npy
-        : ends_with(o->out, ".csv")
+        o->out.ends_with(".json")  ? TableFormat::json
+        : o->out.ends_with(".npy") ? TableFormat::npy
+        : o->out.ends_with(".csv")
             ? TableFormat::csv
             : throw InputError("--out " + o->out, 0, "--out", "must end in .csv, .npy or .json");
     const Range range = parse_option("--q", o->q, parse_range);

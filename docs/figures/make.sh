@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The example paper figures of docs/design.md ("Figures for a paper"), drawn anew:
 #   bash docs/figures/make.sh build/release/footing
-# The sweep and the map come from the command line; the stand report and the leg plan are the
-# hand-written fixtures of tests/report/fixtures/ (README.md there says what they hold).
+# Each comes from the command line's own output: a sweep, a map, a stand report and a leg plan.
 set -euo pipefail
 footing="$(realpath "$1")"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -17,6 +16,9 @@ low_mu=(--set robot.friction.static=0.3 --set robot.friction.kinetic=0.2)
   --vary 'terrain.amplitude=0.005:0.04:15' --out "$work/map.csv" --quiet
 "$footing" plot "$work/map.csv" --scenario examples/sinusoid.yaml "${low_mu[@]}" \
   --out "$here/map_sinusoid.svg"
-"$footing" plot tests/report/fixtures/stand.json --out "$here/stand.svg"
-"$footing" plot tests/report/fixtures/plan.json --out "$here/plan.svg"
+"$footing" stand examples/sinusoid.yaml --q 0:0.4 --set robot.friction.static=0.2 \
+  --set robot.friction.kinetic=0.1 --out "$work/stand.json"
+"$footing" plot "$work/stand.json" --out "$here/stand.svg"
+"$footing" plan examples/sinusoid.yaml --q 0:0.4:81 --fix-leg 0 --out "$work/plan.json" --quiet
+"$footing" plot "$work/plan.json" --out "$here/plan.svg"
 echo "figures: wrote sweep_sinusoid.svg map_sinusoid.svg stand.svg plan.svg to $here"

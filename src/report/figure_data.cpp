@@ -303,7 +303,7 @@ double number_at(const nlohmann::json& j, const std::string& key, const std::str
 bool flag_at(const nlohmann::json& j, const std::string& key, const std::string& where,
              const std::string& name, bool required) {
   const auto it = j.find(key);
-  if (it == j.end() && !required) return false;
+  if ((it == j.end() || it->is_null()) && !required) return false;
   if (it == j.end() || !it->is_boolean())
     throw InputError(name, 0, where + "." + key, "must be true or false");
   return it->get<bool>();
@@ -355,7 +355,11 @@ PlanFigureData plan_of(const nlohmann::json& doc, const std::string& name) {
     d.L1.push_back((*legs)[0].get<double>());
     d.L2.push_back((*legs)[1].get<double>());
     d.value.push_back(number_at(j, "value", where, name, false));
-    d.plateau.push_back(flag_at(j, "plateau", where, name, false));
+    // A plan's plateau is null or an object with its extent (a plain flag is read too).
+    const auto plateau = j.find("plateau");
+    d.plateau.push_back(plateau != j.end() && plateau->is_object()
+                            ? true
+                            : flag_at(j, "plateau", where, name, false));
     d.jump.push_back(flag_at(j, "jump", where, name, false));
     if (d.objective.empty() && j.contains("objective") && j["objective"].is_string())
       d.objective = j["objective"].get<std::string>();
