@@ -48,7 +48,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double deg(double d) { return d * kPi / 180.0; }
 
 // q̈ and the normal forces against an independent computation, relative to max(|value|, scale)
-// with scale g for q̈ and m·g for forces (the acceptance list of the dynamics issue).
+// with scale g for q̈ and m·g for forces (the tolerance docs/model.md sets for forces).
 constexpr double kDynamicsTol = 1e-9;
 // Frictionless T + V drift over 10 s, relative to |E(0)| with datum y = 0 (docs/model.md §7, §8).
 constexpr double kEnergyDriftTol = 1e-8;
