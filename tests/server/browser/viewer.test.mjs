@@ -331,3 +331,25 @@ test(`the Fourier zig-zag (examples/zigzag_fourier.yaml): redraw ${fourierBudget
     fourier.stop();
   }
 });
+
+test("the best-legs option puts the legs footing plan chooses at this q into the fields", async () => {
+  const file = path.join(args.examples, "sinusoid.yaml");
+  const sinusoid = await serve(file);
+  try {
+    const { page, errors } = await openPage(sinusoid.url);
+    const q = await shownQ(page);
+    const plan = JSON.parse(footing("plan", file, q, await formSets(page), "--format", "json", "--quiet"));
+    const legs = plan.plan[0].leg_lengths;
+    const n = await redraws(page);
+    await page.check("#best-legs");
+    await nextRedraw(page, n);
+    await page.waitForFunction(() => !document.querySelector("#status").textContent.includes("computing"), null, { polling: 25 });
+    for (const [k, key] of ["robot.leg_lengths[0]", "robot.leg_lengths[1]"].entries())
+      assert.equal(await fieldValue(page, key), legs[k].toFixed(6), `${key}: footing plan's choice at q = ${q}`);
+    await agreesWithCommandLine(page, "best legs", file);
+    assert.deepEqual(errors, [], "no error in the page");
+    await page.close();
+  } finally {
+    sinusoid.stop();
+  }
+});
