@@ -26,7 +26,6 @@ using drawing::Text;
 constexpr double kPtPerMm = 72 / 25.4;
 constexpr double kTickSize = 8, kLabelSize = 8.5, kLegendSize = 8;     // pt
 constexpr double kAxisWidth = 0.5, kDataWidth = 1.0, kTickLength = 3;  // pt
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Colours that stay apart in print and for colour-blind readers (Okabe and Ito's palette).
 constexpr const char* kBlue = "#0072b2";
