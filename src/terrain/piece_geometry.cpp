@@ -128,6 +128,14 @@ double line_height(const Piece& pc, double m, double x) { return pc.p0.y() + m *
 double arc_rise(const Piece& pc, double u) {
   return std::sqrt(std::max(pc.radius * pc.radius - u * u, 0.0));
 }
+// At its ends an arc's height is theirs, the vertex its neighbour shares. Where its tangent is
+// vertical there (a half disc), the circle's height at an end x rounded off c ± r is √(2r·δx),
+// about 1e-9 m for δx of one rounding: a robot point on the vertex would be that deep in the arc.
+double arc_height(const Piece& pc, double x) {
+  if (x == pc.p0.x()) return pc.p0.y();
+  if (x == pc.p1.x()) return pc.p1.y();
+  return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
+}
 
 // g(x) = |X(x) − c|² − R² along an analytic piece, X(x) = (x, h(x)): zero where the circle (c, R)
 // meets it. g″ = 2(1 + h′² + (h − y_c)h″), g‴ = 2(3h′h″ + (h − y_c)h‴), bounded through the
@@ -161,7 +169,7 @@ Jet jet_at(const Terrain& t, const Piece& pc, double x) {
       const double u = x - pc.centre.x();
       const double s = arc_rise(pc, u);
       const double r2 = pc.radius * pc.radius, s3 = s * s * s;
-      return {pc.centre.y() + s, -u / s, -r2 / s3, -3 * r2 * u / (s3 * s * s)};
+      return {arc_height(pc, x), -u / s, -r2 / s3, -3 * r2 * u / (s3 * s * s)};
     }
     case PieceKind::smooth:
       return t.smooth_jet(x);
@@ -188,7 +196,7 @@ double height_at(const Terrain& t, const Piece& pc, double x) {
     case PieceKind::line:
       return line_height(pc, line_slope(pc), x);
     case PieceKind::arc:
-      return pc.centre.y() + arc_rise(pc, x - pc.centre.x());
+      return arc_height(pc, x);
     case PieceKind::smooth:
       return t.smooth_jet2(x).h;
   }

@@ -29,6 +29,7 @@
 #include "footing/model.hpp"
 #include "pose/sweep_cache.hpp"
 #include "pose/workspace.hpp"
+#include "support/examples.hpp"
 #include "support/scenarios.hpp"
 #include "support/tolerances.hpp"
 
@@ -1616,6 +1617,119 @@ TEST(RestPoseMirror, MirroredRobotOnTheMirroredTerrain) {
   // Most poses' images are rest poses too; require a good share compared.
   EXPECT_GT(compared, tried / 3) << compared << " of " << tried;
   std::printf("mirror: %d of %d poses compared\n", compared, tried);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Foot A at a round q: the pose there is the limit of the poses on either side.
+
+// The offset of q on either side, m: well above kVertexSnap (1e-12 m), so that q ± ε never stands
+// on a vertex at q.
+constexpr double kSideStep = 1e-10;
+// The pose at q against a one-sided limit, and one-sided limits this close in pitch are one limit
+// (the pose is continuous at q), rad.
+constexpr double kLimitTol = 1e-9;
+
+// The rest pitch beside q on one side: at q + side·ε, and its limit at q.
+struct Side {
+  double nearest, limit;
+  // How far the pitch at q may stray from the limit through the rounding of q and of the terrain's
+  // points (a few units in the last place of q, δ): beside a tangency the pitch moves as √ε,
+  // rounding as well.
+  double rounding(double q) const {
+    const double scale = std::max(std::abs(q), 1.0),
+                 delta = 4 * (std::nextafter(scale, kInf) - scale);
+    return std::abs(nearest - limit) * std::sqrt(delta / kSideStep);
+  }
+};
+
+// The one-sided limit of the rest pitch at q from `side` (±1), from the pitches at
+// q + side·ε·{1, 4, 16}: the quadratic in s = √ε through them, at s = 0. Off a vertex at q the
+// pose is analytic in ε where foot A stands on a line, and in √ε beside an arc's vertical end
+// (its height rises as √(2r·ε)) or where a terrain vertex grazes a leg: either way the
+// extrapolation is exact to O(ε^(3/2)), far below kLimitTol. nullopt where any of them has no pose.
+std::optional<Side> side_limit(const Model& m, Workspace& ws, double q, double side) {
+  std::array<double, 3> b;
+  for (int i = 0; i < 3; ++i) {
+    const Pose p = rest_pose(m, ws, q + side * kSideStep * std::pow(4.0, i));
+    if (p.status != PoseStatus::ok) return std::nullopt;
+    b[i] = p.pitch;
+  }
+  // Lagrange's weights at 0 for the nodes s, 2s, 4s.
+  return Side{b[0], (8 * b[0] - 6 * b[1] + b[2]) / 3};
+}
+
+TEST(RestPoseCorner, FootAWhereADiscsRoundedEndMeetsTheGroundIsTheLimitOfEitherSide) {
+  // examples/cylinders_case1.yaml: at q = 0.25, −0.2 and 0.4 foot A stands where a disc meets the
+  // ground, at c − r rounded off the x where the circle reaches the ground; there the disc's
+  // tangent is vertical, and tip B rests on the next disc. The pose at q is the limit of those on
+  // either side: from the ground and from the disc.
+  const Scenario sc =
+      load_scenario(std::string(FOOTING_SOURCE_DIR) + "/examples/cylinders_case1.yaml");
+  const Model m = compile(sc.model);
+  Workspace ws;
+  for (const double q : {0.25, -0.2, 0.4}) {
+    const Pose p = rest_pose(m, ws, q);
+    ASSERT_EQ(p.status, PoseStatus::ok) << "q = " << q << ": " << describe(p);
+    EXPECT_TRUE(p.contacts[0].on_vertex) << q;
+    EXPECT_EQ(p.contacts[1].feature, Feature::B_tip) << q;
+    for (const double side : {-1.0, 1.0}) {
+      const auto beside = side_limit(m, ws, q, side);
+      ASSERT_TRUE(beside) << "q = " << q << " side " << side;
+      EXPECT_NEAR(p.pitch, beside->limit, kLimitTol) << "q = " << q << " side " << side;
+    }
+  }
+}
+
+// Every example whose terrain has vertices or piece ends, foot A at each piece end and at each
+// multiple of 0.001 m over its terrain (within 1 m of the example's q on an unbounded one): where
+// both sides of q have poses, q has one, that of either side where their limits agree, else that
+// of one of them (foot A on top of a riser takes the top's).
+TEST(RestPoseCorner, AtEveryPieceEndAndRoundQThePoseIsThatOfEitherSide) {
+  int checked = 0, ends = 0, jumps = 0;
+  test::for_each_example([&](const auto& path, const Scenario& sc, const Model& m) {
+    const Terrain& t = *m.terrain;
+    const double lo = std::isfinite(t.x_min()) ? t.x_min() : sc.q - 1.0;
+    const double hi = std::isfinite(t.x_max()) ? t.x_max() : sc.q + 1.0;
+    std::vector<Piece> pieces;
+    t.pieces(lo, hi, pieces);
+    if (pieces.size() < 2) return;  // one line or one analytic piece: no vertex, no end inside
+    std::vector<double> qs;
+    for (const Piece& pc : pieces)
+      for (const double x : {pc.p0.x(), pc.p1.x()})
+        if (x > lo && x < hi) qs.push_back(x);
+    std::sort(qs.begin(), qs.end());
+    qs.erase(std::unique(qs.begin(), qs.end()), qs.end());
+    ends += static_cast<int>(qs.size());
+    for (auto k = static_cast<long>(std::ceil(lo * 1000));
+         k <= static_cast<long>(std::floor(hi * 1000)); ++k)
+      qs.push_back(static_cast<double>(k) / 1000);
+    Workspace ws;
+    for (const double q : qs) {
+      const auto left = side_limit(m, ws, q, -1), right = side_limit(m, ws, q, 1);
+      if (!left || !right) continue;
+      const Pose p = rest_pose(m, ws, q);
+      char at[40];
+      std::snprintf(at, sizeof at, " at q = %.17g", q);
+      const std::string what = path.filename().string() + at;
+      ASSERT_EQ(p.status, PoseStatus::ok) << what << ": " << describe(p);
+      // Either side's rounding: q's own may put it on either.
+      const double tol = kLimitTol + std::max(left->rounding(q), right->rounding(q));
+      const auto near = [&](const Side& s) { return std::abs(p.pitch - s.limit) <= tol; };
+      if (std::abs(left->limit - right->limit) > kLimitTol) {
+        ++jumps;
+        EXPECT_TRUE(near(*left) || near(*right)) << what << ": pitch " << p.pitch << ", limits "
+                                                 << left->limit << " and " << right->limit;
+        continue;
+      }
+      ++checked;
+      EXPECT_TRUE(near(*left) && near(*right))
+          << what << ": pitch " << p.pitch << ", limit " << left->limit << " and " << right->limit;
+    }
+  });
+  std::printf("%d round q and piece ends with one limit, %d without; %d piece ends\n", checked,
+              jumps, ends);
+  EXPECT_GT(ends, 100);
+  EXPECT_GT(checked, 1000);
 }
 
 // The seed's case from the faces the tips stand on, classified here from x mod T (none within
