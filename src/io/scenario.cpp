@@ -32,8 +32,9 @@ constexpr std::size_t kRuleBytes = 400;
 // "source:line: key: rule", or "source: key: rule" when the line is not known.
 std::string located(const std::string& source, int line, const std::string& key,
                     const std::string& rule) {
-  return line > 0 ? fmt::format("{}:{}: {}: {}", source, line, key, rule)
-                  : fmt::format("{}: {}: {}", source, key, rule);
+  const std::string where = line > 0 ? fmt::format("{}:{}", source, line) : source;
+  return key.empty() ? fmt::format("{}: {}", where, rule)
+                     : fmt::format("{}: {}: {}", where, key, rule);
 }
 
 }  // namespace

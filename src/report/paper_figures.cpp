@@ -2,11 +2,15 @@
 // for a journal column. Each kind of output becomes marks of one Drawing (report/drawing.hpp).
 #include "footing/paper_figures.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "footing/analysis.hpp"
+#include "footing/output.hpp"
 #include "footing/scenario.hpp"
 #include "footing/terrain.hpp"
 #include "report/drawing.hpp"
@@ -379,6 +383,58 @@ Drawing sweep_figure(const SweepFigureData& d, const FigureOptions& o) {
   return std::move(page.drawing());
 }
 
+// A stand report's reasons in words; others (a hand-written report's) as they are.
+std::string reason_words(const std::string& reason) {
+  if (reason == "mu_star_above_mu") return "μ* above μ";
+  if (reason == "no_equilibrium") return "no equilibrium";
+  if (reason == "no_pose") return "no pose";
+  return reason;
+}
+
+// The q at which a stand figure draws μ*: evenly over the report's range.
+constexpr int kStandCurvePoints = 801;
+std::vector<double> stand_curve_q(double qlo, double qhi) {
+  std::vector<double> q(kStandCurvePoints);
+  for (int i = 0; i < kStandCurvePoints; ++i)
+    q[i] = qlo + (qhi - qlo) * i / (kStandCurvePoints - 1);
+  return q;
+}
+
+// μ* (the factor, as the report gives it) at q, NaN where there is none.
+double stand_factor(const Model& model, Workspace& ws, double q) {
+  const Analysis a = analyze(model, ws, q, analysis_for_mu_star());
+  return a.statics && a.statics->mu_star_factor ? *a.statics->mu_star_factor
+                                                : std::numeric_limits<double>::quiet_NaN();
+}
+
+// μ* at each q. First the scenario is held to the report: at each interval's middle it must give
+// the report's answer (a pose or none; μ* within μ where it holds, above it where that is why
+// not), else it is not the scenario the report came from and the curve would mislead.
+std::vector<double> stand_mu_star(const StandFigureData& d, const Model& model,
+                                  const std::vector<double>& q) {
+  Workspace ws;
+  for (const StandBand& s : d.intervals) {
+    const double mid = 0.5 * (s.from + s.to), k = stand_factor(model, ws, mid);
+    const bool posed = std::isfinite(k);
+    const bool agrees = s.reason == "no_pose"            ? !posed
+                        : !d.mu                          ? true
+                        : s.holds                        ? posed && k <= *d.mu
+                        : s.reason == "mu_star_above_mu" ? posed && k > *d.mu
+                                                         : true;
+    if (!agrees)
+      throw InputError(
+          "--scenario", 0, "",
+          fmt::format(
+              "at q = {:g} it gives {}, but the report says {} there: it is not the scenario the "
+              "report was made from",
+              mid, posed ? fmt::format("μ* = {:g}", k) : std::string("no pose"),
+              s.holds ? "the robot holds" : s.reason));
+  }
+  std::vector<double> mu_star(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) mu_star[i] = stand_factor(model, ws, q[i]);
+  return mu_star;
+}
+
 Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   const std::optional<double> mu = o.mu ? o.mu : d.mu ? d.mu : configured_mu(o);
   double qlo = d.intervals.front().from, qhi = d.intervals.front().to;
@@ -402,11 +458,18 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   for (std::size_t k = 0; k < reasons.size() && k < 5; ++k) {
     std::string label = k == 4 && reasons.size() > 5 ? "does not hold: other reasons"
                         : reasons[k].empty()         ? "does not hold"
-                                                     : "no: " + reasons[k];
+                                                     : "no: " + reason_words(reasons[k]);
     if (label.size() > 48) label = label.substr(0, 45) + "…";
     legend.push_back({label, std::nullopt, kReasonColours[k], 0.22});
   }
-  legend.push_back({"μ* from min to max", std::nullopt, kBlue, 0.75});
+  // With the scenario, μ* itself over the report's range; else its extremes over each interval.
+  const std::vector<double> curve_q = o.model ? stand_curve_q(qlo, qhi) : std::vector<double>{};
+  const std::vector<double> curve = o.model ? stand_mu_star(d, *o.model, curve_q) : curve_q;
+  const Pen star{kBlue, kDataWidth};
+  if (o.model)
+    legend.push_back({"μ*", star});
+  else
+    legend.push_back({"μ* from min to max", std::nullopt, kBlue, 0.75});
   const Pen mu_pen{kInk, 0.6, {1, 1.5}};
   if (mu) legend.push_back({mu_text(*mu), mu_pen});
   Page page(o.width_mm, x, {y}, {0.55 * o.width_mm * kPtPerMm}, legend);
@@ -414,13 +477,14 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   for (const StandBand& s : d.intervals) {
     const std::string colour = s.holds ? kGreen : kReasonColours[reason_index[s.reason]];
     page.band(s.from, s.to, colour, 0.22, s.holds ? "holds" : "does-not-hold");
-    if (std::isfinite(s.mu_star_min) && std::isfinite(s.mu_star_max)) {
+    if (!o.model && std::isfinite(s.mu_star_min) && std::isfinite(s.mu_star_max)) {
       // At least a hairline tall, so that a constant μ* shows.
       const double y0 = f.Y(s.mu_star_min), y1 = std::min(f.Y(s.mu_star_max), y0 - 0.8);
       page.drawing().add(patch(f.X(s.from), y1, std::max(f.X(s.to), f.X(s.from) + 0.8), y0, kBlue,
                                0.75, "mu-star-range", f.clip));
     }
   }
+  if (o.model) page.curve(0, curve_q, curve, star, "mu-star");
   if (mu) page.level(0, *mu, mu_pen, "mu");
   page.axes();
   return std::move(page.drawing());

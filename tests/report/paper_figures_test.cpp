@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,7 +15,10 @@
 #include <sstream>
 #include <string>
 
+#include "footing/analysis.hpp"
+#include "footing/output.hpp"
 #include "footing/scenario.hpp"
+#include "footing/stand.hpp"
 #include "support/process.hpp"
 
 namespace {
@@ -270,16 +274,20 @@ struct ReadAxis {
   double a = 0, b = 0;
   double at(double pt) const { return a + b * pt; }
 };
-ReadAxis read_axis(const std::string& svg, const std::string& which, std::size_t first = 0) {
+// Through ticks `first` and `second` (the next by default): the further apart, the less the
+// ticks' rounding in the file tilts the axis read back.
+ReadAxis read_axis(const std::string& svg, const std::string& which, std::size_t first = 0,
+                   std::size_t second = 0) {
   const auto ticks = marks(svg, "tick-" + which), labels = marks(svg, "tick-label-" + which);
-  EXPECT_GE(ticks.size(), first + 2);
+  if (second <= first) second = first + 1;
+  EXPECT_GT(ticks.size(), second);
   const auto pos = [&](std::size_t i) {
     const auto p = points_of(ticks[i]);
     return which == "y" ? p[0].second : p[0].first;
   };
   // Each tick's label, in the same order.
-  const double p0 = pos(first), p1 = pos(first + 1);
-  const double v0 = std::stod(labels[first].text), v1 = std::stod(labels[first + 1].text);
+  const double p0 = pos(first), p1 = pos(second);
+  const double v0 = std::stod(labels[first].text), v1 = std::stod(labels[second].text);
   ReadAxis r;
   r.b = (v1 - v0) / (p1 - p0);
   r.a = v0 - r.b * p0;
@@ -318,6 +326,64 @@ TEST(PaperFigure, StandBandsAndTheMuLineSitAtTheirDataCoordinates) {
   for (const Mark& m : marks(svg, "legend")) legend += m.text + "|";
   for (const char* r : {"slips: mu_star above mu", "no pose", "body contact"})
     EXPECT_NE(legend.find(r), std::string::npos) << legend;
+}
+
+// A real stand report drawn with its scenario: μ* itself, read back through the axes, is the
+// analysis's μ* at the same q; the report's extremes bound it over each interval; and a scenario
+// that is not the report's is refused.
+TEST(PaperFigure, StandWithItsScenarioDrawsMuStarAsTheAnalysisGivesIt) {
+  const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  const Model model = compile(load_scenario(sc, {"robot.friction.static=0.2"}).model);
+  const std::string report = to_json(stand(model, 0.0, 0.4, 101)).dump();
+  const FigureData d = read_figure_data(report, "stand.json");
+  const std::string svg = paper_figure(d, options_with(model), FigureFormat::svg);
+  expect_well_formed(svg);
+  EXPECT_TRUE(marks(svg, "mu-star-range").empty());
+  const auto curves = marks(svg, "mu-star");
+  ASSERT_EQ(curves.size(), 1U);  // a pose everywhere: one unbroken curve
+  // One panel: its first and last ticks.
+  const ReadAxis x = read_axis(svg, "x", 0, marks(svg, "tick-x").size() - 1),
+                 y = read_axis(svg, "y", 0, marks(svg, "tick-y").size() - 1);
+  const auto& bands = std::get<StandFigureData>(d).intervals;
+  Workspace ws;
+  int checked = 0;
+  for (const auto& [px, py] : points_of(curves[0])) {
+    const double q = x.at(px), drawn = y.at(py);
+    const auto factor = [&](double at) {
+      const Analysis a = analyze(model, ws, at, analysis_for_mu_star());
+      EXPECT_TRUE(a.statics && a.statics->mu_star_factor) << at;
+      return a.statics && a.statics->mu_star_factor ? *a.statics->mu_star_factor : 0.0;
+    };
+    // The q read back is off by up to the SVG's rounding; μ* moves with it by its slope.
+    const double dq = kSvgPt * std::abs(x.b) * 2, k = factor(q);
+    const auto [k_lo, k_hi] = std::minmax({k, factor(q - dq), factor(q + dq)});
+    const double tol = kSvgPt * std::abs(y.b) * 2;
+    EXPECT_GE(drawn, k_lo - tol) << q;
+    EXPECT_LE(drawn, k_hi + tol) << q;
+    for (const auto& b : bands)
+      if (q > b.from + dq && q < b.to - dq) {
+        EXPECT_GE(k, b.mu_star_min - 1e-12) << q;
+        EXPECT_LE(k, b.mu_star_max + 1e-12) << q;
+      }
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  // The legend names the reason in words.
+  std::string legend;
+  for (const Mark& m : marks(svg, "legend")) legend += m.text + "|";
+  EXPECT_NE(legend.find("no: μ* above μ"), std::string::npos) << legend;
+  // Another robot gives another answer somewhere: refused, naming --scenario.
+  const Model other =
+      compile(load_scenario(sc, {"robot.friction.static=0.2", "robot.spine_length=0.25"}).model);
+  try {
+    (void)paper_figure(d, options_with(other), FigureFormat::svg);
+    ADD_FAILURE() << "a scenario that is not the report's was drawn";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--scenario"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not the scenario the report was made from"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PaperFigure, PlanHasBothLegsTheObjectiveAndItsJumpMarked) {
