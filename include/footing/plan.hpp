@@ -64,7 +64,9 @@ struct LegChoice {
   std::optional<Plateau> plateau;
   /// The best choice is on another branch than at the previous q of the schedule: no choice as
   /// good continues from the previous legs (the optimum followed from them is worse here), so the
-  /// legs must change by a jump to stay best. Always false at the first q.
+  /// legs must change by a jump to stay best. Always false at the first q. Where false and off a
+  /// plateau, a schedule's legs are the previous q's followed (a local refinement from them at
+  /// this q), as good as the best here within PlanOptions::jump_tolerance.
   bool jump = false;
   Analysis analysis;  ///< the full analysis with the chosen legs (docs/model.md §3, §4)
 };

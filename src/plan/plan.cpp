@@ -150,13 +150,19 @@ LegChoice choice_of(const Model& model, const Freedom& f, Workspace& ws, double 
   return c;
 }
 
-// Whether the best choice at q jumped from the previous one: no choice as good as the best
-// continues from the previous legs (the optimum followed from them by a local refinement at this
-// q is worse than the best here, beyond the jump tolerance).
-bool jumped(const Model& model, const Freedom& f, Workspace& ws, const PlanOptions& o,
-            const LegChoice& previous, const LegChoice& here) {
-  if (previous.value.has_value() != here.value.has_value()) return true;
-  if (!here.value) return false;
+// The choice at q followed from the previous q's legs: the optimum a local refinement at this q
+// reaches from them. Where it is as good as the best here (within the jump tolerance), the
+// schedule keeps to it off a plateau, so that the legs change smoothly along their branch, also
+// where equally good choices form a curve (on smooth terrain the pairs with μ* = 0) instead of
+// wandering along it. Where it is worse, the best here is on another branch: a jump, and the
+// choice is the best.
+void follow(const Model& model, const Freedom& f, Workspace& ws, const PlanOptions& o,
+            const LegChoice& previous, LegChoice& here) {
+  if (previous.value.has_value() != here.value.has_value()) {
+    here.jump = true;
+    return;
+  }
+  if (!here.value) return;
   const Grid g = grid(f, o);
   const auto eval = [&](const Point& t) { return cost_at(model, f, ws, here.q, o.objective, t); };
   const Point start = f.parameters(previous.leg_lengths);
@@ -165,7 +171,18 @@ bool jumped(const Model& model, const Freedom& f, Workspace& ws, const PlanOptio
       [](double a, double b) { return a < b; },
       [&](double a, double b) { return ties(a, b, o.tie_tolerance); });
   const double best = cost_of(o.objective, here.value);
-  return followed.cost > best && !ties(followed.cost, best, o.jump_tolerance);
+  if (!(followed.cost < std::numeric_limits<double>::infinity())) {
+    here.jump = true;
+    return;
+  }
+  if (followed.cost > best && !ties(followed.cost, best, o.jump_tolerance)) {
+    here.jump = true;
+    return;
+  }
+  if (here.plateau) return;  // its tie-break's choice: the most room for error in the lengths
+  here.leg_lengths = f.legs(f.box.clamp(followed.at));
+  here.analysis = analyze(with_leg_lengths(model, here.leg_lengths), ws, here.q);
+  here.value = plan_value(o.objective, here.analysis);
 }
 
 }  // namespace
@@ -187,10 +204,12 @@ std::vector<LegChoice> plan(const Model& model, const QValues& q, const PlanOpti
   RunOptions opt = run;
   opt.block =
       std::max(1L, std::min(run.block, 16L));  // a choice is costly: small blocks share well
-  // Pass 1: each q on its own; pass 2: the jump markers, which read two neighbouring choices.
-  const auto pass = [&](auto step, const std::function<void(long, long)>& progress) {
+  // Pass 1: each q on its own, on the run's threads; pass 2: in order along q, each choice
+  // followed from the one before it (which pass 2 may have changed), so on one thread.
+  const auto pass = [&](auto step, const std::function<void(long, long)>& progress, bool in_order) {
     RunOptions p = opt;
     p.progress = progress;
+    if (in_order) p.threads = 1;
     return for_each_index(n, p, step);
   };
   const auto progress = [&](long base) -> std::function<void(long, long)> {
@@ -203,16 +222,15 @@ std::vector<LegChoice> plan(const Model& model, const QValues& q, const PlanOpti
         out[static_cast<std::size_t>(i)] =
             choice_of(model, f, ws, qi, options, search_at(model, f, ws, qi, options));
       },
-      progress(0));
+      progress(0), false);
   if (first.cancelled) return {};
   const RunResult second = pass(
       [&](Workspace& ws, long i) {
         if (i > 0)
-          out[static_cast<std::size_t>(i)].jump =
-              jumped(model, f, ws, options, out[static_cast<std::size_t>(i - 1)],
-                     out[static_cast<std::size_t>(i)]);
+          follow(model, f, ws, options, out[static_cast<std::size_t>(i - 1)],
+                 out[static_cast<std::size_t>(i)]);
       },
-      progress(n));
+      progress(n), true);
   if (second.cancelled) return {};
   return out;
 }

@@ -323,6 +323,42 @@ TEST(Plan, TheScheduleIsTheSameForAnyThreadCountAndMarksNoJumpOnASlope) {
   }
 }
 
+TEST(Plan, BetweenJumpsTheScheduleFollowsItsLegsAlongTheirBranch) {
+  // On the sinusoid with both legs free μ* = 0 along a curve of leg pairs at most q, and the
+  // choice made at each q alone lands anywhere on it. The schedule follows the previous q's legs:
+  // at the first q, at a jump and on a plateau its choice is the one made at that q alone; else
+  // it is as good as that one within the jump tolerance, and the legs travel far less between
+  // unmarked q than the choices made at each q alone do.
+  const Model model = compile(example("sinusoid.yaml").model);
+  const Range q{0.0, 0.4, 41};
+  const PlanOptions o;
+  const std::vector<LegChoice> s = plan(model, q, o);
+  ASSERT_EQ(s.size(), 41u);
+  Workspace ws;
+  std::vector<LegChoice> alone;
+  for (long i = 0; i < q.count; ++i) alone.push_back(plan_at(model, ws, q.at(i), o));
+  const auto step = [](const LegChoice& a, const LegChoice& b) {
+    return std::abs(a.leg_lengths[0] - b.leg_lengths[0]) +
+           std::abs(a.leg_lengths[1] - b.leg_lengths[1]);
+  };
+  double travel = 0, alone_travel = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ASSERT_TRUE(s[i].value && alone[i].value) << "q = " << s[i].q;
+    if (i == 0 || s[i].jump || s[i].plateau) {
+      EXPECT_EQ(s[i].leg_lengths, alone[i].leg_lengths) << "q = " << s[i].q;
+    } else {
+      EXPECT_LE(*s[i].value, *alone[i].value + o.jump_tolerance * std::max(1.0, *alone[i].value))
+          << "q = " << s[i].q;
+      travel += step(s[i], s[i - 1]);
+      alone_travel += step(alone[i], alone[i - 1]);
+    }
+    // The value is the analysis's at the legs reported.
+    EXPECT_EQ(s[i].value, plan_value(o.objective, analyze(with_leg_lengths(model, s[i].leg_lengths),
+                                                          ws, s[i].q)));
+  }
+  EXPECT_LT(travel, 0.5 * alone_travel) << travel << " against " << alone_travel;
+}
+
 TEST(Plan, AJumpIsMarkedWhereTheBestLegsLeaveTheirBranch) {
   // Leg A fixed in the valley of examples/zigzag_valley.yaml, foot A walking down the left face in
   // steps of 1 cm: the best L2 follows foot B's face and then leaves it for another contact. Off
