@@ -29,6 +29,8 @@ enum class NoPoseReason {
   body_inside,      ///< at every pitch some part of the robot is inside the solid
   out_of_reach      ///< the nose can be lowered through the whole window: nothing to rest on
 };
+/// The word of a no-pose reason: outside_terrain, body_inside, out_of_reach ("" for none).
+std::string_view to_string(NoPoseReason r);
 
 /// One contact between robot and terrain.
 struct Contact {

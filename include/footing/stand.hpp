@@ -19,8 +19,6 @@ enum class StandReason {
   no_pose            ///< there is no rest pose (see no_pose_reason)
 };
 std::string_view to_string(StandReason r);  ///< "" for none
-/// The word of a no-pose reason: outside_terrain, body_inside, out_of_reach ("" for none).
-std::string_view to_string(NoPoseReason r);
 
 /// One interval of q over which the robot's answer stays the same: whether it holds, why not,
 /// what touches, whether the body touches.

@@ -188,6 +188,20 @@ std::string_view to_string(SeedCase c) {
 
 std::string_view to_string(PoseStatus s) { return s == PoseStatus::ok ? "ok" : "no_pose"; }
 
+std::string_view to_string(NoPoseReason r) {
+  switch (r) {
+    case NoPoseReason::none:
+      return "";
+    case NoPoseReason::outside_terrain:
+      return "outside_terrain";
+    case NoPoseReason::body_inside:
+      return "body_inside";
+    case NoPoseReason::out_of_reach:
+      return "out_of_reach";
+  }
+  return "";
+}
+
 std::string describe(const Pose& p) {
   switch (p.reason) {
     case NoPoseReason::none:

@@ -25,20 +25,6 @@ std::string_view to_string(StandReason r) {
   return "";
 }
 
-std::string_view to_string(NoPoseReason r) {
-  switch (r) {
-    case NoPoseReason::none:
-      return "";
-    case NoPoseReason::outside_terrain:
-      return "outside_terrain";
-    case NoPoseReason::body_inside:
-      return "body_inside";
-    case NoPoseReason::out_of_reach:
-      return "out_of_reach";
-  }
-  return "";
-}
-
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

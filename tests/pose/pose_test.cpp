@@ -1080,6 +1080,15 @@ TEST(RestPoseNoPose, BodyInsideThroughEveryEventOfTheWalk) {
   }
 }
 
+// The words the outputs print for each reason (docs/cli.md, stand's no_pose_reason), declared
+// with the reasons themselves in footing/pose.hpp.
+TEST(RestPoseNoPose, EachReasonHasItsWord) {
+  EXPECT_EQ(to_string(NoPoseReason::none), "");
+  EXPECT_EQ(to_string(NoPoseReason::outside_terrain), "outside_terrain");
+  EXPECT_EQ(to_string(NoPoseReason::body_inside), "body_inside");
+  EXPECT_EQ(to_string(NoPoseReason::out_of_reach), "out_of_reach");
+}
+
 // ---------------------------------------------------------------------------------------------
 // The body touches (the seed's Assumption 0.1 broken): flagged.
 
