@@ -23,9 +23,17 @@ struct RobotSpec {
   std::array<double, 2> com_offset{
       0.0, 0.0};                  ///< G in the body frame: along x_b, along y_b (the seed's d), m
   std::optional<double> inertia;  ///< I_G about G, kg·m²; default m·Ls²/12
-  std::array<double, 2> mu_static{0.6, 0.6};   ///< static friction coefficient per foot
-  std::array<double, 2> mu_kinetic{0.5, 0.5};  ///< kinetic friction coefficient per foot
+  std::array<double, 2> mu_static{0.6, 0.6};  ///< static friction coefficient per foot
+  /// Kinetic friction coefficient per foot; a foot without one: min(kDefaultMuKinetic, its μ_s).
+  std::array<std::optional<double>, 2> mu_kinetic{};
 };
+
+/// The kinetic friction coefficient of a foot whose spec gives none, where its μ_s is no smaller.
+inline constexpr double kDefaultMuKinetic = 0.5;
+
+/// The kinetic coefficients compile() takes from `spec`: each foot's own, or where it has none
+/// min(kDefaultMuKinetic, its μ_s) (so that μ_k ≤ μ_s).
+std::array<double, 2> kinetic_friction(const RobotSpec& spec);
 
 /// A validated, immutable robot. Body frame: origin at the spine's middle, x_b towards the nose,
 /// y_b the spine normal away from the feet (docs/model.md §1).

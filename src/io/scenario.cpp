@@ -142,8 +142,8 @@ struct Field {
   FieldDoc doc;
   std::vector<std::string> types;  // terrain types it applies to; empty: any
   std::function<void(ModelSpec&, const Reader&)> apply;
-  // Per-foot pairs: the pair itself, so that KEY[0] and KEY[1] can set one foot's value.
-  std::function<std::array<double, 2>&(ModelSpec&)> pair;
+  // Per-foot pairs: sets one foot's value (0: A, 1: B), so that KEY[0] and KEY[1] can.
+  std::function<void(ModelSpec&, int, double)> set_foot;
 };
 
 // Applies `f(spec, value)` to the terrain spec in the variant when it has that member.
@@ -167,11 +167,17 @@ const std::vector<Field>& fields() {
     const auto add = [&](FieldDoc d, std::vector<std::string> types, auto apply) {
       f.push_back({std::move(d), std::move(types), apply, {}});
     };
-    const auto add_pair = [&](FieldDoc d, std::array<double, 2> RobotSpec::*member) {
+    // `member`: a pair of numbers, or of optional ones (the kinetic friction's).
+    const auto add_pair = [&](FieldDoc d, auto member) {
       f.push_back({std::move(d),
                    {},
-                   [member](ModelSpec& m, const Reader& v) { m.robot.*member = v.pair(); },
-                   [member](ModelSpec& m) -> std::array<double, 2>& { return m.robot.*member; }});
+                   [member](ModelSpec& m, const Reader& v) {
+                     const std::array<double, 2> p = v.pair();
+                     (m.robot.*member)[0] = p[0], (m.robot.*member)[1] = p[1];
+                   },
+                   [member](ModelSpec& m, int foot, double value) {
+                     (m.robot.*member)[static_cast<std::size_t>(foot)] = value;
+                   }});
     };
     add({"q", "number", "m", "0", "",
          "Where foot A stands (its x) when the command line gives no --q."},
@@ -216,9 +222,9 @@ const std::vector<Field>& fields() {
               "Static friction coefficient μ_s: one for both feet, or [foot A, foot B]."},
              &RobotSpec::mu_static);
     add_pair(
-        {"robot.friction.kinetic", "pair", "", num(r.mu_kinetic[0]), "",
-         "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]. When "
-         "only the static coefficient is given, μ_k = min(0.5, μ_s) for each foot."},
+        {"robot.friction.kinetic", "pair", "", num(kDefaultMuKinetic), "",
+         "Kinetic friction coefficient μ_k ≤ μ_s: one for both feet, or [foot A, foot B]. A foot "
+         "not given one has μ_k = min(0.5, μ_s), whatever sets μ_s (file, --set, map --vary)."},
         &RobotSpec::mu_kinetic);
     add({"terrain.type", "text", "", "slope", "",
          "flat, slope, zigzag, zigzag_fourier, sinusoid, cylinders or polyline."},
@@ -441,7 +447,7 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
                          (key[key.size() - 2] == '0' || key[key.size() - 2] == '1');
     const std::string base = indexed ? key.substr(0, key.size() - 3) : key;
     const auto pf = std::find_if(fs.begin(), fs.end(),
-                                 [&](const Field& f) { return f.doc.key == base && f.pair; });
+                                 [&](const Field& f) { return f.doc.key == base && f.set_foot; });
     if (const std::string rule = detail::pair_index_rule(key); !indexed && !rule.empty())
       throw InputError(it->second.source, it->second.line, key, rule);
     if (!indexed || pf == fs.end())
@@ -480,18 +486,9 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
   for (const auto& [field, index, g] : elements) {
     const std::string key = fmt::format("{}[{}]", field->doc.key, index);
     const Reader r{key, g, sc.directory};
-    field->pair(sc.model)[index] = r.number();
+    field->set_foot(sc.model, index, r.number());
     given[key] = g;
   }
-  // Only the static coefficient given: the kinetic one is the default, or μ_s where that is
-  // smaller (μ_k ≤ μ_s).
-  const auto any_given = [&](const std::string& k) {
-    return given.count(k) || given.count(k + "[0]") || given.count(k + "[1]");
-  };
-  if (any_given("robot.friction.static") && !any_given("robot.friction.kinetic"))
-    for (int i = 0; i < 2; ++i)
-      sc.model.robot.mu_kinetic[i] =
-          std::min(RobotSpec{}.mu_kinetic[i], sc.model.robot.mu_static[i]);
   for (auto [key, target] : {std::pair{"dynamics.rtol", &sc.dynamics.rtol},
                              std::pair{"dynamics.atol", &sc.dynamics.atol},
                              std::pair{"dynamics.max_step", &sc.dynamics.max_step}}) {
@@ -589,14 +586,14 @@ bool apply_field(ModelSpec& spec, const std::string& key, int index, const std::
                  const std::string& source) {
   const auto& fs = fields();
   const auto f = std::find_if(fs.begin(), fs.end(), [&](const Field& x) {
-    return x.doc.key == key && (index < 0 || x.pair);
+    return x.doc.key == key && (index < 0 || x.set_foot);
   });
   if (f == fs.end()) return false;
   const Given g{YAML::Node(text), source, 0, {}};
   const std::filesystem::path here;
   if (index >= 0) {
     const std::string element = fmt::format("{}[{}]", key, index);
-    f->pair(spec)[static_cast<std::size_t>(index)] = Reader{element, g, here}.number();
+    f->set_foot(spec, index, Reader{element, g, here}.number());
     return true;
   }
   const Reader r{key, g, here};
@@ -620,7 +617,7 @@ std::string pair_index_rule(const std::string& key) {
   const std::string stem = key.substr(0, open);
   const auto& fs = fields();
   if (std::none_of(fs.begin(), fs.end(),
-                   [&](const Field& f) { return f.doc.key == stem && f.pair; }))
+                   [&](const Field& f) { return f.doc.key == stem && f.set_foot; }))
     return {};
   return fmt::format("the index must be 0 (foot A) or 1 (foot B): {} is a pair", stem);
 }

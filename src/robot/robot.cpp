@@ -50,8 +50,16 @@ void in_open(std::string_view field, double v, double lo, double hi, std::string
 
 }  // namespace validate
 
+std::array<double, 2> kinetic_friction(const RobotSpec& s) {
+  std::array<double, 2> mu_k{};
+  for (int i = 0; i < 2; ++i)
+    mu_k[i] = s.mu_kinetic[i].value_or(std::min(kDefaultMuKinetic, s.mu_static[i]));
+  return mu_k;
+}
+
 Robot compile(const RobotSpec& s) {
   using namespace validate;
+  const std::array<double, 2> mu_k = kinetic_friction(s);
   positive("robot.spine_length", s.spine_length);
   positive("robot.mass", s.mass);
   for (int i = 0; i < 2; ++i) {
@@ -74,9 +82,9 @@ Robot compile(const RobotSpec& s) {
                       numeric::text("must be within the leg's limits [", s.leg_min[i], ", ",
                                     s.leg_max[i], "]"));
     check(non_negative, is_non_negative(s.mu_static[i]), "friction.static", s.mu_static[i]);
-    check(non_negative, is_non_negative(s.mu_kinetic[i]), "friction.kinetic", s.mu_kinetic[i]);
-    if (s.mu_kinetic[i] > s.mu_static[i])
-      throw SpecError(idx("friction.kinetic"), numeric::shortest(s.mu_kinetic[i]),
+    check(non_negative, is_non_negative(mu_k[i]), "friction.kinetic", mu_k[i]);
+    if (mu_k[i] > s.mu_static[i])
+      throw SpecError(idx("friction.kinetic"), numeric::shortest(mu_k[i]),
                       numeric::text("must be <= the static coefficient ", s.mu_static[i]));
     check(finite, std::isfinite(s.com_offset[i]), "com_offset", s.com_offset[i]);
   }
@@ -99,7 +107,7 @@ Robot compile(const RobotSpec& s) {
   r.inertia_ = s.inertia ? *s.inertia : s.mass * s.spine_length * s.spine_length / 12.0;
   r.leg_lengths_ = s.leg_lengths;
   r.mu_static_ = s.mu_static;
-  r.mu_kinetic_ = s.mu_kinetic;
+  r.mu_kinetic_ = mu_k;
   r.com_B_ = Vec2(s.com_offset[0], s.com_offset[1]);
   const double dl = s.leg_lengths[1] - s.leg_lengths[0];
   r.tip_distance_ = std::hypot(s.spine_length, dl);

@@ -123,7 +123,7 @@ json page_values(const Scenario& sc) {
   v["robot.com_offset[0]"] = r.com_offset[0];
   v["robot.com_offset[1]"] = r.com_offset[1];
   v["robot.friction.static"] = pair(r.mu_static);
-  v["robot.friction.kinetic"] = pair(r.mu_kinetic);
+  v["robot.friction.kinetic"] = pair(kinetic_friction(r));
   return v;
 }
 

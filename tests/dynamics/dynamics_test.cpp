@@ -170,7 +170,7 @@ RefBody ref_body(const ModelSpec& spec) {
   b.mass = r.mass;
   b.inertia = r.inertia.value();  // every spec in this file sets I_G explicitly
   b.gravity = spec.gravity;
-  b.mu_k = r.mu_kinetic;
+  b.mu_k = kinetic_friction(r);
   b.mu_s = r.mu_static;
   return b;
 }
@@ -578,7 +578,7 @@ ModelSpec make_spec(TerrainSpec terrain, double spine, std::array<double, 2> leg
   s.robot.mass = mass;
   s.robot.inertia = inertia;
   s.robot.com_offset = {com.x(), com.y()};
-  s.robot.mu_kinetic = mu_k;
+  s.robot.mu_kinetic = {mu_k[0], mu_k[1]};
   s.robot.mu_static = mu_s;
   s.gravity = 9.81;
   return s;

@@ -139,11 +139,12 @@ namespace {
 
 using namespace footing;
 
-// Only μ_s given: μ_k is the default 0.5, or μ_s where that is smaller, foot by foot; given, it is
-// kept (and must not exceed μ_s).
+// A foot not given μ_k has the default 0.5, or its μ_s where that is smaller; given, μ_k is kept
+// (and must not exceed μ_s).
 TEST(ScenarioKeys, KineticFrictionFollowsAStaticOneGivenAlone) {
   const auto kinetic = [](const std::vector<std::string>& sets) {
-    return load_scenario_text("", "s.yaml", {}, sets).model.robot.mu_kinetic;
+    const Robot r = compile(load_scenario_text("", "s.yaml", {}, sets).model.robot);
+    return std::array<double, 2>{r.mu_kinetic(kFootA), r.mu_kinetic(kFootB)};
   };
   EXPECT_EQ(kinetic({"robot.friction.static=0.4"}), (std::array<double, 2>{0.4, 0.4}));
   EXPECT_EQ(kinetic({"robot.friction.static=0.8"}), (std::array<double, 2>{0.5, 0.5}));
@@ -151,6 +152,11 @@ TEST(ScenarioKeys, KineticFrictionFollowsAStaticOneGivenAlone) {
   EXPECT_EQ(kinetic({"robot.friction.static[1]=0.2"}), (std::array<double, 2>{0.5, 0.2}));
   EXPECT_EQ(kinetic({"robot.friction.static=0.4", "robot.friction.kinetic=0.1"}),
             (std::array<double, 2>{0.1, 0.1}));
+  // One foot's μ_k given: the other foot's follows its own μ_s.
+  EXPECT_EQ(kinetic({"robot.friction.static=[0.6, 0.3]", "robot.friction.kinetic[0]=0.2"}),
+            (std::array<double, 2>{0.2, 0.3}));
+  EXPECT_EQ(kinetic({"robot.friction.kinetic[1]=0.05", "robot.friction.static[0]=0.2"}),
+            (std::array<double, 2>{0.2, 0.05}));
   EXPECT_TRUE(mentions(refused("", {"robot.friction.static=0.4", "robot.friction.kinetic=0.45"}),
                        "must be <= the static coefficient"));
 }

@@ -52,10 +52,25 @@ TEST(RobotCompile, AcceptsTheDefault) {
   EXPECT_EQ(r.leg_length(kFootB), s.leg_lengths[1]);
   EXPECT_EQ(r.mass(), s.mass);
   EXPECT_EQ(r.mu_static(kFootA), s.mu_static[0]);
-  EXPECT_EQ(r.mu_kinetic(kFootB), s.mu_kinetic[1]);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.5);  // none given: min(0.5, μ_s = 0.6)
   EXPECT_TRUE(r.uniform_friction());
   // Default inertia: a uniform rod about its middle, m·Ls²/12 (docs/model.md §1).
   EXPECT_NEAR(r.inertia(), s.mass * s.spine_length * s.spine_length / 12.0, 1e-15);
+}
+
+// A foot given no μ_k has min(0.5, its μ_s); one given keeps its own, whatever its μ_s.
+TEST(RobotCompile, KineticFrictionDefaultsFootByFootToTheSmallerOfHalfAndStatic) {
+  RobotSpec s;
+  s.mu_static = {0.3, 0.8};
+  Robot r = compile(s);
+  EXPECT_EQ(r.mu_kinetic(kFootA), 0.3);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.5);
+  s.mu_kinetic[1] = 0.7;
+  r = compile(s);
+  EXPECT_EQ(r.mu_kinetic(kFootA), 0.3);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.7);
+  s.mu_static[1] = 0.6;  // below the μ_k given
+  expect_rejected(s, "robot.friction.kinetic[1]");
 }
 
 TEST(RobotCompile, RejectsBadSpineLength) {

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -153,6 +155,79 @@ TEST(SetField, NamesTheSourceGivenAndLeavesTheSpecAsItWasOnError) {
   }
   EXPECT_EQ(spec.robot.mass, mass);
   EXPECT_THROW(set_field(spec, "dynamics.rtol", 1e-6), InputError);
+}
+
+// A map that varies μ_s of a scenario that gives no μ_k defaults μ_k per value as --set does:
+// each value's model is the one --set robot.friction.static=VALUE loads, its points that model's.
+TEST(Map, VaryingStaticFrictionDefaultsTheKineticOneAsSetDoes) {
+  const std::filesystem::path file =
+      std::filesystem::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  const Scenario sc = load_scenario(file);
+  MapSpec m{.q = {0.0, 0.3, 5},
+            .key = "robot.friction.static",
+            .values = {0.1, 0.9, 5},  // 0.1, 0.3 below the default μ_k = 0.5, 0.7, 0.9 above
+            .analysis = analysis_for_map(),
+            .source = "--vary"};
+  Points got;
+  map(sc.model, m, RunOptions{}, got);
+  ASSERT_EQ(got.points.size(), 25u);
+  Workspace ws;
+  for (long r = 0; r < m.values.count; ++r) {
+    const double v = m.values.at(r);
+    const Model want = compile(load_scenario(file, {fmt::format("{}={}", m.key, v)}).model);
+    ModelSpec spec = sc.model;
+    set_field(spec, m.key, v);
+    const Model model = compile(spec);
+    for (const Foot f : {kFootA, kFootB}) {
+      EXPECT_EQ(model.robot.mu_static(f), v);
+      EXPECT_EQ(model.robot.mu_kinetic(f), std::min(0.5, v)) << v;
+      EXPECT_EQ(model.robot.mu_kinetic(f), want.robot.mu_kinetic(f)) << v;
+    }
+    for (long k = 0; k < m.q.count; ++k) {
+      const MapPoint p = map_point(v, analyze(want, ws, m.q.at(k), analysis_for_map()));
+      const MapPoint& g = got.points[static_cast<std::size_t>(r * m.q.count + k)];
+      EXPECT_EQ(g.status, p.status);
+      EXPECT_TRUE(same(g.mu_star, p.mu_star)) << v << " " << k;
+      EXPECT_TRUE(same(g.margin, p.margin)) << v << " " << k;
+      EXPECT_EQ(g.feasible, p.feasible);
+    }
+  }
+}
+
+// A μ_k the scenario gives stays as given, and a μ_s below it is refused on the kinetic key with
+// --set's own rule.
+TEST(Map, VaryingStaticFrictionKeepsAKineticOneTheScenarioGives) {
+  const std::filesystem::path file =
+      std::filesystem::path(FOOTING_SOURCE_DIR) / "examples/slope_equal_legs.yaml";  // μ_k 0.5
+  const Scenario sc = load_scenario(file);
+  ModelSpec spec = sc.model;
+  set_field(spec, "robot.friction.static", 0.9);
+  EXPECT_EQ(compile(spec).robot.mu_kinetic(kFootA), 0.5);
+  EXPECT_EQ(compile(spec).robot.mu_kinetic(kFootB), 0.5);
+  MapSpec m{.q = {-0.1, 0.1, 3},
+            .key = "robot.friction.static",
+            .values = {0.3, 0.9, 2},
+            .analysis = analysis_for_map(),
+            .source = "--vary"};
+  std::string set_rule, set_key;
+  try {
+    (void)load_scenario(file, {"robot.friction.static=0.3"});
+    ADD_FAILURE() << "--set robot.friction.static=0.3 taken";
+  } catch (const InputError& e) {
+    set_key = e.key(), set_rule = e.rule();
+  }
+  EXPECT_EQ(set_key, "robot.friction.kinetic");
+  EXPECT_EQ(set_rule, "robot.friction.kinetic[0] = 0.5: must be <= the static coefficient 0.3");
+  Points got;
+  try {
+    map(sc.model, m, RunOptions{}, got);
+    ADD_FAILURE() << "a map with μ_s = 0.3 < μ_k = 0.5 ran";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "--vary robot.friction.static=0.3");
+    EXPECT_EQ(e.key(), set_key);
+    EXPECT_EQ(e.rule(), set_rule);
+  }
+  EXPECT_TRUE(got.points.empty());
 }
 
 }  // namespace
