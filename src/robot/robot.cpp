@@ -140,12 +140,18 @@ Robot compile(const RobotSpec& s) {
 
 namespace {
 
+// The farthest of the hips, tip B and G from foot A, m.
+double reach_of(const Robot& r) {
+  const auto& rho = r.from_tip_A().distance;
+  return std::max({rho[0], rho[1], rho[2], r.from_tip_A().com.norm()});
+}
+
 // The terrain's detail across the robot's reach, which bounds the work of one pose (the terrain
 // detail limit of docs/cli.md): the periods of a periodic terrain within ±reach of foot A, and
-// for the Fourier zig-zag those of its highest harmonic.
+// for the Fourier zig-zag those of its highest harmonic. Refused on the terrain's key when the
+// terrain is too fine even for the default robot, on the robot's longest dimension otherwise.
 void check_detail_within_reach(const Robot& r, const TerrainSpec& spec) {
-  const auto& rho = r.from_tip_A().distance;
-  const double reach = std::max({rho[0], rho[1], rho[2], r.from_tip_A().com.norm()});
+  const double reach = reach_of(r);
   struct Period {
     std::string field;
     double value, length;
@@ -175,11 +181,31 @@ void check_detail_within_reach(const Robot& r, const TerrainSpec& spec) {
   if (!p) return;
   const double periods = 2 * reach / p->length;
   if (periods <= kPeriodsWithinReach) return;
+  static const double default_reach = reach_of(compile(RobotSpec{}));
+  if (2 * default_reach / p->length > kPeriodsWithinReach)
+    throw SpecError(
+        p->field, numeric::shortest(p->value),
+        numeric::text("the terrain repeats ", numeric::general(periods, 3),
+                      " times across the robot's reach (2 × ", numeric::general(reach, 6),
+                      " m) at ", p->what, " = ", numeric::general(p->length, 6), " m; at most ",
+                      kPeriodsWithinReach, " (the terrain detail limit, docs/cli.md)"));
+  // The robot's dimension that sets most of its reach names the key.
+  const RobotSpec& s = r.spec();
+  std::string field = "robot.spine_length";
+  double value = s.spine_length;
+  for (int i = 0; i < 2; ++i) {
+    if (s.leg_lengths[i] > std::abs(value))
+      field = numeric::text("robot.leg_lengths[", i, "]"), value = s.leg_lengths[i];
+    if (std::abs(s.com_offset[i]) > std::abs(value))
+      field = numeric::text("robot.com_offset[", i, "]"), value = s.com_offset[i];
+  }
   throw SpecError(
-      p->field, numeric::shortest(p->value),
-      numeric::text("the terrain repeats ", numeric::general(periods, 3),
-                    " times across the robot's reach (2 × ", numeric::general(reach, 6), " m) at ",
-                    p->what, " = ", numeric::general(p->length, 6), " m; at most ",
+      field, numeric::shortest(value),
+      numeric::text("the robot's reach from foot A (2 × ", numeric::general(reach, 6),
+                    " m, set by robot.spine_length, robot.leg_lengths and robot.com_offset) "
+                    "spans ",
+                    numeric::general(periods, 3), " periods of the terrain (", p->field, ": ",
+                    p->what, " = ", numeric::general(p->length, 6), " m); at most ",
                     kPeriodsWithinReach, " (the terrain detail limit, docs/cli.md)"));
 }
 

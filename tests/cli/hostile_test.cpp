@@ -120,9 +120,18 @@ TEST(Hostile, EveryReproducerIsOneLineOfBadInput) {
        {"terrain.period = 1e-07", "the terrain detail limit"}},
       {"pose --set terrain.type=zigzag_fourier --set terrain.harmonics=10000",
        {"terrain.harmonics = 10000", "highest harmonic", "the terrain detail limit"}},
+      // A terrain the default robot stands on: the huge robot is at fault, and named.
       {"draw --set terrain.type=zigzag --set robot.spine_length=1e6 --out " +
            (work() / "spine.out.svg").string(),
-       {"robot's reach (2 × 1e+06 m)", "the terrain detail limit"}},
+       {"--set robot.spine_length=1e6: robot.spine_length: robot.spine_length = 1000000: "
+        "the robot's reach from foot A (2 × 1e+06 m, set by robot.spine_length, robot.leg_lengths",
+        "periods of the terrain (terrain.half_base: its period 2·half_base + gap = 0.25 m)",
+        "the terrain detail limit"}},
+      {"pose " + std::string(FOOTING_SOURCE_DIR) +
+           "/examples/sinusoid.yaml --set robot.spine_length=1e6",
+       {"--set robot.spine_length=1e6: robot.spine_length: robot.spine_length = 1000000: "
+        "the robot's reach from foot A (2 × 1e+06 m",
+        "spans 5e+06 periods of the terrain (terrain.period: its period = 0.4 m)"}},
       {"draw --set robot.com_offset=[1000,0] --out " + (work() / "com.out.svg").string(),
        {"robot.com_offset[0] = 1000", "within 10 times the robot's size"}},
       {"draw --set gravity=1e-320 --out " + (work() / "gravity.out.svg").string(),

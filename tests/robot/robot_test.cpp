@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "footing/error.hpp"
@@ -180,7 +181,8 @@ TEST(RobotCompile, RejectsACentreOfMassFarBeyondTheRobot) {
 }
 
 // One pose's work grows with the terrain's periods across the robot's reach: more than 10⁴ are
-// refused, naming the terrain's key. The default robot reaches √(0.3² + 0.1²) = 0.316 m from A.
+// refused, naming the terrain's key when the terrain is too fine for the default robot. The default
+// robot reaches √(0.3² + 0.1²) = 0.316 m from A.
 TEST(ModelCompile, RejectsTerrainDetailBeyondTheLimitAcrossTheRobotsReach) {
   const double reach = std::sqrt(0.3 * 0.3 + 0.1 * 0.1);
   const auto field_of = [](const ModelSpec& ms) -> std::string {
@@ -210,9 +212,49 @@ TEST(ModelCompile, RejectsTerrainDetailBeyondTheLimitAcrossTheRobotsReach) {
   // A long spine reaches over more periods; on flat ground it has none.
   ms.robot.spine_length = 1e6;
   ms.terrain = ZigzagSpec{};
-  EXPECT_EQ(field_of(ms), "terrain.half_base");
+  EXPECT_EQ(field_of(ms), "robot.spine_length");
   ms.terrain = FlatSpec{};
   EXPECT_EQ(field_of(ms), "");
+}
+
+// A terrain the default robot stands on is not at fault: a robot that reaches over too many of its
+// periods is refused on its own longest dimension, the message naming the keys that set the reach,
+// the reach and the period. At a period of 0.2 m, 10⁴ periods are 2 × 1 km of reach.
+TEST(ModelCompile, AHugeRobotIsRefusedOnItsOwnKeyWithItsReachAndTheTerrainsPeriod) {
+  const auto error_of = [](const ModelSpec& ms) -> std::optional<SpecError> {
+    try {
+      (void)compile(ms);
+    } catch (const SpecError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  ModelSpec ms;
+  const double period = 0.2;
+  ms.terrain = SinusoidSpec{0.02, period, 0.0, 0.01};
+  ms.robot.spine_length = 2e3;  // reach √(2000² + 0.1²) m: 2·reach/T = 2·10⁴ periods
+  auto e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "robot.spine_length");
+  EXPECT_EQ(e->value(), "2000");
+  for (const char* part : {"robot's reach", "robot.spine_length", "robot.leg_lengths",
+                           "robot.com_offset", "2 × 2000 m", "terrain.period", "its period = 0.2 m",
+                           "spans 2e+04 periods of the terrain", "at most 10000"})
+    EXPECT_NE(e->rule().find(part), std::string::npos) << part << " in " << e->rule();
+  ms.robot.spine_length = 1e4 * period / 2 / 1.01;  // just within the limit
+  EXPECT_FALSE(error_of(ms).has_value());
+  // A long leg: refused on that foot's leg length.
+  ms.robot.spine_length = 0.3;
+  ms.robot.leg_max = {1e4, 1e4};
+  ms.robot.leg_lengths = {0.1, 5e3};
+  e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "robot.leg_lengths[1]");
+  // A period too fine for the default robot is the terrain's fault, whatever the robot.
+  ms.terrain = SinusoidSpec{0.02, 1e-7, 0.0, 0.01};
+  e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "terrain.period");
 }
 
 TEST(ModelCompile, RejectsBadGravityAndPassesRobotErrorsThrough) {
