@@ -21,7 +21,9 @@ struct SweepFigureData {
 };
 
 /// One interval of a stand report (`footing stand`): q from `from` to `to` (m), whether the robot
-/// holds there and why not, and μ*'s extremes over it (NaN where null).
+/// holds there and why not, and μ*'s extremes over it (NaN where null). Not a StandInterval: the
+/// reason is the file's own text, drawn as given whatever its words, and a file need carry only
+/// from, to and holds (no features, body contact, no-pose reason or margin).
 struct StandBand {
   double from = 0, to = 0;
   bool holds = false;
