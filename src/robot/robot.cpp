@@ -50,8 +50,16 @@ void in_open(std::string_view field, double v, double lo, double hi, std::string
 
 }  // namespace validate
 
+std::array<double, 2> kinetic_friction(const RobotSpec& s) {
+  std::array<double, 2> mu_k{};
+  for (int i = 0; i < 2; ++i)
+    mu_k[i] = s.mu_kinetic[i].value_or(std::min(kDefaultMuKinetic, s.mu_static[i]));
+  return mu_k;
+}
+
 Robot compile(const RobotSpec& s) {
   using namespace validate;
+  const std::array<double, 2> mu_k = kinetic_friction(s);
   positive("robot.spine_length", s.spine_length);
   positive("robot.mass", s.mass);
   for (int i = 0; i < 2; ++i) {
@@ -74,9 +82,9 @@ Robot compile(const RobotSpec& s) {
                       numeric::text("must be within the leg's limits [", s.leg_min[i], ", ",
                                     s.leg_max[i], "]"));
     check(non_negative, is_non_negative(s.mu_static[i]), "friction.static", s.mu_static[i]);
-    check(non_negative, is_non_negative(s.mu_kinetic[i]), "friction.kinetic", s.mu_kinetic[i]);
-    if (s.mu_kinetic[i] > s.mu_static[i])
-      throw SpecError(idx("friction.kinetic"), numeric::shortest(s.mu_kinetic[i]),
+    check(non_negative, is_non_negative(mu_k[i]), "friction.kinetic", mu_k[i]);
+    if (mu_k[i] > s.mu_static[i])
+      throw SpecError(idx("friction.kinetic"), numeric::shortest(mu_k[i]),
                       numeric::text("must be <= the static coefficient ", s.mu_static[i]));
     check(finite, std::isfinite(s.com_offset[i]), "com_offset", s.com_offset[i]);
   }
@@ -99,7 +107,7 @@ Robot compile(const RobotSpec& s) {
   r.inertia_ = s.inertia ? *s.inertia : s.mass * s.spine_length * s.spine_length / 12.0;
   r.leg_lengths_ = s.leg_lengths;
   r.mu_static_ = s.mu_static;
-  r.mu_kinetic_ = s.mu_kinetic;
+  r.mu_kinetic_ = mu_k;
   r.com_B_ = Vec2(s.com_offset[0], s.com_offset[1]);
   const double dl = s.leg_lengths[1] - s.leg_lengths[0];
   r.tip_distance_ = std::hypot(s.spine_length, dl);
@@ -132,12 +140,18 @@ Robot compile(const RobotSpec& s) {
 
 namespace {
 
+// The farthest of the hips, tip B and G from foot A, m.
+double reach_of(const Robot& r) {
+  const auto& rho = r.from_tip_A().distance;
+  return std::max({rho[0], rho[1], rho[2], r.from_tip_A().com.norm()});
+}
+
 // The terrain's detail across the robot's reach, which bounds the work of one pose (the terrain
 // detail limit of docs/cli.md): the periods of a periodic terrain within ±reach of foot A, and
-// for the Fourier zig-zag those of its highest harmonic.
+// for the Fourier zig-zag those of its highest harmonic. Refused on the terrain's key when the
+// terrain is too fine even for the default robot, on the robot's longest dimension otherwise.
 void check_detail_within_reach(const Robot& r, const TerrainSpec& spec) {
-  const auto& rho = r.from_tip_A().distance;
-  const double reach = std::max({rho[0], rho[1], rho[2], r.from_tip_A().com.norm()});
+  const double reach = reach_of(r);
   struct Period {
     std::string field;
     double value, length;
@@ -167,11 +181,31 @@ void check_detail_within_reach(const Robot& r, const TerrainSpec& spec) {
   if (!p) return;
   const double periods = 2 * reach / p->length;
   if (periods <= kPeriodsWithinReach) return;
+  static const double default_reach = reach_of(compile(RobotSpec{}));
+  if (2 * default_reach / p->length > kPeriodsWithinReach)
+    throw SpecError(
+        p->field, numeric::shortest(p->value),
+        numeric::text("the terrain repeats ", numeric::general(periods, 3),
+                      " times across the robot's reach (2 × ", numeric::general(reach, 6),
+                      " m) at ", p->what, " = ", numeric::general(p->length, 6), " m; at most ",
+                      kPeriodsWithinReach, " (the terrain detail limit, docs/cli.md)"));
+  // The robot's dimension that sets most of its reach names the key.
+  const RobotSpec& s = r.spec();
+  std::string field = "robot.spine_length";
+  double value = s.spine_length;
+  for (int i = 0; i < 2; ++i) {
+    if (s.leg_lengths[i] > std::abs(value))
+      field = numeric::text("robot.leg_lengths[", i, "]"), value = s.leg_lengths[i];
+    if (std::abs(s.com_offset[i]) > std::abs(value))
+      field = numeric::text("robot.com_offset[", i, "]"), value = s.com_offset[i];
+  }
   throw SpecError(
-      p->field, numeric::shortest(p->value),
-      numeric::text("the terrain repeats ", numeric::general(periods, 3),
-                    " times across the robot's reach (2 × ", numeric::general(reach, 6), " m) at ",
-                    p->what, " = ", numeric::general(p->length, 6), " m; at most ",
+      field, numeric::shortest(value),
+      numeric::text("the robot's reach from foot A (2 × ", numeric::general(reach, 6),
+                    " m, set by robot.spine_length, robot.leg_lengths and robot.com_offset) "
+                    "spans ",
+                    numeric::general(periods, 3), " periods of the terrain (", p->field, ": ",
+                    p->what, " = ", numeric::general(p->length, 6), " m); at most ",
                     kPeriodsWithinReach, " (the terrain detail limit, docs/cli.md)"));
 }
 

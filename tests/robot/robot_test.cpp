@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "footing/error.hpp"
@@ -52,10 +53,25 @@ TEST(RobotCompile, AcceptsTheDefault) {
   EXPECT_EQ(r.leg_length(kFootB), s.leg_lengths[1]);
   EXPECT_EQ(r.mass(), s.mass);
   EXPECT_EQ(r.mu_static(kFootA), s.mu_static[0]);
-  EXPECT_EQ(r.mu_kinetic(kFootB), s.mu_kinetic[1]);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.5);  // none given: min(0.5, μ_s = 0.6)
   EXPECT_TRUE(r.uniform_friction());
   // Default inertia: a uniform rod about its middle, m·Ls²/12 (docs/model.md §1).
   EXPECT_NEAR(r.inertia(), s.mass * s.spine_length * s.spine_length / 12.0, 1e-15);
+}
+
+// A foot given no μ_k has min(0.5, its μ_s); one given keeps its own, whatever its μ_s.
+TEST(RobotCompile, KineticFrictionDefaultsFootByFootToTheSmallerOfHalfAndStatic) {
+  RobotSpec s;
+  s.mu_static = {0.3, 0.8};
+  Robot r = compile(s);
+  EXPECT_EQ(r.mu_kinetic(kFootA), 0.3);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.5);
+  s.mu_kinetic[1] = 0.7;
+  r = compile(s);
+  EXPECT_EQ(r.mu_kinetic(kFootA), 0.3);
+  EXPECT_EQ(r.mu_kinetic(kFootB), 0.7);
+  s.mu_static[1] = 0.6;  // below the μ_k given
+  expect_rejected(s, "robot.friction.kinetic[1]");
 }
 
 TEST(RobotCompile, RejectsBadSpineLength) {
@@ -165,7 +181,8 @@ TEST(RobotCompile, RejectsACentreOfMassFarBeyondTheRobot) {
 }
 
 // One pose's work grows with the terrain's periods across the robot's reach: more than 10⁴ are
-// refused, naming the terrain's key. The default robot reaches √(0.3² + 0.1²) = 0.316 m from A.
+// refused, naming the terrain's key when the terrain is too fine for the default robot. The default
+// robot reaches √(0.3² + 0.1²) = 0.316 m from A.
 TEST(ModelCompile, RejectsTerrainDetailBeyondTheLimitAcrossTheRobotsReach) {
   const double reach = std::sqrt(0.3 * 0.3 + 0.1 * 0.1);
   const auto field_of = [](const ModelSpec& ms) -> std::string {
@@ -195,9 +212,49 @@ TEST(ModelCompile, RejectsTerrainDetailBeyondTheLimitAcrossTheRobotsReach) {
   // A long spine reaches over more periods; on flat ground it has none.
   ms.robot.spine_length = 1e6;
   ms.terrain = ZigzagSpec{};
-  EXPECT_EQ(field_of(ms), "terrain.half_base");
+  EXPECT_EQ(field_of(ms), "robot.spine_length");
   ms.terrain = FlatSpec{};
   EXPECT_EQ(field_of(ms), "");
+}
+
+// A terrain the default robot stands on is not at fault: a robot that reaches over too many of its
+// periods is refused on its own longest dimension, the message naming the keys that set the reach,
+// the reach and the period. At a period of 0.2 m, 10⁴ periods are 2 × 1 km of reach.
+TEST(ModelCompile, AHugeRobotIsRefusedOnItsOwnKeyWithItsReachAndTheTerrainsPeriod) {
+  const auto error_of = [](const ModelSpec& ms) -> std::optional<SpecError> {
+    try {
+      (void)compile(ms);
+    } catch (const SpecError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  ModelSpec ms;
+  const double period = 0.2;
+  ms.terrain = SinusoidSpec{0.02, period, 0.0, 0.01};
+  ms.robot.spine_length = 2e3;  // reach √(2000² + 0.1²) m: 2·reach/T = 2·10⁴ periods
+  auto e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "robot.spine_length");
+  EXPECT_EQ(e->value(), "2000");
+  for (const char* part : {"robot's reach", "robot.spine_length", "robot.leg_lengths",
+                           "robot.com_offset", "2 × 2000 m", "terrain.period", "its period = 0.2 m",
+                           "spans 2e+04 periods of the terrain", "at most 10000"})
+    EXPECT_NE(e->rule().find(part), std::string::npos) << part << " in " << e->rule();
+  ms.robot.spine_length = 1e4 * period / 2 / 1.01;  // just within the limit
+  EXPECT_FALSE(error_of(ms).has_value());
+  // A long leg: refused on that foot's leg length.
+  ms.robot.spine_length = 0.3;
+  ms.robot.leg_max = {1e4, 1e4};
+  ms.robot.leg_lengths = {0.1, 5e3};
+  e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "robot.leg_lengths[1]");
+  // A period too fine for the default robot is the terrain's fault, whatever the robot.
+  ms.terrain = SinusoidSpec{0.02, 1e-7, 0.0, 0.01};
+  e = error_of(ms);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field(), "terrain.period");
 }
 
 TEST(ModelCompile, RejectsBadGravityAndPassesRobotErrorsThrough) {
