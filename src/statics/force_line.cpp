@@ -1,4 +1,5 @@
 // The line of equilibria and the λ constraints of the cones (docs/model.md §4.1 and §4.3).
+#include <algorithm>
 #include <cmath>
 
 #include "statics/detail.hpp"
@@ -7,12 +8,24 @@ namespace footing {
 
 using statics_detail::kInf;
 
+namespace {
+
+// Contacts closer than this, relative to the larger of their distances from G, act as one point.
+// Two contacts |d| apart hold G's moment with a couple of about W·ℓ/|d|, and doubles balance such
+// forces only to about 10⁻¹⁶ of them: beyond 10⁶·W they could not be reported in equilibrium to
+// 10⁻⁹ of W. Such contacts are a touch tolerance apart at most, on the robot's scale the same
+// point.
+constexpr double kOnePoint = 1e-6;
+
+}  // namespace
+
 ForceLine force_line(const StaticsProblem& pb) {
   ForceLine line;
   const Vec2 p_A = pb.contacts[0].point_W, p_B = pb.contacts[1].point_W, G = pb.com_W;
   const Vec2 w = -pb.weight_W;  // the support the two contacts must give together
   const Vec2 d = p_B - p_A;
-  if (d.x() == 0 && d.y() == 0) {
+  const double reach = std::max((p_A - G).norm(), (p_B - G).norm());
+  if ((d.x() == 0 && d.y() == 0) || d.norm() <= kOnePoint * reach) {
     line.u = Vec2::Zero();
     if (cross(p_A - G, w) == 0) {
       line.kind = ParticularKind::coincident;

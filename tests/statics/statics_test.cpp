@@ -744,6 +744,38 @@ TEST(StaticsDegenerate, CoincidentContactPoints) {
   EXPECT_NEAR(*support_margin(si, 0.1), -0.1, kClosedFormTol);
 }
 
+// Two contacts δ apart hold G's moment with forces of about W·ℓ/δ. However close they come, every
+// force solution reported balances to 10⁻⁹ of W: below 10⁻⁶ of ℓ they are one point (no lever:
+// with G off the weight's line through them, nothing holds), above it the lever rule's forces.
+TEST(StaticsDegenerate, ContactsTooCloseToBalanceInDoublesAreOnePoint) {
+  const double mg = 9.81;
+  TestProblem tp;
+  tp.W = {0, -mg};
+  tp.G = {0.1, 0.25};
+  const double ell = std::hypot(0.1, 0.25);  // G's distance from the contacts
+  int one_point = 0, lever = 0;
+  for (double delta = 1e-13; delta < 0.05; delta *= 3) {
+    // Foot A on the floor, the second contact δ to its left on a face tilted by 20°: the vertical
+    // solution's shares are about ℓ/δ.
+    tp.c[0] = single({0, 0}, kPi / 2, 0.9);
+    tp.c[1] = single({-delta, 0}, kPi / 2 + 20 * kDeg, 0.9, Feature::A_leg);
+    const StaticsProblem pb = to_problem(tp);
+    const ForceLine line = force_line(pb);
+    const MuStar ms = mu_star(pb, line);
+    if (line.kind == ParticularKind::vertical) {
+      EXPECT_LE(equilibrium_residual(pb, *line.particular), kEquilibriumTol) << delta;
+    }
+    if (ms.forces) {
+      EXPECT_LE(equilibrium_residual(pb, *ms.forces), kEquilibriumTol) << delta;
+    }
+    const bool near = delta <= 1e-6 * ell;
+    EXPECT_EQ(line.kind, near ? ParticularKind::none : ParticularKind::vertical) << delta;
+    ++(near ? one_point : lever);
+  }
+  EXPECT_GT(one_point, 5);
+  EXPECT_GT(lever, 5);
+}
+
 // Foot A in the corner where a disc meets the ground, leg A standing against the disc: the disc's
 // tangent at its foot is vertical, so with leg B shorter the nose comes down on leg A itself at
 // β = 0 (B's tip is still 2 cm above the ground, the next disc a metre away). The second contact
