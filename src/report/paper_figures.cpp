@@ -391,48 +391,73 @@ std::string reason_words(const std::string& reason) {
   return reason;
 }
 
-// The q at which a stand figure draws μ*: evenly over the report's range.
-constexpr int kStandCurvePoints = 801;
-std::vector<double> stand_curve_q(double qlo, double qhi) {
-  std::vector<double> q(kStandCurvePoints);
-  for (int i = 0; i < kStandCurvePoints; ++i)
-    q[i] = qlo + (qhi - qlo) * i / (kStandCurvePoints - 1);
-  return q;
-}
+// A stand report's μ* curve from its scenario: q and the factor k (μ* itself where the friction
+// is one coefficient; NaN where there is none).
+struct StandCurve {
+  std::vector<double> q, k;
+};
 
-// μ* (the factor, as the report gives it) at q, NaN where there is none.
-double stand_factor(const Model& model, Workspace& ws, double q) {
+// Whether q has a pose, and its factor k.
+std::pair<bool, double> stand_answer(const Model& model, Workspace& ws, double q) {
   const Analysis a = analyze(model, ws, q, analysis_for_mu_star());
-  return a.statics && a.statics->mu_star_factor ? *a.statics->mu_star_factor
-                                                : std::numeric_limits<double>::quiet_NaN();
+  const bool posed = a.pose.status == PoseStatus::ok;
+  return {posed, a.statics && a.statics->mu_star_factor ? *a.statics->mu_star_factor
+                                                        : std::numeric_limits<double>::quiet_NaN()};
 }
 
-// μ* at each q. First the scenario is held to the report: at each interval's middle it must give
-// the report's answer (a pose or none; μ* within μ where it holds, above it where that is why
-// not), else it is not the scenario the report came from and the curve would mislead.
-std::vector<double> stand_mu_star(const StandFigureData& d, const Model& model,
-                                  const std::vector<double>& q) {
+// The scenario held to the report first: at the middle of each interval wide enough to have one
+// (the report's bisection leaves intervals of 10⁻¹⁰ m where its answer holds at one point) it
+// must give the report's answer: a pose or none, and where the report says whether it holds, k
+// within the limit (the report's μ; with per-foot friction k ≤ 1) or above it. Else it is not the
+// scenario the report came from, and its curve would mislead. Then each interval with a pose is
+// sampled on its own, its ends included, about kStandCurvePoints over the whole range, and the
+// curve is broken (NaN) over an interval without one.
+constexpr int kStandCurvePoints = 801;
+StandCurve stand_curve(const StandFigureData& d, const Model& model) {
   Workspace ws;
+  const double qlo = d.intervals.front().from, qhi = d.intervals.back().to;
+  const double span = std::max(qhi - qlo, 1e-300), limit = d.mu ? *d.mu : 1.0;
+  if (d.mu.has_value() != model.robot.uniform_friction())
+    throw InputError("--scenario", 0, "robot.friction.static",
+                     d.mu ? "has a coefficient per foot, the report one for both: it is not the "
+                            "scenario the report was made from"
+                          : "has one coefficient for both feet, the report one per foot: it is "
+                            "not the scenario the report was made from");
   for (const StandBand& s : d.intervals) {
-    const double mid = 0.5 * (s.from + s.to), k = stand_factor(model, ws, mid);
-    const bool posed = std::isfinite(k);
+    if (!(s.to - s.from > 1e-6 * span)) continue;
+    const double mid = 0.5 * (s.from + s.to);
+    const auto [posed, k] = stand_answer(model, ws, mid);
     const bool agrees = s.reason == "no_pose"            ? !posed
-                        : !d.mu                          ? true
-                        : s.holds                        ? posed && k <= *d.mu
-                        : s.reason == "mu_star_above_mu" ? posed && k > *d.mu
-                                                         : true;
+                        : s.holds                        ? posed && k <= limit
+                        : s.reason == "mu_star_above_mu" ? posed && k > limit
+                                                         : posed;
     if (!agrees)
       throw InputError(
           "--scenario", 0, "",
-          fmt::format(
-              "at q = {:g} it gives {}, but the report says {} there: it is not the scenario the "
-              "report was made from",
-              mid, posed ? fmt::format("μ* = {:g}", k) : std::string("no pose"),
-              s.holds ? "the robot holds" : s.reason));
+          fmt::format("at q = {:g} it gives {}, but the report says {} there: it is not the "
+                      "scenario the report was made from",
+                      mid,
+                      !posed             ? std::string("no pose")
+                      : std::isfinite(k) ? fmt::format("μ* = {:g}", k)
+                                         : std::string("no equilibrium"),
+                      s.holds ? "the robot holds" : reason_words(s.reason)));
   }
-  std::vector<double> mu_star(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) mu_star[i] = stand_factor(model, ws, q[i]);
-  return mu_star;
+  StandCurve c;
+  for (const StandBand& s : d.intervals) {
+    if (s.reason == "no_pose") {
+      c.q.push_back(0.5 * (s.from + s.to));
+      c.k.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const int n =
+        std::max(2, static_cast<int>(std::ceil(kStandCurvePoints * (s.to - s.from) / span)));
+    for (int i = 0; i < n; ++i) {
+      const double q = i == n - 1 ? s.to : s.from + (s.to - s.from) * i / (n - 1);
+      c.q.push_back(q);
+      c.k.push_back(stand_answer(model, ws, q).second);
+    }
+  }
+  return c;
 }
 
 Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
@@ -443,8 +468,14 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
     qlo = std::min(qlo, s.from), qhi = std::max(qhi, s.to);
     all.push_back(s.mu_star_min), all.push_back(s.mu_star_max);
   }
+  // With the scenario, μ* itself over the report's range; else its extremes over each interval.
+  // With per-foot friction the report's μ* is the factor k, which holds up to 1.
+  const StandCurve curve = o.model ? stand_curve(d, *o.model) : StandCurve{};
+  all.insert(all.end(), curve.k.begin(), curve.k.end());
+  const bool factor = !d.mu && !o.mu;
+  const std::optional<double> level = mu ? mu : factor ? std::optional<double>(1.0) : std::nullopt;
   const Axis x = make_axis(qlo, qhi, "q (m)", true, 6);
-  const Axis y = make_axis(0, friction_top(all, mu), "μ*");
+  const Axis y = make_axis(0, friction_top(all, level), factor ? "μ* (factor k)" : "μ*");
   // The reasons, each its own colour, in the order they first appear.
   static const char* kReasonColours[] = {kVermilion, kPurple, kOrange, kSky, kGrey};
   std::map<std::string, std::size_t> reason_index;
@@ -462,16 +493,14 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
     if (label.size() > 48) label = label.substr(0, 45) + "…";
     legend.push_back({label, std::nullopt, kReasonColours[k], 0.22});
   }
-  // With the scenario, μ* itself over the report's range; else its extremes over each interval.
-  const std::vector<double> curve_q = o.model ? stand_curve_q(qlo, qhi) : std::vector<double>{};
-  const std::vector<double> curve = o.model ? stand_mu_star(d, *o.model, curve_q) : curve_q;
   const Pen star{kBlue, kDataWidth};
   if (o.model)
-    legend.push_back({"μ*", star});
+    legend.push_back({factor ? "k" : "μ*", star});
   else
-    legend.push_back({"μ* from min to max", std::nullopt, kBlue, 0.75});
+    legend.push_back(
+        {factor ? "k from min to max" : "μ* from min to max", std::nullopt, kBlue, 0.75});
   const Pen mu_pen{kInk, 0.6, {1, 1.5}};
-  if (mu) legend.push_back({mu_text(*mu), mu_pen});
+  if (level) legend.push_back({mu ? mu_text(*mu) : std::string("k = 1"), mu_pen});
   Page page(o.width_mm, x, {y}, {0.55 * o.width_mm * kPtPerMm}, legend);
   const Frame& f = page.frame(0);
   for (const StandBand& s : d.intervals) {
@@ -484,8 +513,8 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
                                0.75, "mu-star-range", f.clip));
     }
   }
-  if (o.model) page.curve(0, curve_q, curve, star, "mu-star");
-  if (mu) page.level(0, *mu, mu_pen, "mu");
+  if (o.model) page.curve(0, curve.q, curve.k, star, "mu-star");
+  if (level) page.level(0, *level, mu_pen, "mu");
   page.axes();
   return std::move(page.drawing());
 }

@@ -386,6 +386,43 @@ TEST(PaperFigure, StandWithItsScenarioDrawsMuStarAsTheAnalysisGivesIt) {
   }
 }
 
+// Every example's own stand report drawn with its own scenario, at two friction coefficients, is
+// accepted; on the cylinders the μ* curve breaks over each interval without a pose. With a
+// coefficient per foot the curve is the factor k, drawn against k = 1, and a scenario with one
+// coefficient is refused.
+TEST(PaperFigure, EveryStandReportIsDrawnWithItsOwnScenario) {
+  for (const auto& entry : fs::directory_iterator(fs::path(FOOTING_SOURCE_DIR) / "examples")) {
+    if (entry.path().extension() != ".yaml") continue;
+    for (const char* mu : {"0.1", "0.3"}) {
+      const std::vector<std::string> sets = {"robot.friction.kinetic=0.05",
+                                             std::string("robot.friction.static=") + mu};
+      const Model model = compile(load_scenario(entry.path(), sets).model);
+      const std::string report = to_json(stand(model, 0.0, 0.4, 101)).dump();
+      const FigureData d = read_figure_data(report, "stand.json");
+      std::string svg;
+      EXPECT_NO_THROW(svg = paper_figure(d, options_with(model), FigureFormat::svg))
+          << entry.path() << " at " << mu;
+      if (entry.path().filename() == "cylinders_case1.yaml") {
+        int gaps = 0;
+        for (const auto& b : std::get<StandFigureData>(d).intervals) gaps += b.reason == "no_pose";
+        ASSERT_GT(gaps, 0);
+        EXPECT_EQ(marks(svg, "mu-star").size(), static_cast<std::size_t>(gaps + 1));
+      }
+    }
+  }
+  const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  const Model per_foot = compile(load_scenario(sc, {"robot.friction.static=[0.2,0.3]"}).model);
+  const FigureData d =
+      read_figure_data(to_json(stand(per_foot, 0.0, 0.4, 101)).dump(), "stand.json");
+  const std::string svg = paper_figure(d, options_with(per_foot), FigureFormat::svg);
+  EXPECT_EQ(marks(svg, "axis-label-y")[0].text, "μ* (factor k)");
+  const ReadAxis y = read_axis(svg, "y", 0, marks(svg, "tick-y").size() - 1);
+  ASSERT_EQ(marks(svg, "mu").size(), 1U);
+  EXPECT_NEAR(y.at(points_of(marks(svg, "mu")[0])[0].second), 1.0, kSvgPt * std::abs(y.b) * 2);
+  const Model uniform = compile(load_scenario(sc, {}).model);
+  EXPECT_THROW((void)paper_figure(d, options_with(uniform), FigureFormat::svg), InputError);
+}
+
 TEST(PaperFigure, PlanHasBothLegsTheObjectiveAndItsJumpMarked) {
   const FigureData d = read_figure_data(kFixtures / "plan.json");
   const std::string svg = paper_figure(d, options_with(), FigureFormat::svg);
