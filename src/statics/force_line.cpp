@@ -24,8 +24,9 @@ ForceLine force_line(const StaticsProblem& pb) {
   const Vec2 p_A = pb.contacts[0].point_W, p_B = pb.contacts[1].point_W, G = pb.com_W;
   const Vec2 w = -pb.weight_W;  // the support the two contacts must give together
   const Vec2 d = p_B - p_A;
-  const double reach = std::max((p_A - G).norm(), (p_B - G).norm());
-  if ((d.x() == 0 && d.y() == 0) || d.norm() <= kOnePoint * reach) {
+  // Squared, without a square root: the test runs for every pose.
+  const double reach2 = std::max((p_A - G).squaredNorm(), (p_B - G).squaredNorm());
+  if ((d.x() == 0 && d.y() == 0) || d.squaredNorm() <= kOnePoint * kOnePoint * reach2) {
     line.u = Vec2::Zero();
     if (cross(p_A - G, w) == 0) {
       line.kind = ParticularKind::coincident;
