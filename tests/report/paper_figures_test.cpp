@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -199,32 +201,75 @@ TEST(FigureData, BadFilesAreRefusedNamingTheFileAndWhatIsWrong) {
 
 // --- the SVG read back ---------------------------------------------------------------------
 
+// One tag of the SVG, scanned by hand (std::regex recurses once per character it matches, and a
+// long polyline's points overflow the stack under the sanitizers).
+struct Tag {
+  std::string name;
+  std::map<std::string, std::string> attr;
+  bool closing = false, self_closing = false;
+  std::size_t end = 0;  // just past its '>'
+};
+
+bool name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-';
+}
+
+// The tag starting at svg[at] == '<': nullopt unless every attribute is quoted and it ends in '>'.
+std::optional<Tag> tag_at(const std::string& svg, std::size_t at) {
+  Tag t;
+  std::size_t i = at + 1;
+  if (i < svg.size() && svg[i] == '/') t.closing = true, ++i;
+  const std::size_t name0 = i;
+  while (i < svg.size() && name_char(svg[i])) ++i;
+  if (i == name0 || !std::isalpha(static_cast<unsigned char>(svg[name0]))) return std::nullopt;
+  t.name = svg.substr(name0, i - name0);
+  while (true) {
+    const std::size_t space0 = i;
+    while (i < svg.size() && std::isspace(static_cast<unsigned char>(svg[i]))) ++i;
+    if (i >= svg.size()) return std::nullopt;
+    if (svg[i] == '>') return t.end = i + 1, t;
+    if (svg[i] == '/' && i + 1 < svg.size() && svg[i + 1] == '>')
+      return t.self_closing = true, t.end = i + 2, t;
+    if (i == space0 || t.closing) return std::nullopt;  // attributes follow white space
+    const std::size_t key0 = i;
+    while (i < svg.size() && name_char(svg[i])) ++i;
+    if (i == key0 || i + 1 >= svg.size() || svg[i] != '=' || svg[i + 1] != '"') return std::nullopt;
+    const std::size_t value0 = i + 2, quote = svg.find('"', value0);
+    if (quote == std::string::npos) return std::nullopt;
+    const std::string value = svg.substr(value0, quote - value0);
+    if (value.find('<') != std::string::npos) return std::nullopt;
+    t.attr[svg.substr(key0, i - key0)] = value;
+    i = quote + 1;
+  }
+}
+
 // Well-formed enough for any XML reader: one root, every element closed in order, every
 // attribute quoted, no bare '<' or '&' in text.
 void expect_well_formed(const std::string& svg) {
   std::vector<std::string> open;
-  static const std::regex tag(R"(<(/?)([a-zA-Z][\w:-]*)((?:\s+[\w:-]+="[^"<]*")*)\s*(/?)>)");
   const std::size_t start = svg.find("<svg");
   ASSERT_NE(start, std::string::npos);
   std::size_t at = start;
   int roots = 0;
-  for (auto it = std::sregex_iterator(svg.begin() + static_cast<long>(start), svg.end(), tag);
-       it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    const std::size_t from = static_cast<std::size_t>(m.position(0)) + start;
-    const std::string between = svg.substr(at, from - at);
-    EXPECT_EQ(between.find('<'), std::string::npos) << "stray markup: " << between.substr(0, 80);
+  for (std::size_t lt = svg.find('<', at); lt != std::string::npos; lt = svg.find('<', at)) {
+    const std::string between = svg.substr(at, lt - at);
     for (std::size_t amp = between.find('&'); amp != std::string::npos;
-         amp = between.find('&', amp + 1))
-      EXPECT_TRUE(std::regex_search(between.substr(amp, 8), std::regex("^&(lt|gt|amp|quot);")));
-    at = from + static_cast<std::size_t>(m.length(0));
-    if (m[1] == "/") {
-      ASSERT_FALSE(open.empty()) << "</" << m[2] << "> closes nothing";
-      EXPECT_EQ(open.back(), m[2]);
+         amp = between.find('&', amp + 1)) {
+      const std::string entity = between.substr(amp, 6);
+      EXPECT_TRUE(entity.rfind("&lt;", 0) == 0 || entity.rfind("&gt;", 0) == 0 ||
+                  entity.rfind("&amp;", 0) == 0 || entity.rfind("&quot;", 0) == 0)
+          << entity;
+    }
+    const std::optional<Tag> t = tag_at(svg, lt);
+    ASSERT_TRUE(t) << "stray markup: " << svg.substr(lt, 80);
+    at = t->end;
+    if (t->closing) {
+      ASSERT_FALSE(open.empty()) << "</" << t->name << "> closes nothing";
+      EXPECT_EQ(open.back(), t->name);
       open.pop_back();
-    } else if (m[4] != "/") {
+    } else if (!t->self_closing) {
       if (open.empty()) ++roots;
-      open.push_back(m[2]);
+      open.push_back(t->name);
     }
   }
   EXPECT_TRUE(open.empty());
@@ -238,20 +283,23 @@ struct Mark {
   double num(const std::string& k) const { return std::stod(attr.at(k)); }
 };
 
-// The elements of class `role`, with their attributes and text.
+// The elements of class `role`, with their attributes and text (an element's text up to its
+// closing tag, where nothing else comes first).
 std::vector<Mark> marks(const std::string& svg, const std::string& role) {
   std::vector<Mark> out;
-  static const std::regex element(R"(<(\w+)([^>]*?)(/>|>([^<]*)</\1>))");
-  static const std::regex attr(R"(([\w:-]+)="([^"]*)\")");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), element);
-       it != std::sregex_iterator(); ++it) {
+  for (std::size_t lt = svg.find('<'); lt != std::string::npos; lt = svg.find('<', lt + 1)) {
+    const std::optional<Tag> t = tag_at(svg, lt);
+    if (!t || t->closing) continue;
+    const auto cls = t->attr.find("class");
+    if (cls == t->attr.end() || cls->second != role) continue;
     Mark m;
-    const std::string attrs = (*it)[2];
-    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr);
-         a != std::sregex_iterator(); ++a)
-      m.attr[(*a)[1]] = (*a)[2];
-    if (m.attr["class"] != role) continue;
-    m.text = (*it)[4];
+    m.attr = t->attr;
+    if (!t->self_closing) {
+      const std::size_t next = svg.find('<', t->end);
+      const std::optional<Tag> after = next == std::string::npos ? std::nullopt : tag_at(svg, next);
+      if (after && after->closing && after->name == t->name)
+        m.text = svg.substr(t->end, next - t->end);
+    }
     out.push_back(m);
   }
   return out;
