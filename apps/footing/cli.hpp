@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,16 @@ auto parse_option(const std::string& option, const std::string& text, Parse pars
 }
 
 /// A subcommand: registers itself and returns the action to run when chosen.
+/// The output format: `given` where set, else the first of `formats` whose extension `out` ends
+/// in ("json" for ".json"), else "text".
+inline std::string format_of(const std::string& given, const std::string& out,
+                             std::initializer_list<const char*> formats) {
+  if (!given.empty()) return given;
+  for (const char* f : formats)
+    if (out.ends_with(std::string(".") + f)) return f;
+  return "text";
+}
+
 using Action = std::function<int()>;
 Action add_pose(CLI::App& app);
 Action add_scenario_keys(CLI::App& app);

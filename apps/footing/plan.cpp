@@ -59,11 +59,7 @@ Action add_plan(CLI::App& app) {
   return [o] {
     if (o->fix_leg && o->fixed_sum)
       throw UsageError("--fixed-sum", "with --fix-leg", "no length is left free");
-    const std::string format = !o->format.empty()          ? o->format
-                               : o->out.ends_with(".json") ? "json"
-                               : o->out.ends_with(".csv")  ? "csv"
-                               : o->out.ends_with(".npy")  ? "npy"
-                                                           : "text";
+    const std::string format = format_of(o->format, o->out, {"json", "csv", "npy"});
     if (format == "npy" && o->out.empty()) throw UsageError("--format", "npy", "needs --out FILE");
     const Scenario sc = o->scenario.load();
     const Range range = o->q.empty() ? Range{sc.q, sc.q, 1} : parse_option("--q", o->q, plan_range);

@@ -50,11 +50,7 @@ Action add_stand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output file (default: standard output)");
   return [o] {
     const Range range = stand_range(o->q);
-    const std::string format = !o->format.empty()          ? o->format
-                               : o->out.ends_with(".json") ? "json"
-                               : o->out.ends_with(".csv")  ? "csv"
-                               : o->out.ends_with(".svg")  ? "svg"
-                                                           : "text";
+    const std::string format = format_of(o->format, o->out, {"json", "csv", "svg"});
     const Scenario sc = o->scenario.load();
     const Model model = compile(sc.model);
     std::optional<OutputFile> file;

@@ -10,7 +10,6 @@
 #include "footing/table_writer.hpp"
 
 namespace footing::cli {
-namespace {}  // namespace
 
 Action add_sweep(CLI::App& app) {
   struct Options {

@@ -171,11 +171,8 @@ void follow(const Model& model, const Freedom& f, Workspace& ws, const PlanOptio
       [](double a, double b) { return a < b; },
       [&](double a, double b) { return ties(a, b, o.tie_tolerance); });
   const double best = cost_of(o.objective, here.value);
-  if (!(followed.cost < std::numeric_limits<double>::infinity())) {
-    here.jump = true;
-    return;
-  }
-  if (followed.cost > best && !ties(followed.cost, best, o.jump_tolerance)) {
+  if (!(followed.cost < std::numeric_limits<double>::infinity()) ||
+      (followed.cost > best && !ties(followed.cost, best, o.jump_tolerance))) {
     here.jump = true;
     return;
   }
