@@ -12,7 +12,9 @@ run in one call (`_analyze_each`, the analysis pose() runs, with no Python call 
   PYTHONPATH=build/release/python /usr/bin/python3 bench/python_sweep.py
   PYTHONPATH=build/release/python /usr/bin/python3 bench/python_sweep.py --poses 20001 --repeats 3
 
-Each figure is the least time of --repeats runs, the runs of each kind interleaved. footing/NumPy is poses per second over poses per second, each counted
+It runs with freed memory kept for reuse unless given --fresh-memory (bench/reference/scenario.py,
+REUSE_FREED_MEMORY: where a fresh page is dear, NumPy's whole-array temporaries would be timed, not
+its arithmetic). Each figure is the least time of --repeats runs, the runs of each kind interleaved. footing/NumPy is poses per second over poses per second, each counted
 on the poses it was given (NumPy gets only those where the hand model holds; on these cases, all).
 """
 
@@ -106,9 +108,14 @@ def main():
     ap.add_argument("--pose-calls", type=int, default=20001,
                     help="pose(q) calls timed (default 20001)")
     ap.add_argument("--repeats", type=int, default=7, help="timed runs; the least (default 7)")
+    ap.add_argument("--fresh-memory", action="store_true",
+                    help="time with glibc's default allocator limits, which return freed memory "
+                         "to the kernel (default: freed memory reused, see "
+                         "bench/reference/scenario.py)")
     args = ap.parse_args()
+    memory = scenario_file.reuse_freed_memory(sys.argv)
     print(f"footing {footing.__version__} from {os.path.dirname(footing.__file__)}, "
-          f"{os.cpu_count()} cores, NumPy {np.__version__}")
+          f"{os.cpu_count()} cores, NumPy {np.__version__}; memory: {memory}")
     for case in compare.CASES:
         s, q = sweep_case(case, args.poses, args.repeats)
         print("   one pose(q) at a time:")

@@ -281,7 +281,12 @@ def main():
                     help="agreement only, 301 poses, no timing; also checks that wrong values fail")
     ap.add_argument("--perturb", action="append", default=[], metavar="COLUMN=DELTA",
                     help="add DELTA to footing's COLUMN before comparing")
+    ap.add_argument("--fresh-memory", action="store_true",
+                    help="time with glibc's default allocator limits, which return freed memory "
+                         "to the kernel (default: freed memory reused, see scenario.py)")
     args = ap.parse_args()
+    if not args.check_only:
+        print(f"memory: {scenario_file.reuse_freed_memory(sys.argv)}", flush=True)
 
     footing = args.footing
     if not os.path.isabs(footing) and not os.path.exists(footing):

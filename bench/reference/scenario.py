@@ -8,6 +8,7 @@ refused rather than ignored.
 
 import math
 import os
+import sys
 from dataclasses import dataclass
 
 # One thread for NumPy's BLAS, so that single-thread comparisons are single-threaded; set here,
@@ -16,6 +17,28 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import yaml  # noqa: E402
+
+# glibc's malloc hands large freed blocks back to the kernel (mmap'd blocks at once, the heap's top
+# beyond trim_threshold), so an array program that makes and drops arrays of 10^5 doubles touches
+# fresh pages on every pass. On a virtual machine that returns freed guest memory to its host, a
+# fresh page costs about 9 us (0.47 GB/s): NumPy's whole-array sweep of 10^5 poses then spends
+# six sevenths of its time in page faults, and a figure depends on the allocator's state, not on
+# the code. With these limits freed memory is kept and reused, as on a machine where touching a
+# page is cheap.
+REUSE_FREED_MEMORY = ("glibc.malloc.mmap_threshold=33554432:"
+                      "glibc.malloc.trim_threshold=4294967296")
+
+
+def reuse_freed_memory(argv, flag="--fresh-memory"):
+    """Re-runs this script with REUSE_FREED_MEMORY in GLIBC_TUNABLES (which glibc reads only at
+    start) unless it is there already or argv holds `flag`; returns the memory policy's name."""
+    if flag in argv:
+        return "the allocator's defaults (freed memory returned to the kernel)"
+    if REUSE_FREED_MEMORY not in os.environ.get("GLIBC_TUNABLES", ""):
+        tunables = os.environ.get("GLIBC_TUNABLES")
+        os.environ["GLIBC_TUNABLES"] = (f"{tunables}:" if tunables else "") + REUSE_FREED_MEMORY
+        os.execv(sys.executable, [sys.executable] + argv)
+    return f"freed memory reused (GLIBC_TUNABLES={REUSE_FREED_MEMORY})"
 
 # What both references compute per pose, named as footing's CSV columns (mu_star: both feet).
 FIELDS = ("pitch", "com_x", "com_y", "contact_B_x", "contact_B_y", "vertical_N_A", "vertical_f_A",
