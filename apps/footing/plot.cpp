@@ -26,7 +26,9 @@ Action add_plot(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--scenario", o->scenario,
                   "The scenario the output came from: its terrain beneath a sweep, its μ as a "
-                  "line and as the map's contour");
+                  "line and as the map's contour, μ* itself over a stand report (default for a "
+                  "stand report: the scenario and --set it records, where they can be found "
+                  "and agree with it)");
   cmd->add_option("--set", o->sets, "Override a key of that scenario: KEY=VALUE (repeatable)");
   cmd->add_option("--mu", o->mu, "The μ to draw (instead of the scenario's or the report's)")
       ->check(CLI::NonNegativeNumber);
@@ -45,9 +47,18 @@ Action add_plot(CLI::App& app) {
       options.model = compile(s.load().model);
     }
     const FigureData data = read_figure_data(std::filesystem::path(o->input));
+    OutputFile file(o->out);  // opened before any warning: a bad --out is told in one line
+    if (const auto* stand = std::get_if<StandFigureData>(&data); stand && !options.model) {
+      try {
+        options.model = recorded_stand_model(*stand, o->input);
+      } catch (const InputError& e) {
+        // A report that moved without its scenario, or whose scenario changed, is still drawn.
+        fmt::print(stderr, "footing: warning: {}; drawn with μ*'s range over each interval\n",
+                   e.what());
+      }
+    }
     const std::string figure =
         paper_figure(data, options, ext == ".svg" ? FigureFormat::svg : FigureFormat::pdf);
-    OutputFile file(o->out);
     file.write(figure);
     file.commit();
     return kOk;

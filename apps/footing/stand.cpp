@@ -58,7 +58,9 @@ Action add_stand(CLI::App& app) {
     const Stand st = stand(model, range.from, range.to, range.count);
     std::string text;
     if (format == "json") {
-      nlohmann::ordered_json doc = {{"scenario", sc.source}};
+      // Where it came from, whole: `footing plot` rebuilds the scenario from these two.
+      nlohmann::ordered_json doc = {{"scenario", sc.source},
+                                    {"set", nlohmann::ordered_json(o->scenario.sets)}};
       doc.update(to_json(st));
       text = doc.dump(2) + "\n";
     } else if (format == "csv") {

@@ -18,7 +18,8 @@ low_mu=(--set robot.friction.static=0.3 --set robot.friction.kinetic=0.2)
   --out "$here/map_sinusoid.svg"
 "$footing" stand examples/sinusoid.yaml --q 0:0.4 --set robot.friction.static=0.2 \
   --set robot.friction.kinetic=0.1 --out "$work/stand.json"
-"$footing" plot "$work/stand.json" --scenario examples/sinusoid.yaml --out "$here/stand.svg"
+# μ* from the scenario and overrides the report records.
+"$footing" plot "$work/stand.json" --out "$here/stand.svg"
 "$footing" plan examples/sinusoid.yaml --q 0:0.4:81 --fix-leg 0 --out "$work/plan.json" --quiet
 "$footing" plot "$work/plan.json" --out "$here/plan.svg"
 echo "figures: wrote sweep_sinusoid.svg map_sinusoid.svg stand.svg plan.svg to $here"

@@ -33,6 +33,11 @@ struct StandBand {
 struct StandFigureData {
   std::vector<StandBand> intervals;
   std::optional<double> mu;  ///< the configured μ, where the report gives one
+  /// The scenario the report was made from ("scenario": its file as `footing stand` was given
+  /// it, or "built-in default") and its --set overrides ("set", in order; none in a report that
+  /// has no "set"). No scenario where the report records none.
+  std::optional<std::string> scenario;
+  std::vector<std::string> set;
 };
 
 /// A leg plan (`footing plan`, JSON or CSV): per q (m) the legs L1, L2 (m), the objective's value,
@@ -69,6 +74,23 @@ struct FigureOptions {
 };
 
 enum class FigureFormat { svg, pdf };
+
+/// Throws InputError (naming `source`) where `model` is not the scenario the stand report was made
+/// from: it has the other kind of friction (one coefficient or one per foot), or at the middle of
+/// an interval wider than 10⁻⁶ of the report's range it gives another answer (a pose or none; μ*,
+/// the factor k with per-foot friction, within the report's μ or 1, or above it). paper_figure
+/// holds FigureOptions::model to a stand report so, naming "--scenario".
+void check_stand_scenario(const StandFigureData& report, const Model& model,
+                          const std::string& source);
+
+/// The scenario a stand report records, rebuilt and held to the report: its file (a relative name
+/// from the current directory where that file exists, else from the folder of `report_file`; the
+/// built-in default where it records "built-in default") with its overrides applied in order.
+/// Nothing where the report records no scenario. Throws InputError naming `report_file` and why
+/// where the file is in neither place or cannot be read, an override or value is refused, or
+/// check_stand_scenario refuses the result.
+std::optional<Model> recorded_stand_model(const StandFigureData& report,
+                                          const std::filesystem::path& report_file);
 
 /// The figure as SVG text (sized in mm, text as text) or as a one-page PDF of the same drawing.
 std::string paper_figure(const FigureData& data, const FigureOptions& options, FigureFormat format);

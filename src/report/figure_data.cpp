@@ -335,6 +335,19 @@ StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
     if (mu.is_array() && mu.size() == 2 && mu[0].is_number() && mu[0] == mu[1])
       d.mu = mu[0].get<double>();
   }
+  // Where it came from, for drawing μ* itself without --scenario; older reports have no "set".
+  if (doc.contains("scenario") && !doc["scenario"].is_null()) {
+    if (!doc["scenario"].is_string())
+      throw InputError(name, 0, "scenario", "must be the scenario's file name");
+    d.scenario = doc["scenario"].get<std::string>();
+  }
+  if (doc.contains("set")) {
+    const auto& set = doc["set"];
+    if (!set.is_array() ||
+        !std::all_of(set.begin(), set.end(), [](const auto& s) { return s.is_string(); }))
+      throw InputError(name, 0, "set", "must be a list of \"KEY=VALUE\" strings");
+    for (const auto& s : set) d.set.push_back(s.get<std::string>());
+  }
   return d;
 }
 

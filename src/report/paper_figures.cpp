@@ -405,43 +405,14 @@ std::pair<bool, double> stand_answer(const Model& model, Workspace& ws, double q
                                                         : std::numeric_limits<double>::quiet_NaN()};
 }
 
-// The scenario held to the report first: at the middle of each interval wide enough to have one
-// (the report's bisection leaves intervals of 10⁻¹⁰ m where its answer holds at one point) it
-// must give the report's answer: a pose or none, and where the report says whether it holds, k
-// within the limit (the report's μ; with per-foot friction k ≤ 1) or above it. Else it is not the
-// scenario the report came from, and its curve would mislead. Then each interval with a pose is
-// sampled on its own, its ends included, about kStandCurvePoints over the whole range, and the
-// curve is broken (NaN) over an interval without one.
+// Each interval with a pose sampled on its own, its ends included, about kStandCurvePoints over
+// the whole range; the curve is broken (NaN) over an interval without one.
 constexpr int kStandCurvePoints = 801;
 StandCurve stand_curve(const StandFigureData& d, const Model& model) {
+  check_stand_scenario(d, model, "--scenario");
   Workspace ws;
   const double qlo = d.intervals.front().from, qhi = d.intervals.back().to;
-  const double span = std::max(qhi - qlo, 1e-300), limit = d.mu ? *d.mu : 1.0;
-  if (d.mu.has_value() != model.robot.uniform_friction())
-    throw InputError("--scenario", 0, "robot.friction.static",
-                     d.mu ? "has a coefficient per foot, the report one for both: it is not the "
-                            "scenario the report was made from"
-                          : "has one coefficient for both feet, the report one per foot: it is "
-                            "not the scenario the report was made from");
-  for (const StandBand& s : d.intervals) {
-    if (!(s.to - s.from > 1e-6 * span)) continue;
-    const double mid = 0.5 * (s.from + s.to);
-    const auto [posed, k] = stand_answer(model, ws, mid);
-    const bool agrees = s.reason == "no_pose"            ? !posed
-                        : s.holds                        ? posed && k <= limit
-                        : s.reason == "mu_star_above_mu" ? posed && k > limit
-                                                         : posed;
-    if (!agrees)
-      throw InputError(
-          "--scenario", 0, "",
-          fmt::format("at q = {:g} it gives {}, but the report says {} there: it is not the "
-                      "scenario the report was made from",
-                      mid,
-                      !posed             ? std::string("no pose")
-                      : std::isfinite(k) ? fmt::format("μ* = {:g}", k)
-                                         : std::string("no equilibrium"),
-                      s.holds ? "the robot holds" : reason_words(s.reason)));
-  }
+  const double span = std::max(qhi - qlo, 1e-300);
   StandCurve c;
   for (const StandBand& s : d.intervals) {
     if (s.reason == "no_pose") {
@@ -649,6 +620,43 @@ std::string key_axis_label(const std::string& key) {
   for (const FieldDoc& f : scenario_fields())
     if (f.key == base && !f.unit.empty()) return fmt::format("{} ({})", key, f.unit);
   return key;
+}
+
+// At the middle of each interval wide enough to have one (the report's bisection leaves
+// intervals of 10⁻¹⁰ m where its answer holds at one point) the scenario must give the report's
+// answer, where the report says whether it holds with k within the limit (the report's μ; with
+// per-foot friction k ≤ 1) or above it. Else it is not the scenario the report came from, and its
+// curve would mislead.
+void check_stand_scenario(const StandFigureData& d, const Model& model, const std::string& source) {
+  if (d.intervals.empty()) throw std::invalid_argument("a stand report has at least one interval");
+  Workspace ws;
+  const double span = std::max(d.intervals.back().to - d.intervals.front().from, 1e-300);
+  const double limit = d.mu ? *d.mu : 1.0;
+  if (d.mu.has_value() != model.robot.uniform_friction())
+    throw InputError(source, 0, "robot.friction.static",
+                     d.mu ? "has a coefficient per foot, the report one for both: it is not the "
+                            "scenario the report was made from"
+                          : "has one coefficient for both feet, the report one per foot: it is "
+                            "not the scenario the report was made from");
+  for (const StandBand& s : d.intervals) {
+    if (!(s.to - s.from > 1e-6 * span)) continue;
+    const double mid = 0.5 * (s.from + s.to);
+    const auto [posed, k] = stand_answer(model, ws, mid);
+    const bool agrees = s.reason == "no_pose"            ? !posed
+                        : s.holds                        ? posed && k <= limit
+                        : s.reason == "mu_star_above_mu" ? posed && k > limit
+                                                         : posed;
+    if (!agrees)
+      throw InputError(
+          source, 0, "",
+          fmt::format("at q = {:g} it gives {}, but the report says {} there: it is not the "
+                      "scenario the report was made from",
+                      mid,
+                      !posed             ? std::string("no pose")
+                      : std::isfinite(k) ? fmt::format("μ* = {:g}", k)
+                                         : std::string("no equilibrium"),
+                      s.holds ? "the robot holds" : reason_words(s.reason)));
+  }
 }
 
 std::string paper_figure(const FigureData& data, const FigureOptions& options,

@@ -54,6 +54,23 @@ TEST(CliStand, JsonHasTheDocumentedShape) {
   }
 }
 
+// The report names its scenario as it was given and every --set in the order given, a key given
+// twice included (the last one wins, as the μ shows); none is an empty list.
+TEST(CliStand, JsonRecordsItsScenarioAndEveryOverrideInOrder) {
+  const auto r = footing_run("stand " + kSinusoid + " --q 0:0.4:21 --format json" + kLowFriction +
+                             " --set robot.friction.static=0.3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["scenario"], kSinusoid);
+  EXPECT_EQ(doc["set"],
+            nlohmann::json::array({"robot.friction.static=0.2", "robot.friction.kinetic=0.1",
+                                   "robot.friction.static=0.3"}));
+  EXPECT_EQ(doc["mu"], 0.3);
+  const auto plain = nlohmann::json::parse(footing_run("stand --q 0:0.4:21 --format json").out);
+  EXPECT_EQ(plain["scenario"], "built-in default");
+  EXPECT_EQ(plain["set"], nlohmann::json::array());
+}
+
 TEST(CliStand, CsvAndTextHoldTheJsonsIntervals) {
   const fs::path csv = fs::temp_directory_path() / "footing_stand_test.csv";
   fs::remove(csv);

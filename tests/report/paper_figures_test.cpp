@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -150,6 +151,35 @@ TEST(FigureData, StandReportIsReadWithItsReasonsAndNullsAndExtraKeysIgnored) {
   EXPECT_EQ(s->intervals[1].mu_star_max, 0.92);
   EXPECT_TRUE(std::isnan(s->intervals[2].mu_star_min));
   EXPECT_EQ(s->intervals[5].to, 0.4);
+}
+
+// A report's scenario and overrides are read in order; an older report without "set" has none,
+// one without "scenario" no scenario; a "set" that is not a list of texts is refused.
+TEST(FigureData, StandReportsScenarioAndOverridesAreReadInOrder) {
+  const std::string intervals = R"("intervals": [{"from": 0, "to": 0.4, "holds": true}])";
+  const FigureData d = read_figure_data(
+      R"({"scenario": "a/b.yaml", "set": ["robot.mass=2", "robot.mass=1"], )" + intervals + "}",
+      "in.json");
+  const auto& s = std::get<StandFigureData>(d);
+  EXPECT_EQ(s.scenario, "a/b.yaml");
+  EXPECT_EQ(s.set, (std::vector<std::string>{"robot.mass=2", "robot.mass=1"}));
+  const auto older = std::get<StandFigureData>(
+      read_figure_data(R"({"scenario": "a.yaml", )" + intervals + "}", "in.json"));
+  EXPECT_EQ(older.scenario, "a.yaml");
+  EXPECT_TRUE(older.set.empty());
+  const auto fixture = std::get<StandFigureData>(read_figure_data(kFixtures / "stand.json"));
+  EXPECT_FALSE(fixture.scenario);
+  EXPECT_FALSE(recorded_stand_model(fixture, kFixtures / "stand.json"));
+  for (const std::string bad : {R"("set": "robot.mass=2")", R"("set": [1])", R"("scenario": 3)"}) {
+    try {
+      (void)read_figure_data("{" + bad + ", " + intervals + "}", "in.json");
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("in.json"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(bad.substr(1, bad.find('"', 1) - 1)), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(FigureData, PlanJsonAndCsvReadTheSame) {
@@ -471,6 +501,35 @@ TEST(PaperFigure, EveryStandReportIsDrawnWithItsOwnScenario) {
   EXPECT_THROW((void)paper_figure(d, options_with(uniform), FigureFormat::svg), InputError);
 }
 
+// The built-in default is rebuilt with the report's overrides, which decide: the slope at 10°
+// holds at μ = 0.3 everywhere, the default one at 20° nowhere (tan 20° ≈ 0.36).
+TEST(PaperFigure, StandReportOnTheBuiltInDefaultIsDrawnWithItsOwnOverrides) {
+  const std::vector<std::string> sets = {"robot.friction.static=0.3", "terrain.angle_deg=10"};
+  const Model model = compile(load_scenario(std::nullopt, sets).model);
+  nlohmann::ordered_json doc = {{"scenario", "built-in default"}, {"set", sets}};
+  doc.update(to_json(stand(model, 0.0, 0.4, 21)));
+  StandFigureData d = std::get<StandFigureData>(read_figure_data(doc.dump(), "stand.json"));
+  ASSERT_EQ(d.intervals.size(), 1U);
+  ASSERT_TRUE(d.intervals[0].holds);
+  const std::optional<Model> own = recorded_stand_model(d, "stand.json");
+  ASSERT_TRUE(own);
+  EXPECT_EQ(paper_figure(d, options_with(own), FigureFormat::svg),
+            paper_figure(d, options_with(model), FigureFormat::svg));
+  d.set.pop_back();
+  try {
+    (void)recorded_stand_model(d, "stand.json");
+    ADD_FAILURE() << "the default slope was taken for the 10° one";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "stand.json");
+    EXPECT_NE(std::string(e.what()).find("built-in default with the report's 1 --set"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("not the scenario the report was made from"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PaperFigure, PlanHasBothLegsTheObjectiveAndItsJumpMarked) {
   const FigureData d = read_figure_data(kFixtures / "plan.json");
   const std::string svg = paper_figure(d, options_with(), FigureFormat::svg);
@@ -648,6 +707,95 @@ TEST(PlotCommand, DrawsRealSweepsAndMapsAsSvgAndPdf) {
   EXPECT_EQ(slurp(dir / "sweep_csv.svg"), slurp(dir / "sweep_npy.svg"));
   // The map of a μ that some of its points exceed has a contour.
   EXPECT_FALSE(marks(slurp(dir / "map_csv.svg"), "contour").empty());
+}
+
+// A stand report drawn without --scenario: from the scenario and overrides it records (its file
+// found beside the report and from the current directory alike) μ* is the curve that --scenario
+// and the same --set draw. Overrides that no longer match it, an older report's missing ones
+// that do, and a scenario that is gone: each still gives a figure, the first and last with the
+// range bars and a one-line warning naming the report and why.
+TEST(PlotCommand, StandReportIsDrawnWithTheScenarioItRecords) {
+  const fs::path dir = work_dir() / "own";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  fs::copy_file(sc, dir / "sinusoid.yaml");
+  // The longer spine changes μ* everywhere: the scenario without it is not the report's.
+  const std::string sets = " --set robot.friction.static=0.2 --set robot.spine_length=0.32";
+  const auto in_dir = [&](const std::string& args) {
+    return run_shell("cd " + dir.string() + " && " + kFooting + " " + args);
+  };
+  const auto plot = [&](const std::string& args) { return run_shell(kFooting + " plot " + args); };
+  ASSERT_EQ(in_dir("stand sinusoid.yaml --q 0:0.4:101" + sets + " --out own.json").code, 0);
+  ASSERT_EQ(in_dir("stand sinusoid.yaml --q 0:0.4:101 --out plain.json").code, 0);
+  const nlohmann::json own = nlohmann::json::parse(slurp(dir / "own.json"));
+  const FigureData data = read_figure_data(dir / "own.json");
+  const auto& recorded = std::get<StandFigureData>(data);
+  EXPECT_EQ(recorded.scenario, "sinusoid.yaml");
+  EXPECT_EQ(recorded.set,
+            (std::vector<std::string>{"robot.friction.static=0.2", "robot.spine_length=0.32"}));
+  ASSERT_GT(own["intervals"].size(), 1U);
+
+  // From the test's folder the file is found beside the report; from the report's own, there.
+  const auto beside = plot((dir / "own.json").string() + " --out " + (dir / "own.svg").string());
+  ASSERT_EQ(beside.code, 0) << beside.err;
+  EXPECT_EQ(beside.err, "");
+  const auto here = in_dir("plot own.json --out here.svg");
+  ASSERT_EQ(here.code, 0) << here.err;
+  EXPECT_EQ(here.err, "");
+  const auto told = plot((dir / "own.json").string() + " --scenario " + sc.string() + sets +
+                         " --out " + (dir / "told.svg").string());
+  ASSERT_EQ(told.code, 0) << told.err;
+  const std::string svg = slurp(dir / "own.svg"), told_svg = slurp(dir / "told.svg");
+  expect_well_formed(svg);
+  const auto curve = marks(svg, "mu-star"), told_curve = marks(told_svg, "mu-star");
+  ASSERT_EQ(curve.size(), 1U);
+  ASSERT_EQ(told_curve.size(), 1U);
+  EXPECT_GT(points_of(curve[0]).size(), 700U);
+  EXPECT_EQ(points_of(curve[0]), points_of(told_curve[0]));
+  EXPECT_TRUE(marks(svg, "mu-star-range").empty());
+  EXPECT_EQ(svg, told_svg);
+  EXPECT_EQ(svg, slurp(dir / "here.svg"));
+  // --scenario told without the spine is refused, as before: exit 2, no figure.
+  const auto refused =
+      plot((dir / "own.json").string() + " --scenario " + sc.string() +
+           " --set robot.friction.static=0.2 --out " + (dir / "refused.svg").string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--scenario"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "refused.svg"));
+
+  // The range bars and one warning line: exit 0, the report and the reason named.
+  const auto falls_back = [&](const fs::path& report, const std::string& why) {
+    SCOPED_TRACE(report.filename().string());
+    const fs::path out = fs::path(report).replace_extension(".svg");
+    const auto r = plot(report.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err.rfind("footing: warning: " + report.string() + ": scenario: ", 0), 0U) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    const std::string fig = slurp(out);
+    expect_well_formed(fig);
+    EXPECT_TRUE(marks(fig, "mu-star").empty());
+    std::size_t with_mu_star = 0;
+    for (const auto& i : own["intervals"]) with_mu_star += !i["mu_star_min"].is_null();
+    EXPECT_EQ(marks(fig, "mu-star-range").size(), with_mu_star);
+  };
+  nlohmann::json edited = own;
+  edited["set"][1] = "robot.spine_length=0.25";
+  std::ofstream(dir / "edited.json") << edited.dump(1);
+  falls_back(dir / "edited.json", "not the scenario the report was made from");
+  // An older report has no "set": the scenario as the file gives it.
+  nlohmann::json older = nlohmann::json::parse(slurp(dir / "plain.json"));
+  ASSERT_EQ(older["set"], nlohmann::json::array());
+  older.erase("set");
+  std::ofstream(dir / "older.json") << older.dump(1);
+  const auto old = plot((dir / "older.json").string() + " --out " + (dir / "older.svg").string());
+  EXPECT_EQ(old.code, 0) << old.err;
+  EXPECT_EQ(old.err, "");
+  EXPECT_EQ(marks(slurp(dir / "older.svg"), "mu-star").size(), 1U);
+  // Gone: found neither from here nor beside the report.
+  fs::remove(dir / "sinusoid.yaml");
+  falls_back(dir / "own.json", "sinusoid.yaml is found neither");
 }
 
 TEST(PlotCommand, BadInputIsOneLineExitTwoAndNoFile) {
