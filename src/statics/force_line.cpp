@@ -39,7 +39,9 @@ ForceLine force_line(const StaticsProblem& pb) {
   const double len = d.norm();
   line.u = d / len;
   const double dw = cross(d, w);
-  if (dw != 0) {
+  // The lever rule's forces are at most W²·ℓ/|d × w|: a link within kOnePoint of gravity's line
+  // (relative to ℓ) would need more than 10⁶·W, so it is taken as on that line.
+  if (dw * dw > kOnePoint * kOnePoint * reach2 * w.squaredNorm()) {
     // Lever rule: both forces along w, shares from the moment about the other contact.
     const double alpha = cross(p_B - G, w) / dw;
     const Vec2 F_A = alpha * w;
@@ -47,8 +49,8 @@ ForceLine force_line(const StaticsProblem& pb) {
     line.particular = std::array<Vec2, 2>{F_A, w - F_A};
     return line;
   }
-  // The link is parallel to gravity: the moment about p_A fixes F_B's component across the link;
-  // split the along-link component evenly (the least-norm pair on the line).
+  // The link is parallel to gravity, or nearly: the moment about p_A fixes F_B's component across
+  // the link (for any link); split the along-link component evenly (the least-norm pair).
   const Vec2 v = perp(line.u);
   const double beta_B = cross(G - p_A, w) / len;
   const double along = 0.5 * w.dot(line.u);

@@ -776,6 +776,45 @@ TEST(StaticsDegenerate, ContactsTooCloseToBalanceInDoublesAreOnePoint) {
   EXPECT_GT(lever, 5);
 }
 
+// A leg wedged in a crack: two walls facing each other, the second contact h above foot A and δ
+// beside it, so the link is within δ/h of gravity's line and the lever rule's shares grow as ℓ/δ.
+// Every force solution reported balances to 10⁻⁹ of W however small δ: below 10⁻⁶ of ℓ the link
+// counts as vertical (min_norm, no vertical solution), above it the lever rule. μ*, the wedge's
+// friction, does not jump where the particular solution changes kind.
+TEST(StaticsDegenerate, ALinkTooNearlyVerticalForTheLeverRuleHasNoVerticalSolution) {
+  const double mg = 9.81, h = 0.01;
+  TestProblem tp;
+  tp.W = {0, -mg};
+  tp.G = {0.125, 0.19};
+  const double reach = std::hypot(0.125, 0.19 - h);  // G's larger distance from the contacts
+  int vertical = 0, lever = 0;
+  std::optional<double> last_mu;
+  double last_delta = 0;
+  for (double delta = 1e-13; delta < 0.05 * h; delta *= 3) {
+    tp.c[0] = single({0, 0}, 0.0, 1.0);                      // a wall facing +x
+    tp.c[1] = single({delta, h}, kPi, 1.0, Feature::A_leg);  // the other facing −x
+    const StaticsProblem pb = to_problem(tp);
+    const ForceLine line = force_line(pb);
+    const MuStar ms = mu_star(pb, line);
+    if (line.kind == ParticularKind::vertical) {
+      EXPECT_LE(equilibrium_residual(pb, *line.particular), kEquilibriumTol) << delta;
+    }
+    ASSERT_TRUE(ms.forces && ms.factor) << delta;
+    EXPECT_LE(equilibrium_residual(pb, *ms.forces), kEquilibriumTol) << delta;
+    const bool near = delta <= 1e-6 * reach;
+    EXPECT_EQ(line.kind, near ? ParticularKind::min_norm : ParticularKind::vertical) << delta;
+    ++(near ? vertical : lever);
+    // μ* moves by about δ/h as δ grows: no jump where the kind changes.
+    if (last_mu) {
+      EXPECT_NEAR(*ms.factor, *last_mu, 10 * (delta - last_delta) / h) << delta;
+    }
+    last_mu = ms.factor;
+    last_delta = delta;
+  }
+  EXPECT_GT(vertical, 5);
+  EXPECT_GT(lever, 5);
+}
+
 // Foot A in the corner where a disc meets the ground, leg A standing against the disc: the disc's
 // tangent at its foot is vertical, so with leg B shorter the nose comes down on leg A itself at
 // β = 0 (B's tip is still 2 cm above the ground, the next disc a metre away). The second contact
