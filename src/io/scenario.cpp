@@ -431,7 +431,10 @@ Scenario build(std::map<std::string, Given> given, const std::string& source,
     } catch (const InputError& e) {
       throw InputError(src, 0, o.substr(0, eq), "the value is not valid YAML: " + e.rule());
     }
-    given[o.substr(0, eq)] = Given{value, src, 0, {}};
+    // Replaced, not assigned: assigning a YAML::Node writes through to the node it refers to,
+    // which a ScenarioSource's every load shares.
+    given.erase(o.substr(0, eq));
+    given.emplace(o.substr(0, eq), Given{value, src, 0, {}});
   }
   // KEY[0] / KEY[1]: one foot's value of a per-foot pair, applied after the pairs themselves.
   std::vector<std::tuple<const Field*, int, Given>> elements;

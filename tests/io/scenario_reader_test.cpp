@@ -178,3 +178,54 @@ TEST(ScenarioKeys, AnAngleOutOfRangeIsReportedInTheUnitsItWasGivenIn) {
 }
 
 }  // namespace
+
+namespace footing {
+namespace {
+
+// Every field of a loaded scenario's model spec and settings, as text, to compare two loads.
+std::string described(const Scenario& sc) {
+  std::string s = fmt::format(
+      "{} q={} t_end={} v0={} type={} mass={} legs={},{} mu={},{}", sc.source, sc.q, sc.t_end,
+      sc.v0, sc.model.terrain.index(), sc.model.robot.mass, sc.model.robot.leg_lengths[0],
+      sc.model.robot.leg_lengths[1], sc.model.robot.mu_static[0], sc.model.robot.mu_static[1]);
+  if (const auto* p = std::get_if<PolylineSpec>(&sc.model.terrain))
+    for (const Vec2& v : p->points) s += fmt::format(" ({},{})", v.x(), v.y());
+  return s;
+}
+
+TEST(ScenarioSource, ALoadsOverridesLeaveTheSourceAsItWas) {
+  const std::string yaml =
+      "q: 0.1\nrobot: {mass: 2, leg_lengths: [0.1, 0.12]}\n"
+      "terrain: {type: polyline, points: [[-1, 0], [0.2, 0], [0.2, 0.05], [1, 0.05]]}\n";
+  const ScenarioSource source(yaml, "s.yaml", {});
+  const std::string fresh = described(load_scenario_text(yaml, "s.yaml", {}));
+  ASSERT_EQ(described(source.load()), fresh);
+  // Overrides of keys the text gives, good and refused, each applied to that load alone.
+  const std::vector<std::vector<std::string>> overrides = {
+      {"robot.mass=5"},
+      {"q=0.3", "robot.leg_lengths=[0.2, 0.2]"},
+      {"terrain.points=[[-2, 0], [2, 0.1]]"},
+      {"terrain.type=moon"},
+      {"robot.mass=-1"},
+      {"robot.leg_lengths[1]=0.15"},
+  };
+  for (const auto& sets : overrides) {
+    SCOPED_TRACE(sets.front());
+    std::string loaded, expected;
+    try {
+      loaded = described(source.load(sets));
+    } catch (const InputError& e) {
+      loaded = e.what();
+    }
+    try {
+      expected = described(load_scenario_text(yaml, "s.yaml", {}, sets));
+    } catch (const InputError& e) {
+      expected = e.what();
+    }
+    EXPECT_EQ(loaded, expected);
+    EXPECT_EQ(described(source.load()), fresh);
+  }
+}
+
+}  // namespace
+}  // namespace footing
