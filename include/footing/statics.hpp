@@ -86,8 +86,9 @@ StaticsProblem statics_problem(const Model& model, const Pose& pose, std::array<
 
 /// Which particular solution the line of equilibria is measured from.
 enum class ParticularKind {
-  vertical,    ///< the lever rule: both forces parallel to gravity (defined when x_A ≠ x_B)
-  min_norm,    ///< x_A = x_B (the link is parallel to gravity): the pair of least |F_A|² + |F_B|²
+  vertical,  ///< the lever rule: both forces parallel to gravity (defined when x_A ≠ x_B)
+  min_norm,  ///< x_A = x_B to 10⁻⁶ of the lever (the link along gravity, docs/statics.md): the
+             ///< pair of least |F_A|² + |F_B|²
   coincident,  ///< p_A = p_B on the gravity line through G: a plane of solutions, no line; the
                ///< particular solution is the even split F_A = F_B = −W/2
   none         ///< p_A = p_B off the gravity line through G: no force pair is in equilibrium
@@ -141,7 +142,7 @@ struct MuStar {
   /// when not attained, and for coincident points (no line).
   std::optional<double> lambda;
   std::optional<std::array<Vec2, 2>>
-      forces;  ///< the μ* solution F_A, F_B, N; null when not attained
+      forces;  ///< the μ* solution F_A, F_B, N; null when not attained, or beyond 10⁶·W
 };
 
 /// μ* of the problem, exact: the factor at which the λ interval first becomes non-empty, found
@@ -241,7 +242,7 @@ struct Statics {
       particular;  ///< F_A⁰, F_B⁰, N (the vertical solution when vertical_defined)
 
   // docs/model.md §4.1: the vertical (lever-rule) solution and the friction it needs.
-  bool vertical_defined = false;  ///< x_A ≠ x_B: the lever rule exists
+  bool vertical_defined = false;  ///< x_A ≠ x_B beyond 10⁻⁶ of the lever: the lever rule exists
   /// required_mu of each contact for the vertical solution; null where no coefficient admits it.
   std::array<std::optional<double>, 2> vertical_contact_mu;
   /// max over both contacts: the friction the vertical solution needs (one coefficient for both
@@ -253,7 +254,7 @@ struct Statics {
   std::optional<std::array<double, 2>> mu_star;       ///< (k·μ_A, k·μ_B), or (μ*, μ*)
   bool mu_star_attained = false;                      ///< see MuStar::attained
   std::optional<double> lambda_at_mu_star;            ///< the least squeeze at μ*, N
-  std::optional<std::array<Vec2, 2>> mu_star_forces;  ///< F_A, F_B at μ*, N
+  std::optional<std::array<Vec2, 2>> mu_star_forces;  ///< F_A, F_B at μ*, N; null beyond 10⁶·W
 
   // Item 3: at the configured friction.
   bool feasible = false;  ///< equilibrium exists
@@ -279,7 +280,8 @@ struct Statics {
 std::string_view one_point_note(ParticularKind kind);
 
 /// Why the vertical solution's friction requirement is null: it pulls (a foot would have to
-/// pull), or there is no vertical solution (the contacts share an x). Empty when it exists.
+/// pull), or there is no vertical solution (the contacts share an x, to 10⁻⁶ of their distance
+/// from G). Empty when it exists.
 std::string_view no_vertical_requirement(const Statics& s);
 
 /// Stage `statics` for a pose with status ok (throws std::invalid_argument otherwise, or for a

@@ -245,7 +245,10 @@ std::string to_table(const Model& m, const Analysis& a) {
   row("μ* (least friction that holds)",
       st.mu_star ? pair(*st.mu_star) + (st.mu_star_attained ? "" : " (approached, not attained)")
                  : "none: no friction holds");
-  if (st.mu_star_forces) force_row("forces at μ*", *st.mu_star_forces);
+  if (st.mu_star_forces)
+    force_row("forces at μ*", *st.mu_star_forces);
+  else if (st.lambda_at_mu_star)
+    row("forces at μ*", "not shown: beyond 10⁶·m·g, which doubles cannot show in equilibrium");
   row("λ at μ* (least squeeze)", val(st.lambda_at_mu_star, "N"));
   row("holds at the configured μ", st.feasible ? "yes" : "no");
   if (!st.interval_empty)

@@ -11,6 +11,10 @@ namespace footing::statics_detail {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The largest force, in weights, that is reported: doubles add forces to about 10⁻¹⁶ of them, so
+/// beyond 10⁶·W a force pair could not be shown in equilibrium to 10⁻⁹ of W.
+inline constexpr double kMaxReportedForce = 1e6;
+
 /// Unit tangent of a normal: the normal rotated clockwise (docs/notation.md).
 inline Vec2 tangent_of(const Vec2& n) { return {n.y(), -n.x()}; }
 

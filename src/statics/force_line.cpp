@@ -11,11 +11,10 @@ using statics_detail::kInf;
 namespace {
 
 // Contacts closer than this, relative to the larger of their distances from G, act as one point.
-// Two contacts |d| apart hold G's moment with a couple of about W·ℓ/|d|, and doubles balance such
-// forces only to about 10⁻¹⁶ of them: beyond 10⁶·W they could not be reported in equilibrium to
-// 10⁻⁹ of W. Such contacts are a touch tolerance apart at most, on the robot's scale the same
-// point.
-constexpr double kOnePoint = 1e-6;
+// Two contacts |d| apart hold G's moment with a couple of about W·ℓ/|d|, beyond
+// kMaxReportedForce·W here. Such contacts are a touch tolerance apart at most, on the robot's
+// scale the same point.
+constexpr double kOnePoint = 1.0 / statics_detail::kMaxReportedForce;
 
 }  // namespace
 
@@ -39,8 +38,8 @@ ForceLine force_line(const StaticsProblem& pb) {
   const double len = d.norm();
   line.u = d / len;
   const double dw = cross(d, w);
-  // The lever rule's forces are at most W²·ℓ/|d × w|: a link within kOnePoint of gravity's line
-  // (relative to ℓ) would need more than 10⁶·W, so it is taken as on that line.
+  // The lever rule's forces are at most W²·ℓ/|d × w|: for a link within kOnePoint of gravity's
+  // line (relative to ℓ) that bound passes 10⁶·W, so the link is taken as on that line.
   if (dw * dw > kOnePoint * kOnePoint * reach2 * w.squaredNorm()) {
     // Lever rule: both forces along w, shares from the moment about the other contact.
     const double alpha = cross(p_B - G, w) / dw;

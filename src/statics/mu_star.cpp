@@ -24,6 +24,18 @@ namespace {
 /// rounding (a link tangent to both contact faces to within 1e-12 rad), and mean no μ*.
 constexpr double kMaxResolvedMu = 1e12;
 
+/// The μ* solution at λ, unless a force exceeds kMaxReportedForce weights (a squeeze that large
+/// comes from faces nearly along the link): μ* and λ stand, the forces could not be shown in
+/// equilibrium to 10⁻⁹ of W.
+std::optional<std::array<Vec2, 2>> reported_forces(const ForceLine& line, double lambda) {
+  const auto& p = *line.particular;
+  const double limit2 = statics_detail::kMaxReportedForce * statics_detail::kMaxReportedForce *
+                        (p[0] + p[1]).squaredNorm();
+  const std::array<Vec2, 2> F = forces_at(line, lambda);
+  if (F[0].squaredNorm() > limit2 || F[1].squaredNorm() > limit2) return std::nullopt;
+  return F;
+}
+
 /// The factor at which a contact of coefficient `coefficient` turns self-locking: the largest
 /// whose product with the coefficient does not exceed `lock`, the test LambdaConstraints::active
 /// makes. At it the contact still constrains (its cone is exactly the half-plane), as in exact
@@ -236,7 +248,7 @@ std::optional<MuStar> frictionless(const ForceLine& line, const LambdaConstraint
   out.mu = std::array<double, 2>{0.0, 0.0};
   out.attained = true;
   out.lambda = least_squeeze(b0.lo, b0.hi);
-  out.forces = forces_at(line, *out.lambda);
+  out.forces = reported_forces(line, *out.lambda);
   return out;
 }
 
@@ -311,7 +323,7 @@ std::optional<MuStar> crossing(const ForceLine& line, const LambdaConstraints& c
   out.mu = std::array<double, 2>{best * cs.coefficient[0], best * cs.coefficient[1]};
   out.attained = true;
   out.lambda = best_lambda;
-  out.forces = forces_at(line, best_lambda);
+  out.forces = reported_forces(line, best_lambda);
   return out;
 }
 
@@ -368,7 +380,7 @@ MuStar events_scan(const ForceLine& line, const LambdaConstraints& cs) {
   out.mu = std::array<double, 2>{k_star * out.base[0], k_star * out.base[1]};
   if (!out.attained) return out;
   out.lambda = least_squeeze(lo, hi);
-  out.forces = forces_at(line, *out.lambda);
+  out.forces = reported_forces(line, *out.lambda);
   return out;
 }
 

@@ -72,7 +72,9 @@ std::string_view one_point_note(ParticularKind kind) {
 }
 
 std::string_view no_vertical_requirement(const Statics& s) {
-  if (!s.vertical_defined) return "there is no vertical solution: the two contacts share an x";
+  if (!s.vertical_defined)
+    return "there is no vertical solution: the two contacts share an x (to 10⁻⁶ of their distance "
+           "from G)";
   if (!s.vertical_mu_required)
     return "no friction holds the vertical solution: a foot would have to pull, or has no normal "
            "force";

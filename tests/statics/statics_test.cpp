@@ -778,41 +778,91 @@ TEST(StaticsDegenerate, ContactsTooCloseToBalanceInDoublesAreOnePoint) {
 
 // A leg wedged in a crack: two walls facing each other, the second contact h above foot A and δ
 // beside it, so the link is within δ/h of gravity's line and the lever rule's shares grow as ℓ/δ.
-// Every force solution reported balances to 10⁻⁹ of W however small δ: below 10⁻⁶ of ℓ the link
-// counts as vertical (min_norm, no vertical solution), above it the lever rule. μ*, the wedge's
-// friction, does not jump where the particular solution changes kind.
+// Every force solution reported balances to 10⁻⁹ of W however small δ: to 10⁻⁶ of ℓ (G's larger
+// distance from the contacts) the link counts as vertical (min_norm: no vertical solution, the
+// along-link components split evenly), beyond it the lever rule. μ*, the wedge's friction, does
+// not jump where the particular solution changes kind.
 TEST(StaticsDegenerate, ALinkTooNearlyVerticalForTheLeverRuleHasNoVerticalSolution) {
   const double mg = 9.81, h = 0.01;
   TestProblem tp;
   tp.W = {0, -mg};
   tp.G = {0.125, 0.19};
-  const double reach = std::hypot(0.125, 0.19 - h);  // G's larger distance from the contacts
+  const double reach = std::hypot(0.125, 0.19);  // from foot A, the farther contact
+  const double edge = 1e-6 * reach;
+  std::vector<double> deltas = {edge * (1 - 1e-9), edge * (1 + 1e-9)};
+  for (double delta = 1e-13; delta < 0.05 * h; delta *= 3) deltas.push_back(delta);
+  std::sort(deltas.begin(), deltas.end());
   int vertical = 0, lever = 0;
   std::optional<double> last_mu;
   double last_delta = 0;
-  for (double delta = 1e-13; delta < 0.05 * h; delta *= 3) {
+  for (const double delta : deltas) {
     tp.c[0] = single({0, 0}, 0.0, 1.0);                      // a wall facing +x
     tp.c[1] = single({delta, h}, kPi, 1.0, Feature::A_leg);  // the other facing −x
     const StaticsProblem pb = to_problem(tp);
     const ForceLine line = force_line(pb);
     const MuStar ms = mu_star(pb, line);
-    if (line.kind == ParticularKind::vertical) {
-      EXPECT_LE(equilibrium_residual(pb, *line.particular), kEquilibriumTol) << delta;
-    }
+    ASSERT_TRUE(line.particular) << delta;
+    EXPECT_LE(equilibrium_residual(pb, *line.particular), kEquilibriumTol) << delta;
     ASSERT_TRUE(ms.forces && ms.factor) << delta;
     EXPECT_LE(equilibrium_residual(pb, *ms.forces), kEquilibriumTol) << delta;
-    const bool near = delta <= 1e-6 * reach;
+    const bool near = delta <= edge;
     EXPECT_EQ(line.kind, near ? ParticularKind::min_norm : ParticularKind::vertical) << delta;
+    if (near) {
+      const auto& F = *line.particular;
+      EXPECT_NEAR(F[0].dot(line.u), F[1].dot(line.u), 1e-12 * mg) << delta;
+    }
     ++(near ? vertical : lever);
     // μ* moves by about δ/h as δ grows: no jump where the kind changes.
     if (last_mu) {
-      EXPECT_NEAR(*ms.factor, *last_mu, 10 * (delta - last_delta) / h) << delta;
+      EXPECT_NEAR(*ms.factor, *last_mu, 10 * (delta - last_delta) / h + 1e-10) << delta;
     }
     last_mu = ms.factor;
     last_delta = delta;
   }
   EXPECT_GT(vertical, 5);
   EXPECT_GT(lever, 5);
+}
+
+// A leg lying along a sinusoid, touching it at its tip and 0.44 mm up its side, the two normals
+// 8.5e-6 rad apart (a pose found by the property tests). The link runs along both faces, so the
+// lever rule's pulling foot is lifted only by a squeeze of about N/(ε/2), and μ* is about 2/ε.
+// With G 0.19 m beyond the tip the squeeze is 1e8·W; moving G toward the tip shrinks it. μ* and
+// its least squeeze are reported wherever G is; its forces only up to 10⁶·W, beyond which doubles
+// could not show them in equilibrium to 10⁻⁹ of W.
+TEST(StaticsDegenerate, ForcesBeyondAMillionWeightsAreNotReported) {
+  const double mg = 9.81;
+  const Vec2 tip(-0.000244140625, -0.00016417051437597318);
+  const Vec2 far_G(0.189039811, 0.054799328);
+  TestProblem tp;
+  tp.W = {0, -mg};
+  tp.c[0] = single(tip, Vec2(-0.5580076678214105, 0.8298357925833943), 1.0);
+  tp.c[1] = single({0.00012207023763201106, 8.208571028872023e-05},
+                   Vec2(-0.5580147380831438, 0.8298310382734552), 1.0, Feature::A_leg);
+  int shown = 0, not_shown = 0;
+  for (double t = 1.0; t > 1e-4; t /= 2) {
+    tp.G = tip + t * (far_G - tip);
+    const StaticsProblem pb = to_problem(tp);
+    const ForceLine line = force_line(pb);
+    ASSERT_EQ(line.kind, ParticularKind::vertical) << t;
+    const MuStar ms = mu_star(pb, line);
+    ASSERT_TRUE(ms.factor && ms.lambda && ms.attained) << t;
+    if (t == 1.0) {  // the squeeze's own closed form: μ* ≈ 2/ε, ε the angle between the normals
+      const double eps = std::acos(tp.c[0].normals[0].dot(tp.c[1].normals[0]));
+      EXPECT_NEAR(*ms.factor, 2 / eps, 0.01 * 2 / eps);
+    }
+    const std::array<Vec2, 2> at = forces_at(line, *ms.lambda);  // what would be shown
+    const double largest = std::max(at[0].norm(), at[1].norm());
+    if (ms.forces) {
+      ++shown;
+      EXPECT_LE(largest, 1e6 * mg) << t;
+      EXPECT_LE(equilibrium_residual(pb, *ms.forces), kEquilibriumTol) << t;
+    } else {
+      ++not_shown;
+      EXPECT_GT(largest, 1e6 * mg) << t;
+    }
+  }
+  EXPECT_GT(shown, 2);
+  EXPECT_GT(not_shown, 2);
 }
 
 // Foot A in the corner where a disc meets the ground, leg A standing against the disc: the disc's
