@@ -113,7 +113,7 @@ def main():
                          "to the kernel (default: freed memory reused, see "
                          "bench/reference/scenario.py)")
     args = ap.parse_args()
-    memory = scenario_file.reuse_freed_memory(sys.argv)
+    memory = scenario_file.reuse_freed_memory(args.fresh_memory)
     print(f"footing {footing.__version__} from {os.path.dirname(footing.__file__)}, "
           f"{os.cpu_count()} cores, NumPy {np.__version__}; memory: {memory}")
     for case in compare.CASES:

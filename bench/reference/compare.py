@@ -286,7 +286,7 @@ def main():
                          "to the kernel (default: freed memory reused, see scenario.py)")
     args = ap.parse_args()
     if not args.check_only:
-        print(f"memory: {scenario_file.reuse_freed_memory(sys.argv)}", flush=True)
+        print(f"memory: {scenario_file.reuse_freed_memory(args.fresh_memory)}", flush=True)
 
     footing = args.footing
     if not os.path.isabs(footing) and not os.path.exists(footing):

@@ -21,23 +21,31 @@ import yaml  # noqa: E402
 # glibc's malloc hands large freed blocks back to the kernel (mmap'd blocks at once, the heap's top
 # beyond trim_threshold), so an array program that makes and drops arrays of 10^5 doubles touches
 # fresh pages on every pass. On a virtual machine that returns freed guest memory to its host, a
-# fresh page costs about 9 us (0.47 GB/s): NumPy's whole-array sweep of 10^5 poses then spends
-# six sevenths of its time in page faults, and a figure depends on the allocator's state, not on
-# the code. With these limits freed memory is kept and reused, as on a machine where touching a
-# page is cheap.
+# fresh page costs 7-10 us: NumPy's whole-array sweep of 10^5 poses then spends six sevenths of its
+# time in page faults, and a figure depends on the allocator's state, not on the code. With these
+# limits freed memory is kept and reused, as on a machine where touching a page is cheap. 32 MiB
+# is mmap_threshold's largest value: a single array beyond it (a sweep of over 4.19 million
+# doubles) is still mmap'd. (mmap_max=0 would cover every size, but it slows threaded code.)
 REUSE_FREED_MEMORY = ("glibc.malloc.mmap_threshold=33554432:"
                       "glibc.malloc.trim_threshold=4294967296")
 
 
-def reuse_freed_memory(argv, flag="--fresh-memory"):
-    """Re-runs this script with REUSE_FREED_MEMORY in GLIBC_TUNABLES (which glibc reads only at
-    start) unless it is there already or argv holds `flag`; returns the memory policy's name."""
-    if flag in argv:
+def reuse_freed_memory(fresh):
+    """Re-runs this script, as it was started (sys.orig_argv), with REUSE_FREED_MEMORY in
+    GLIBC_TUNABLES (which glibc reads only at start), or with it taken out when `fresh` (the
+    --fresh-memory option); other tunables are kept. Returns the memory policy's name."""
+    ours = REUSE_FREED_MEMORY.split(":")
+    given = os.environ.get("GLIBC_TUNABLES", "")
+    kept = [t for t in given.split(":") if t and t not in ours]
+    wanted = ":".join(kept if fresh else kept + ours)
+    if wanted != given:
+        if wanted:
+            os.environ["GLIBC_TUNABLES"] = wanted
+        else:
+            del os.environ["GLIBC_TUNABLES"]
+        os.execv(sys.executable, sys.orig_argv)
+    if fresh:
         return "the allocator's defaults (freed memory returned to the kernel)"
-    if REUSE_FREED_MEMORY not in os.environ.get("GLIBC_TUNABLES", ""):
-        tunables = os.environ.get("GLIBC_TUNABLES")
-        os.environ["GLIBC_TUNABLES"] = (f"{tunables}:" if tunables else "") + REUSE_FREED_MEMORY
-        os.execv(sys.executable, [sys.executable] + argv)
     return f"freed memory reused (GLIBC_TUNABLES={REUSE_FREED_MEMORY})"
 
 # What both references compute per pose, named as footing's CSV columns (mu_star: both feet).
