@@ -180,7 +180,9 @@ ApiResponse answer(const std::string& path, const json& j, const ViewerBase& bas
     if (!(from < to))
       throw BadRequest{"to", fmt::format("to = {}: must be above from = {}", to, from)};
     const long count = std::max(2L, sweep_count(j, lim));
-    nlohmann::ordered_json out = {{"scenario", sc.source}};
+    // As `footing stand` records its run: the scenario and the overrides given to it.
+    nlohmann::ordered_json out = {{"scenario", sc.source},
+                                  {"set", j.contains("set") ? j["set"] : json::array()}};
     out.update(to_json(stand(model, ws, from, to, count)));
     return {200, "application/json", out.dump()};
   }

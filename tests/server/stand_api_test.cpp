@@ -33,6 +33,12 @@ TEST(StandApi, AnswersWithTheLibrarysIntervals) {
   EXPECT_EQ(doc["intervals"], library_intervals(0, 0.4, 101));
   EXPECT_EQ(doc["mu"], 0.2);
   EXPECT_EQ(doc["seeds"], 101);
+  // Its run recorded as footing stand records it, so that footing plot can rebuild the scenario.
+  EXPECT_EQ(doc["scenario"], "built-in default");
+  EXPECT_EQ(doc["set"], kLowFriction);
+  const json plain = json::parse(
+      footing::handle_request("POST", "/api/stand", json{{"count", 11}}.dump(), kBase).body);
+  EXPECT_EQ(plain["set"], json::array());
 }
 
 TEST(StandApi, TheViewCarriesTheSweepsIntervals) {
