@@ -29,7 +29,10 @@ Action add_plot(CLI::App& app) {
                   "line and as the map's contour, μ* itself over a stand report (default for a "
                   "stand report: the scenario and --set it records, where they can be found "
                   "and agree with it)");
-  cmd->add_option("--set", o->sets, "Override a key of that scenario: KEY=VALUE (repeatable)");
+  cmd->add_option("--set", o->sets,
+                  "Override a key of that scenario: KEY=VALUE (repeatable). For a stand report "
+                  "without --scenario: on top of the scenario and overrides it records, refused "
+                  "where the result is not the report's");
   cmd->add_option("--mu", o->mu, "The μ to draw (instead of the scenario's or the report's)")
       ->check(CLI::NonNegativeNumber);
   return [o] {
@@ -42,20 +45,33 @@ Action add_plot(CLI::App& app) {
     FigureOptions options;
     options.width_mm = o->width_mm;
     options.mu = o->mu;
-    if (!o->scenario.empty() || !o->sets.empty()) {
-      ScenarioOptions s{o->scenario, o->sets};
-      options.model = compile(s.load().model);
-    }
+    const auto load = [&] {
+      options.model = compile(ScenarioOptions{o->scenario, o->sets}.load().model);
+    };
+    if (!o->scenario.empty()) load();
     const FigureData data = read_figure_data(std::filesystem::path(o->input));
     OutputFile file(o->out);  // opened before any warning: a bad --out is told in one line
-    if (const auto* stand = std::get_if<StandFigureData>(&data); stand && !options.model) {
+    const auto* stand = std::get_if<StandFigureData>(&data);
+    std::optional<StandScenario> recorded;
+    if (stand && o->scenario.empty()) {
       try {
-        options.model = recorded_stand_model(*stand, o->input);
+        recorded = recorded_stand_scenario(*stand, o->input, o->sets);
       } catch (const InputError& e) {
-        // A report that moved without its scenario, or whose scenario changed, is still drawn.
-        fmt::print(stderr, "footing: warning: {}; drawn with μ*'s range over each interval\n",
+        // --set asks for this scenario: refused like --scenario. Else a report that moved without
+        // its scenario, or whose scenario changed, is still drawn.
+        if (!o->sets.empty()) throw;
+        fmt::print(stderr,
+                   "footing: warning: {}; drawn with μ*'s range over each interval; give "
+                   "--scenario FILE\n",
                    e.what());
       }
+    }
+    if (recorded) {
+      options.model = std::move(recorded->model);
+      options.stand_curve = std::move(recorded->curve);
+    } else if (!options.model && !o->sets.empty()) {
+      load();  // the built-in default with them: a sweep's or map's, or a stand report's that
+               // records no scenario
     }
     const std::string figure =
         paper_figure(data, options, ext == ".svg" ? FigureFormat::svg : FigureFormat::pdf);

@@ -58,8 +58,14 @@ Action add_stand(CLI::App& app) {
     const Stand st = stand(model, range.from, range.to, range.count);
     std::string text;
     if (format == "json") {
-      // Where it came from, whole: `footing plot` rebuilds the scenario from these two.
+      // Where it came from, whole: `footing plot` rebuilds the scenario from these, and finds the
+      // file by its absolute path from any folder (null: the built-in default).
+      const nlohmann::ordered_json path =
+          o->scenario.file.empty()
+              ? nlohmann::ordered_json(nullptr)
+              : nlohmann::ordered_json(std::filesystem::absolute(o->scenario.file).string());
       nlohmann::ordered_json doc = {{"scenario", sc.source},
+                                    {"scenario_path", path},
                                     {"set", nlohmann::ordered_json(o->scenario.sets)}};
       doc.update(to_json(st));
       text = doc.dump(2) + "\n";

@@ -16,10 +16,12 @@ low_mu=(--set robot.friction.static=0.3 --set robot.friction.kinetic=0.2)
   --vary 'terrain.amplitude=0.005:0.04:15' --out "$work/map.csv" --quiet
 "$footing" plot "$work/map.csv" --scenario examples/sinusoid.yaml "${low_mu[@]}" \
   --out "$here/map_sinusoid.svg"
-"$footing" stand examples/sinusoid.yaml --q 0:0.4 --set robot.friction.static=0.2 \
-  --set robot.friction.kinetic=0.1 --out "$work/stand.json"
-# μ* from the scenario and overrides the report records.
-"$footing" plot "$work/stand.json" --out "$here/stand.svg"
+stand_mu=(--set robot.friction.static=0.2 --set robot.friction.kinetic=0.1)
+"$footing" stand examples/sinusoid.yaml --q 0:0.4 "${stand_mu[@]}" --out "$work/stand.json"
+# The scenario told, not taken from the report: one that is not the report's fails here (exit 2)
+# instead of falling back to μ*'s range bars with a warning.
+"$footing" plot "$work/stand.json" --scenario examples/sinusoid.yaml "${stand_mu[@]}" \
+  --out "$here/stand.svg"
 "$footing" plan examples/sinusoid.yaml --q 0:0.4:81 --fix-leg 0 --out "$work/plan.json" --quiet
 "$footing" plot "$work/plan.json" --out "$here/plan.svg"
 echo "figures: wrote sweep_sinusoid.svg map_sinusoid.svg stand.svg plan.svg to $here"

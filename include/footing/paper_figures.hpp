@@ -33,10 +33,14 @@ struct StandBand {
 struct StandFigureData {
   std::vector<StandBand> intervals;
   std::optional<double> mu;  ///< the configured μ, where the report gives one
-  /// The scenario the report was made from ("scenario": its file as `footing stand` was given
-  /// it, or "built-in default") and its --set overrides ("set", in order; none in a report that
-  /// has no "set"). No scenario where the report records none.
+  /// The scenario the report was made from: "scenario", its file as `footing stand` was given it
+  /// (none where the report records none); "scenario_path", that file's absolute path (none where
+  /// the report has no such key or it is null); whether it is the built-in default
+  /// ("scenario_path" null, or in a report without "scenario_path" "scenario" "built-in
+  /// default"); and its --set overrides ("set", in order; none where it is missing or null).
   std::optional<std::string> scenario;
+  std::optional<std::filesystem::path> scenario_path;
+  bool builtin_default = false;
   std::vector<std::string> set;
 };
 
@@ -65,32 +69,55 @@ FigureData read_figure_data(const std::filesystem::path& file);
 /// The same from the file's bytes; `name` names it in messages and gives the extension.
 FigureData read_figure_data(const std::string& bytes, const std::string& name);
 
+/// A scenario's μ* over a stand report's range: per q (m) the factor k (μ* itself where the
+/// friction is one coefficient), NaN where there is none (the curve is broken there).
+struct StandCurve {
+  std::vector<double> q, k;
+};
+
 /// What a figure needs beyond its file: the column width and, where given, the scenario (its
-/// terrain beneath a sweep, its μ as a line and as the map's contour).
+/// terrain beneath a sweep, its μ as a line and as the map's contour, μ* over a stand report).
 struct FigureOptions {
   double width_mm = 89;  ///< a journal column; the height follows from the figure's panels
   std::optional<Model> model;
   std::optional<double> mu;  ///< overrides the model's μ (and a stand report's own)
+  /// A stand report's μ* from `model` as stand_curve gave it, drawn as it is (a model held to the
+  /// report once: recorded_stand_scenario gives both). Without it paper_figure samples `model`
+  /// over the report itself, holding it to the report as stand_curve does, naming "--scenario".
+  std::optional<StandCurve> stand_curve;
 };
 
 enum class FigureFormat { svg, pdf };
 
-/// Throws InputError (naming `source`) where `model` is not the scenario the stand report was made
-/// from: it has the other kind of friction (one coefficient or one per foot), or at the middle of
-/// an interval wider than 10⁻⁶ of the report's range it gives another answer (a pose or none; μ*,
-/// the factor k with per-foot friction, within the report's μ or 1, or above it). paper_figure
-/// holds FigureOptions::model to a stand report so, naming "--scenario".
-void check_stand_scenario(const StandFigureData& report, const Model& model,
-                          const std::string& source);
+/// μ* of `model` over the stand report's intervals, each sampled on its own with its ends (about
+/// 801 points over the whole range, at least three an interval; an interval without a pose is
+/// one NaN in the curve), held to the report. Throws InputError (naming `source`) where `model`
+/// is not the scenario the report was made from: it has the other kind of friction (one
+/// coefficient or one per foot), or a sample gives another answer than its interval (a pose or
+/// none; μ*, the factor k with per-foot friction, within the report's μ or 1, or above it, or
+/// none) or a μ* outside the interval's [mu_star_min, mu_star_max] by more than
+/// 10⁻⁶ + 10⁻⁶ |μ*|. A sample within 10⁻⁶ of the range of an interval's end may give the answer of
+/// either interval that meets there, with any μ*. A report whose seeds missed what the samples
+/// see is refused so too.
+StandCurve stand_curve(const StandFigureData& report, const Model& model,
+                       const std::string& source);
 
-/// The scenario a stand report records, rebuilt and held to the report: its file (a relative name
-/// from the current directory where that file exists, else from the folder of `report_file`; the
-/// built-in default where it records "built-in default") with its overrides applied in order.
-/// Nothing where the report records no scenario. Throws InputError naming `report_file` and why
-/// where the file is in neither place or cannot be read, an override or value is refused, or
-/// check_stand_scenario refuses the result.
-std::optional<Model> recorded_stand_model(const StandFigureData& report,
-                                          const std::filesystem::path& report_file);
+/// A stand report's own scenario, rebuilt, and its μ* over the report (stand_curve).
+struct StandScenario {
+  Model model;
+  StandCurve curve;
+};
+
+/// The scenario a stand report records, rebuilt and held to the report: its file (where the
+/// report's "scenario_path" leads, else its "scenario" name from the current directory, else
+/// that name's last part beside `report_file`; none for the built-in default) with the report's
+/// overrides applied in order, then `more_sets` after them. Nothing where the report records no
+/// scenario. Throws InputError naming `report_file` and why where the report names no file, the
+/// file is in none of those places, is not a file or cannot be read, an override or value is
+/// refused, or stand_curve refuses the result.
+std::optional<StandScenario> recorded_stand_scenario(
+    const StandFigureData& report, const std::filesystem::path& report_file,
+    const std::vector<std::string>& more_sets = {});
 
 /// The figure as SVG text (sized in mm, text as text) or as a one-page PDF of the same drawing.
 std::string paper_figure(const FigureData& data, const FigureOptions& options, FigureFormat format);

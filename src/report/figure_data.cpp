@@ -309,6 +309,10 @@ bool flag_at(const nlohmann::json& j, const std::string& key, const std::string&
   return it->get<bool>();
 }
 
+// What "scenario" holds for a run without a scenario file (Scenario::source): in a report without
+// "scenario_path", the built-in default.
+constexpr const char* kBuiltinDefault = "built-in default";
+
 StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
   StandFigureData d;
   const auto& list = doc["intervals"];
@@ -335,13 +339,24 @@ StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
     if (mu.is_array() && mu.size() == 2 && mu[0].is_number() && mu[0] == mu[1])
       d.mu = mu[0].get<double>();
   }
-  // Where it came from, for drawing μ* itself without --scenario; older reports have no "set".
+  // Where it came from, for drawing μ* itself without --scenario. Older reports have no "set",
+  // and no "scenario_path": there "scenario" alone names the file or the built-in default.
   if (doc.contains("scenario") && !doc["scenario"].is_null()) {
     if (!doc["scenario"].is_string())
       throw InputError(name, 0, "scenario", "must be the scenario's file name");
     d.scenario = doc["scenario"].get<std::string>();
   }
-  if (doc.contains("set")) {
+  if (doc.contains("scenario_path")) {
+    const auto& path = doc["scenario_path"];
+    if (!path.is_null() && !path.is_string())
+      throw InputError(name, 0, "scenario_path",
+                       "must be the scenario file's path, or null for the built-in default");
+    if (path.is_string()) d.scenario_path = std::filesystem::path(path.get<std::string>());
+    d.builtin_default = path.is_null();
+  } else {
+    d.builtin_default = d.scenario == kBuiltinDefault;
+  }
+  if (doc.contains("set") && !doc["set"].is_null()) {
     const auto& set = doc["set"];
     if (!set.is_array() ||
         !std::all_of(set.begin(), set.end(), [](const auto& s) { return s.is_string(); }))

@@ -391,12 +391,6 @@ std::string reason_words(const std::string& reason) {
   return reason;
 }
 
-// A stand report's μ* curve from its scenario: q and the factor k (μ* itself where the friction
-// is one coefficient; NaN where there is none).
-struct StandCurve {
-  std::vector<double> q, k;
-};
-
 // Whether q has a pose, and its factor k.
 std::pair<bool, double> stand_answer(const Model& model, Workspace& ws, double q) {
   const Analysis a = analyze(model, ws, q, analysis_for_mu_star());
@@ -405,31 +399,46 @@ std::pair<bool, double> stand_answer(const Model& model, Workspace& ws, double q
                                                         : std::numeric_limits<double>::quiet_NaN()};
 }
 
-// Each interval with a pose sampled on its own, its ends included, about kStandCurvePoints over
-// the whole range; the curve is broken (NaN) over an interval without one.
-constexpr int kStandCurvePoints = 801;
-StandCurve stand_curve(const StandFigureData& d, const Model& model) {
-  check_stand_scenario(d, model, "--scenario");
-  Workspace ws;
-  const double qlo = d.intervals.front().from, qhi = d.intervals.back().to;
-  const double span = std::max(qhi - qlo, 1e-300);
-  StandCurve c;
-  for (const StandBand& s : d.intervals) {
-    if (s.reason == "no_pose") {
-      c.q.push_back(0.5 * (s.from + s.to));
-      c.k.push_back(std::numeric_limits<double>::quiet_NaN());
-      continue;
-    }
-    const int n =
-        std::max(2, static_cast<int>(std::ceil(kStandCurvePoints * (s.to - s.from) / span)));
-    for (int i = 0; i < n; ++i) {
-      const double q = i == n - 1 ? s.to : s.from + (s.to - s.from) * i / (n - 1);
-      c.q.push_back(q);
-      c.k.push_back(stand_answer(model, ws, q).second);
-    }
-  }
-  return c;
+// How far a sample's μ* (or k) may pass its interval's extremes in the report, and the report's
+// μ where it says whether the robot holds: those extremes are values the pose takes where the
+// report's golden-section search stopped, not the exact extremum, and "holds" is the statics'
+// own test, not k ≤ μ computed apart. A changed scenario moves μ* by far more.
+constexpr double kStandMuStarAbsolute = 1e-6, kStandMuStarRelative = 1e-6;
+double slack(double v) { return kStandMuStarAbsolute + kStandMuStarRelative * std::abs(v); }
+
+// Whether a sample (a pose or none, its k) gives the answer the report gives over `s` and, with
+// `extremes`, a k within the interval's extremes.
+bool agrees(const StandBand& s, bool posed, double k, double limit, bool extremes) {
+  if (s.reason == "no_pose") return !posed;
+  if (!posed) return false;
+  const bool has_k = !std::isnan(k);
+  if (s.reason == "no_equilibrium" && has_k) return false;
+  if (s.holds && !(has_k && k <= limit + slack(limit))) return false;
+  if (s.reason == "mu_star_above_mu" && !(has_k && k >= limit - slack(limit))) return false;
+  // A report written by hand may give no extremes; then the answer is all there is to check.
+  if (!extremes || !std::isfinite(s.mu_star_min) || !std::isfinite(s.mu_star_max)) return true;
+  return has_k && k >= s.mu_star_min - slack(s.mu_star_min) &&
+         k <= s.mu_star_max + slack(s.mu_star_max);
 }
+
+// What the report says over `s`, in words, with μ*'s extremes where it gives them.
+std::string band_words(const StandBand& s, const std::string& symbol) {
+  const std::string answer = s.holds            ? "the robot holds"
+                             : s.reason.empty() ? "the robot does not hold"
+                                                : reason_words(s.reason);
+  if (!std::isfinite(s.mu_star_min) || !std::isfinite(s.mu_star_max)) return answer;
+  return fmt::format("{} with {} from {:.8g} to {:.8g}", answer, symbol, s.mu_star_min,
+                     s.mu_star_max);
+}
+
+// About kStandCurvePoints samples over the whole range, at least three an interval.
+constexpr int kStandCurvePoints = 801;
+// A sample this near an interval's end (as a fraction of the range) may give either answer that
+// meets there, and its μ* is not held to the extremes: the report's end is the middle of a
+// bisection bracket (10⁻¹⁰ m) with one answer at each side, and its extremes are from samples at
+// the bracket's sides, between which μ* may move by any amount (it has a vertical tangent where
+// a pose folds, and jumps where the contact changes).
+constexpr double kStandEnd = 1e-6;
 
 Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   const std::optional<double> mu = o.mu ? o.mu : d.mu ? d.mu : configured_mu(o);
@@ -441,7 +450,9 @@ Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   }
   // With the scenario, μ* itself over the report's range; else its extremes over each interval.
   // With per-foot friction the report's μ* is the factor k, which holds up to 1.
-  const StandCurve curve = o.model ? stand_curve(d, *o.model) : StandCurve{};
+  const StandCurve curve = o.stand_curve ? *o.stand_curve
+                           : o.model     ? stand_curve(d, *o.model, "--scenario")
+                                         : StandCurve{};
   all.insert(all.end(), curve.k.begin(), curve.k.end());
   const bool factor = !d.mu && !o.mu;
   const std::optional<double> level = mu ? mu : factor ? std::optional<double>(1.0) : std::nullopt;
@@ -622,41 +633,51 @@ std::string key_axis_label(const std::string& key) {
   return key;
 }
 
-// At the middle of each interval wide enough to have one (the report's bisection leaves
-// intervals of 10⁻¹⁰ m where its answer holds at one point) the scenario must give the report's
-// answer, where the report says whether it holds with k within the limit (the report's μ; with
-// per-foot friction k ≤ 1) or above it. Else it is not the scenario the report came from, and its
-// curve would mislead.
-void check_stand_scenario(const StandFigureData& d, const Model& model, const std::string& source) {
+// Each interval sampled on its own, its ends included, and every sample held to its interval: a
+// scenario that gives another answer or another μ* anywhere is not the one the report came from,
+// and its curve would mislead. The curve is broken (NaN) over an interval without a pose.
+StandCurve stand_curve(const StandFigureData& d, const Model& model, const std::string& source) {
   if (d.intervals.empty()) throw std::invalid_argument("a stand report has at least one interval");
-  Workspace ws;
-  const double span = std::max(d.intervals.back().to - d.intervals.front().from, 1e-300);
-  const double limit = d.mu ? *d.mu : 1.0;
   if (d.mu.has_value() != model.robot.uniform_friction())
     throw InputError(source, 0, "robot.friction.static",
                      d.mu ? "has a coefficient per foot, the report one for both: it is not the "
                             "scenario the report was made from"
                           : "has one coefficient for both feet, the report one per foot: it is "
                             "not the scenario the report was made from");
-  for (const StandBand& s : d.intervals) {
-    if (!(s.to - s.from > 1e-6 * span)) continue;
-    const double mid = 0.5 * (s.from + s.to);
-    const auto [posed, k] = stand_answer(model, ws, mid);
-    const bool agrees = s.reason == "no_pose"            ? !posed
-                        : s.holds                        ? posed && k <= limit
-                        : s.reason == "mu_star_above_mu" ? posed && k > limit
-                                                         : posed;
-    if (!agrees)
-      throw InputError(
-          source, 0, "",
-          fmt::format("at q = {:g} it gives {}, but the report says {} there: it is not the "
-                      "scenario the report was made from",
-                      mid,
-                      !posed             ? std::string("no pose")
-                      : std::isfinite(k) ? fmt::format("μ* = {:g}", k)
-                                         : std::string("no equilibrium"),
-                      s.holds ? "the robot holds" : reason_words(s.reason)));
+  Workspace ws;
+  const double span = std::max(d.intervals.back().to - d.intervals.front().from, 1e-300);
+  const double limit = d.mu ? *d.mu : 1.0, near_end = kStandEnd * span;
+  const std::string symbol = d.mu ? "μ*" : "k";
+  StandCurve c;
+  for (std::size_t i = 0; i < d.intervals.size(); ++i) {
+    const StandBand& s = d.intervals[i];
+    const bool posed_here = s.reason != "no_pose";
+    const int n =
+        std::max(3, static_cast<int>(std::ceil(kStandCurvePoints * (s.to - s.from) / span)));
+    for (int j = 0; j < n; ++j) {
+      const double q = j == n - 1 ? s.to : s.from + (s.to - s.from) * j / (n - 1);
+      const auto [posed, k] = stand_answer(model, ws, q);
+      const bool at_from = q - s.from <= near_end, at_to = s.to - q <= near_end;
+      const bool ok = agrees(s, posed, k, limit, !at_from && !at_to) ||
+                      (at_from && i > 0 && agrees(d.intervals[i - 1], posed, k, limit, false)) ||
+                      (at_to && i + 1 < d.intervals.size() &&
+                       agrees(d.intervals[i + 1], posed, k, limit, false));
+      if (!ok)
+        throw InputError(source, 0, "",
+                         fmt::format("at q = {:.12g} it gives {}, but the report says {} there: it "
+                                     "is not the scenario the report was made from (or the "
+                                     "report's seeds were too few to see this)",
+                                     q,
+                                     !posed          ? std::string("no pose")
+                                     : std::isnan(k) ? std::string("no equilibrium")
+                                                     : fmt::format("{} = {:.8g}", symbol, k),
+                                     band_words(s, symbol)));
+      if (posed_here) c.q.push_back(q), c.k.push_back(k);
+    }
+    if (!posed_here)
+      c.q.push_back(0.5 * (s.from + s.to)), c.k.push_back(std::numeric_limits<double>::quiet_NaN());
   }
+  return c;
 }
 
 std::string paper_figure(const FigureData& data, const FigureOptions& options,

@@ -11,46 +11,90 @@
 namespace footing {
 namespace {
 
-// What `footing stand` records for a run without a scenario file (Scenario::source).
-constexpr const char* kBuiltinDefault = "built-in default";
+namespace fs = std::filesystem;
 
-bool is_file(const std::filesystem::path& p) {
+// The same place however it is written: two names of one file are tried once.
+fs::path place(const fs::path& p) {
   std::error_code e;
-  return std::filesystem::is_regular_file(p, e);
+  const fs::path a = fs::absolute(p, e);
+  return (e ? p : a).lexically_normal();
 }
 
-// The recorded file as the report names it: a relative name is read from the current directory
-// where stand most likely ran, else from beside the report, which may have moved with it.
-std::filesystem::path find(const std::string& recorded, const std::filesystem::path& report_file) {
-  const std::filesystem::path p(recorded), beside = report_file.parent_path() / p;
-  if (is_file(p) || p.is_absolute()) return p;
-  if (is_file(beside)) return beside;
-  throw InputError(report_file.string(), 0, "scenario",
-                   beside == p ? fmt::format("{} is not found from the current directory", recorded)
-                               : fmt::format("{} is found neither from the current directory nor "
-                                             "beside the report (as {})",
-                                             recorded, beside.string()));
+// The recorded file: where stand found it, which holds wherever plot runs; else the name stand
+// was given from the current directory, where stand most likely ran; else that name's last part
+// beside the report, which may have moved with its scenario.
+fs::path find(const StandFigureData& report, const fs::path& report_file) {
+  const std::string given = report.scenario.value_or("");
+  struct Candidate {
+    fs::path path;
+    std::string where;
+  };
+  std::vector<Candidate> tried;
+  const auto add = [&](const fs::path& p, const std::string& where) {
+    for (const Candidate& c : tried)
+      if (place(c.path) == place(p)) return;
+    tried.push_back({p, where});
+  };
+  if (report.scenario_path && !report.scenario_path->empty())
+    add(*report.scenario_path, fmt::format("at {}", report.scenario_path->string()));
+  if (!given.empty()) {
+    const fs::path p(given);
+    add(p, p.is_absolute() ? fmt::format("at {}", given) : "from the current directory");
+    if (p.has_filename()) {
+      const fs::path beside = report_file.parent_path() / p.filename();
+      add(beside, fmt::format("beside the report (as {})", beside.string()));
+    }
+  }
+  const std::string name = given.empty() ? report.scenario_path.value_or("").string() : given;
+  if (tried.empty())
+    throw InputError(report_file.string(), 0, "scenario", "is empty: it names no scenario file");
+  std::error_code e;
+  for (const Candidate& c : tried)
+    if (fs::is_regular_file(c.path, e)) return c.path;
+  for (const Candidate& c : tried)
+    if (fs::exists(c.path, e))
+      throw InputError(report_file.string(), 0, "scenario",
+                       fs::is_directory(c.path, e)
+                           ? fmt::format("{} is a directory, not a file", c.path.string())
+                           : fmt::format("{} is not a regular file", c.path.string()));
+  std::string places;
+  for (std::size_t i = 0; i < tried.size(); ++i)
+    places += (i == 0 ? "" : i + 1 == tried.size() ? " nor " : ", ") + tried[i].where;
+  throw InputError(
+      report_file.string(), 0, "scenario",
+      fmt::format("{} is {}{}", name, tried.size() > 1 ? "found neither " : "not found ", places));
+}
+
+// "FILE with the report's 2 --set and 1 --set given": what the scenario was rebuilt from.
+std::string rebuilt_from(const std::string& file, std::size_t recorded, std::size_t more) {
+  const std::string report = fmt::format("the report's {} --set", recorded),
+                    given = fmt::format("{} --set given", more);
+  return recorded > 0 && more > 0 ? fmt::format("{} with {} and {}", file, report, given)
+         : recorded > 0           ? fmt::format("{} with {}", file, report)
+         : more > 0               ? fmt::format("{} with {}", file, given)
+                                  : file;
 }
 
 }  // namespace
 
-std::optional<Model> recorded_stand_model(const StandFigureData& report,
-                                          const std::filesystem::path& report_file) {
-  if (!report.scenario) return std::nullopt;
-  const bool builtin = *report.scenario == kBuiltinDefault;
-  const std::optional<std::filesystem::path> file =
-      builtin ? std::nullopt : std::optional(find(*report.scenario, report_file));
+std::optional<StandScenario> recorded_stand_scenario(const StandFigureData& report,
+                                                     const fs::path& report_file,
+                                                     const std::vector<std::string>& more_sets) {
+  if (!report.scenario && !report.scenario_path && !report.builtin_default) return std::nullopt;
+  const std::optional<fs::path> file =
+      report.builtin_default ? std::nullopt : std::optional(find(report, report_file));
   const std::string name =
-      (builtin ? std::string(kBuiltinDefault) : file->string()) +
-      (report.set.empty() ? "" : fmt::format(" with the report's {} --set", report.set.size()));
+      rebuilt_from(file ? file->string() : "built-in default", report.set.size(), more_sets.size());
+  std::vector<std::string> sets = report.set;
+  sets.insert(sets.end(), more_sets.begin(), more_sets.end());
   // Every reason it cannot be the report's scenario, said as the report's.
   const auto refuse = [&](const std::string& why) {
     return InputError(report_file.string(), 0, "scenario", why);
   };
   try {
-    Model model = compile(load_scenario(file, report.set).model);
-    check_stand_scenario(report, model, name);
-    return model;
+    Model model = compile(load_scenario(file, sets).model);
+    StandCurve curve = stand_curve(report, model, name);
+    return StandScenario{std::move(model), std::move(curve)};
   } catch (const InputError& e) {
     throw refuse(e.what());
   } catch (const SpecError& e) {

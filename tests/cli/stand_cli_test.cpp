@@ -54,21 +54,39 @@ TEST(CliStand, JsonHasTheDocumentedShape) {
   }
 }
 
-// The report names its scenario as it was given and every --set in the order given, a key given
-// twice included (the last one wins, as the μ shows); none is an empty list.
+// The report names its scenario as it was given, its absolute path (null for the built-in
+// default) and every --set in the order given, a key given twice included (the last one wins, as
+// the μ shows); none is an empty list. Those three lead the document.
 TEST(CliStand, JsonRecordsItsScenarioAndEveryOverrideInOrder) {
   const auto r = footing_run("stand " + kSinusoid + " --q 0:0.4:21 --format json" + kLowFriction +
                              " --set robot.friction.static=0.3");
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto doc = nlohmann::json::parse(r.out);
+  const auto doc = nlohmann::ordered_json::parse(r.out);
   EXPECT_EQ(doc["scenario"], kSinusoid);
+  EXPECT_EQ(doc["scenario_path"], kSinusoid);
   EXPECT_EQ(doc["set"],
             nlohmann::json::array({"robot.friction.static=0.2", "robot.friction.kinetic=0.1",
                                    "robot.friction.static=0.3"}));
   EXPECT_EQ(doc["mu"], 0.3);
+  std::vector<std::string> first;
+  for (auto it = doc.begin(); first.size() < 3 && it != doc.end(); ++it) first.push_back(it.key());
+  EXPECT_EQ(first, (std::vector<std::string>{"scenario", "scenario_path", "set"}));
   const auto plain = nlohmann::json::parse(footing_run("stand --q 0:0.4:21 --format json").out);
   EXPECT_EQ(plain["scenario"], "built-in default");
+  ASSERT_TRUE(plain.contains("scenario_path"));
+  EXPECT_TRUE(plain["scenario_path"].is_null());
   EXPECT_EQ(plain["set"], nlohmann::json::array());
+  // A relative name is recorded as given, and its path from the folder stand ran in.
+  const fs::path examples = fs::path(kSinusoid).parent_path();
+  const auto relative = footing::test::run_shell(
+      "cd '" + examples.string() + "/..' && " + std::string(FOOTING_BINARY_DIR) +
+      "/footing stand examples/../examples/sinusoid.yaml --q 0:0.4:5 --format json");
+  ASSERT_EQ(relative.code, 0) << relative.err;
+  const auto rel = nlohmann::json::parse(relative.out);
+  EXPECT_EQ(rel["scenario"], "examples/../examples/sinusoid.yaml");
+  const fs::path recorded = rel["scenario_path"].get<std::string>();
+  EXPECT_TRUE(recorded.is_absolute()) << recorded;
+  EXPECT_TRUE(fs::equivalent(recorded, kSinusoid)) << recorded;
 }
 
 TEST(CliStand, CsvAndTextHoldTheJsonsIntervals) {

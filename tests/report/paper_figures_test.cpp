@@ -153,24 +153,43 @@ TEST(FigureData, StandReportIsReadWithItsReasonsAndNullsAndExtraKeysIgnored) {
   EXPECT_EQ(s->intervals[5].to, 0.4);
 }
 
-// A report's scenario and overrides are read in order; an older report without "set" has none,
-// one without "scenario" no scenario; a "set" that is not a list of texts is refused.
+// A report's scenario and overrides are read in order; an older report without "set" (or with
+// a null one) has none, one without "scenario" no scenario; a "set" that is not a list of texts is
+// refused. "scenario_path" null is the built-in default, whatever "scenario" says; in an older
+// report without "scenario_path", "scenario": "built-in default" is.
 TEST(FigureData, StandReportsScenarioAndOverridesAreReadInOrder) {
   const std::string intervals = R"("intervals": [{"from": 0, "to": 0.4, "holds": true}])";
-  const FigureData d = read_figure_data(
-      R"({"scenario": "a/b.yaml", "set": ["robot.mass=2", "robot.mass=1"], )" + intervals + "}",
-      "in.json");
-  const auto& s = std::get<StandFigureData>(d);
+  const auto read = [&](const std::string& keys) {
+    return std::get<StandFigureData>(read_figure_data("{" + keys + intervals + "}", "in.json"));
+  };
+  const auto s = read(R"("scenario": "a/b.yaml", "scenario_path": "/x/a/b.yaml", )"
+                      R"("set": ["robot.mass=2", "robot.mass=1"], )");
   EXPECT_EQ(s.scenario, "a/b.yaml");
+  EXPECT_EQ(s.scenario_path, fs::path("/x/a/b.yaml"));
+  EXPECT_FALSE(s.builtin_default);
   EXPECT_EQ(s.set, (std::vector<std::string>{"robot.mass=2", "robot.mass=1"}));
-  const auto older = std::get<StandFigureData>(
-      read_figure_data(R"({"scenario": "a.yaml", )" + intervals + "}", "in.json"));
+  const auto older = read(R"("scenario": "a.yaml", )");
   EXPECT_EQ(older.scenario, "a.yaml");
+  EXPECT_FALSE(older.scenario_path);
+  EXPECT_FALSE(older.builtin_default);
   EXPECT_TRUE(older.set.empty());
+  EXPECT_TRUE(read(R"("scenario": "a.yaml", "set": null, )").set.empty());
+  // The built-in default: a null path, or an older report's name for it.
+  const auto builtin = read(R"("scenario": "built-in default", "scenario_path": null, )");
+  EXPECT_TRUE(builtin.builtin_default);
+  EXPECT_FALSE(builtin.scenario_path);
+  EXPECT_TRUE(read(R"("scenario": "built-in default", )").builtin_default);
+  // A file of that name, recorded with its path, is a file.
+  const auto named =
+      read(R"("scenario": "built-in default", "scenario_path": "/x/built-in default", )");
+  EXPECT_FALSE(named.builtin_default);
+  EXPECT_EQ(named.scenario_path, fs::path("/x/built-in default"));
   const auto fixture = std::get<StandFigureData>(read_figure_data(kFixtures / "stand.json"));
   EXPECT_FALSE(fixture.scenario);
-  EXPECT_FALSE(recorded_stand_model(fixture, kFixtures / "stand.json"));
-  for (const std::string bad : {R"("set": "robot.mass=2")", R"("set": [1])", R"("scenario": 3)"}) {
+  EXPECT_FALSE(fixture.builtin_default);
+  EXPECT_FALSE(recorded_stand_scenario(fixture, kFixtures / "stand.json"));
+  for (const std::string bad : {R"("set": "robot.mass=2")", R"("set": [1])", R"("scenario": 3)",
+                                R"("scenario_path": 3)", R"("scenario_path": ["a"])"}) {
     try {
       (void)read_figure_data("{" + bad + ", " + intervals + "}", "in.json");
       ADD_FAILURE() << "accepted: " << bad;
@@ -501,32 +520,110 @@ TEST(PaperFigure, EveryStandReportIsDrawnWithItsOwnScenario) {
   EXPECT_THROW((void)paper_figure(d, options_with(uniform), FigureFormat::svg), InputError);
 }
 
+// The same file with a larger amplitude gives the report's answer at the middle of each interval
+// (a pose that holds or does not alike), so that only μ* itself tells the two apart: a sample's
+// μ* outside its interval's extremes refuses it. So does a report whose extremes were narrowed,
+// while the report's own scenario is drawn.
+TEST(PaperFigure, StandScenarioWhoseMuStarLeavesTheReportsExtremesIsRefused) {
+  const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  const Model model = compile(load_scenario(sc).model);
+  const Model larger = compile(load_scenario(sc, {"terrain.amplitude=0.03"}).model);
+  ASSERT_NE(model.robot.mu_static(kFootA), 0.0);
+  StandFigureData d = std::get<StandFigureData>(
+      read_figure_data(to_json(stand(model, 0.0, 0.4, 41)).dump(), "stand.json"));
+  ASSERT_TRUE(d.mu);
+  Workspace ws;
+  for (const StandBand& b : d.intervals) {
+    const Analysis a = analyze(larger, ws, 0.5 * (b.from + b.to), analysis_for_mu_star());
+    ASSERT_EQ(a.pose.status == PoseStatus::ok, b.reason != "no_pose");
+    if (a.statics && a.statics->mu_star_factor) {
+      ASSERT_EQ(*a.statics->mu_star_factor <= *d.mu, b.holds);
+    }
+  }
+  const auto refused = [&](const StandFigureData& report, const Model& m) {
+    try {
+      (void)paper_figure(report, options_with(m), FigureFormat::svg);
+      return std::string();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  const std::string why = refused(d, larger);
+  EXPECT_EQ(why.rfind("--scenario: at q = ", 0), 0U) << why;
+  EXPECT_NE(why.find("it gives μ* = "), std::string::npos) << why;
+  EXPECT_NE(why.find("not the scenario the report was made from"), std::string::npos) << why;
+  EXPECT_EQ(refused(d, model), "");
+  // The widest interval with a range said to reach only halfway: the samples over it pass that.
+  StandBand& widest = *std::max_element(
+      d.intervals.begin(), d.intervals.end(),
+      [](const StandBand& a, const StandBand& b) { return a.to - a.from < b.to - b.from; });
+  ASSERT_GT(widest.mu_star_max - widest.mu_star_min, 0.01);
+  widest.mu_star_max = 0.5 * (widest.mu_star_min + widest.mu_star_max);
+  EXPECT_NE(refused(d, model).find("not the scenario the report was made from"), std::string::npos);
+}
+
+// A curve given with the model is drawn as it is, not sampled and checked again: the recorded
+// scenario's own curve draws what paper_figure samples itself, and a curve given otherwise is what
+// is drawn.
+TEST(PaperFigure, AStandCurveGivenWithItsModelIsDrawnAsItIs) {
+  const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
+  const std::vector<std::string> sets = {"robot.friction.static=0.2"};
+  const Model model = compile(load_scenario(sc, sets).model);
+  nlohmann::ordered_json doc = {
+      {"scenario", "sinusoid.yaml"}, {"scenario_path", sc.string()}, {"set", sets}};
+  doc.update(to_json(stand(model, 0.0, 0.4, 101)));
+  const StandFigureData d = std::get<StandFigureData>(read_figure_data(doc.dump(), "stand.json"));
+  const std::optional<StandScenario> own = recorded_stand_scenario(d, "stand.json");
+  ASSERT_TRUE(own);
+  FigureOptions given = options_with(own->model);
+  given.stand_curve = own->curve;
+  const std::string sampled = paper_figure(d, options_with(model), FigureFormat::svg);
+  EXPECT_EQ(paper_figure(d, given, FigureFormat::svg), sampled);
+  for (double& k : given.stand_curve->k) k *= 0.5;
+  const std::string halved = paper_figure(d, given, FigureFormat::svg);
+  ASSERT_EQ(marks(halved, "mu-star").size(), 1U);
+  const ReadAxis y = read_axis(sampled, "y", 0, marks(sampled, "tick-y").size() - 1),
+                 y_halved = read_axis(halved, "y", 0, marks(halved, "tick-y").size() - 1);
+  const auto drawn = points_of(marks(sampled, "mu-star")[0]),
+             drawn_halved = points_of(marks(halved, "mu-star")[0]);
+  ASSERT_EQ(drawn.size(), drawn_halved.size());
+  for (std::size_t i = 0; i < drawn.size(); ++i)
+    EXPECT_NEAR(y_halved.at(drawn_halved[i].second), 0.5 * y.at(drawn[i].second),
+                kSvgPt * (std::abs(y.b) + std::abs(y_halved.b)) * 2);
+}
+
 // The built-in default is rebuilt with the report's overrides, which decide: the slope at 10°
-// holds at μ = 0.3 everywhere, the default one at 20° nowhere (tan 20° ≈ 0.36).
+// holds at μ = 0.3 everywhere, the default one at 20° nowhere (tan 20° ≈ 0.36). A report names it
+// by a null "scenario_path"; an older one, without that key, by "scenario" alone.
 TEST(PaperFigure, StandReportOnTheBuiltInDefaultIsDrawnWithItsOwnOverrides) {
   const std::vector<std::string> sets = {"robot.friction.static=0.3", "terrain.angle_deg=10"};
   const Model model = compile(load_scenario(std::nullopt, sets).model);
-  nlohmann::ordered_json doc = {{"scenario", "built-in default"}, {"set", sets}};
-  doc.update(to_json(stand(model, 0.0, 0.4, 21)));
-  StandFigureData d = std::get<StandFigureData>(read_figure_data(doc.dump(), "stand.json"));
-  ASSERT_EQ(d.intervals.size(), 1U);
-  ASSERT_TRUE(d.intervals[0].holds);
-  const std::optional<Model> own = recorded_stand_model(d, "stand.json");
-  ASSERT_TRUE(own);
-  EXPECT_EQ(paper_figure(d, options_with(own), FigureFormat::svg),
-            paper_figure(d, options_with(model), FigureFormat::svg));
-  d.set.pop_back();
-  try {
-    (void)recorded_stand_model(d, "stand.json");
-    ADD_FAILURE() << "the default slope was taken for the 10° one";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "stand.json");
-    EXPECT_NE(std::string(e.what()).find("built-in default with the report's 1 --set"),
-              std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("not the scenario the report was made from"),
-              std::string::npos)
-        << e.what();
+  const nlohmann::ordered_json report = to_json(stand(model, 0.0, 0.4, 21));
+  for (const bool older : {false, true}) {
+    SCOPED_TRACE(older ? "without scenario_path" : "with scenario_path null");
+    nlohmann::ordered_json doc = {{"scenario", "built-in default"}, {"set", sets}};
+    if (!older) doc["scenario_path"] = nullptr;
+    doc.update(report);
+    StandFigureData d = std::get<StandFigureData>(read_figure_data(doc.dump(), "stand.json"));
+    ASSERT_EQ(d.intervals.size(), 1U);
+    ASSERT_TRUE(d.intervals[0].holds);
+    const std::optional<StandScenario> own = recorded_stand_scenario(d, "stand.json");
+    ASSERT_TRUE(own);
+    EXPECT_EQ(paper_figure(d, options_with(own->model), FigureFormat::svg),
+              paper_figure(d, options_with(model), FigureFormat::svg));
+    d.set.pop_back();
+    try {
+      (void)recorded_stand_scenario(d, "stand.json");
+      ADD_FAILURE() << "the default slope was taken for the 10° one";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), "stand.json");
+      EXPECT_NE(std::string(e.what()).find("built-in default with the report's 1 --set"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("not the scenario the report was made from"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 
@@ -709,22 +806,58 @@ TEST(PlotCommand, DrawsRealSweepsAndMapsAsSvgAndPdf) {
   EXPECT_FALSE(marks(slurp(dir / "map_csv.svg"), "contour").empty());
 }
 
+// `footing ARGS` run from `dir`.
+test::Outcome footing_in(const fs::path& dir, const std::string& args) {
+  return run_shell("cd '" + dir.string() + "' && " + kFooting + " " + args);
+}
+
+// `footing plot REPORT` without --scenario draws the range bars (one an interval with μ*) and
+// says why on one line, naming the report, ending with what to do; exit 0.
+void expect_drawn_with_bars(const fs::path& report, const std::string& why) {
+  SCOPED_TRACE(report.filename().string());
+  const fs::path out = fs::path(report).replace_extension(".svg");
+  fs::remove(out);
+  const auto r =
+      run_shell(kFooting + " plot '" + report.string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("footing: warning: " + report.string() + ": scenario: ", 0), 0U) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+  const std::string hint = "; drawn with μ*'s range over each interval; give --scenario FILE\n";
+  EXPECT_TRUE(r.err.size() > hint.size() &&
+              r.err.compare(r.err.size() - hint.size(), hint.size(), hint) == 0)
+      << r.err;
+  const std::string fig = slurp(out);
+  expect_well_formed(fig);
+  EXPECT_TRUE(marks(fig, "mu-star").empty());
+  std::size_t with_mu_star = 0;
+  const nlohmann::json doc = nlohmann::json::parse(slurp(report));
+  for (const auto& i : doc["intervals"]) with_mu_star += !i["mu_star_min"].is_null();
+  EXPECT_EQ(marks(fig, "mu-star-range").size(), with_mu_star);
+}
+
+// A new folder under work_dir() with examples/sinusoid.yaml copied into it as `copy`.
+fs::path folder_with_sinusoid(const std::string& name, const fs::path& copy) {
+  const fs::path dir = work_dir() / name;
+  fs::remove_all(dir);
+  fs::create_directories((dir / copy).parent_path());
+  fs::copy_file(fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml", dir / copy);
+  return dir;
+}
+
+// The longer spine changes μ* everywhere: the scenario without it is not the report's.
+const std::string kSpineSets = " --set robot.friction.static=0.2 --set robot.spine_length=0.32";
+
 // A stand report drawn without --scenario: from the scenario and overrides it records (its file
-// found beside the report and from the current directory alike) μ* is the curve that --scenario
-// and the same --set draw. Overrides that no longer match it, an older report's missing ones
-// that do, and a scenario that is gone: each still gives a figure, the first and last with the
+// found by its path from the test's folder and the report's own alike) μ* is the curve that
+// --scenario and the same --set draw. Overrides that no longer match it, an older report's missing
+// ones that do, and a scenario that is gone: each still gives a figure, the first and last with the
 // range bars and a one-line warning naming the report and why.
 TEST(PlotCommand, StandReportIsDrawnWithTheScenarioItRecords) {
-  const fs::path dir = work_dir() / "own";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = folder_with_sinusoid("own", "sinusoid.yaml");
   const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
-  fs::copy_file(sc, dir / "sinusoid.yaml");
-  // The longer spine changes μ* everywhere: the scenario without it is not the report's.
-  const std::string sets = " --set robot.friction.static=0.2 --set robot.spine_length=0.32";
-  const auto in_dir = [&](const std::string& args) {
-    return run_shell("cd " + dir.string() + " && " + kFooting + " " + args);
-  };
+  const std::string sets = kSpineSets;
+  const auto in_dir = [&](const std::string& args) { return footing_in(dir, args); };
   const auto plot = [&](const std::string& args) { return run_shell(kFooting + " plot " + args); };
   ASSERT_EQ(in_dir("stand sinusoid.yaml --q 0:0.4:101" + sets + " --out own.json").code, 0);
   ASSERT_EQ(in_dir("stand sinusoid.yaml --q 0:0.4:101 --out plain.json").code, 0);
@@ -736,7 +869,7 @@ TEST(PlotCommand, StandReportIsDrawnWithTheScenarioItRecords) {
             (std::vector<std::string>{"robot.friction.static=0.2", "robot.spine_length=0.32"}));
   ASSERT_GT(own["intervals"].size(), 1U);
 
-  // From the test's folder the file is found beside the report; from the report's own, there.
+  // From the test's folder the file is found by its path; from the report's own, there too.
   const auto beside = plot((dir / "own.json").string() + " --out " + (dir / "own.svg").string());
   ASSERT_EQ(beside.code, 0) << beside.err;
   EXPECT_EQ(beside.err, "");
@@ -764,26 +897,10 @@ TEST(PlotCommand, StandReportIsDrawnWithTheScenarioItRecords) {
   EXPECT_NE(refused.err.find("--scenario"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "refused.svg"));
 
-  // The range bars and one warning line: exit 0, the report and the reason named.
-  const auto falls_back = [&](const fs::path& report, const std::string& why) {
-    SCOPED_TRACE(report.filename().string());
-    const fs::path out = fs::path(report).replace_extension(".svg");
-    const auto r = plot(report.string() + " --out " + out.string());
-    EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(r.err.rfind("footing: warning: " + report.string() + ": scenario: ", 0), 0U) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
-    const std::string fig = slurp(out);
-    expect_well_formed(fig);
-    EXPECT_TRUE(marks(fig, "mu-star").empty());
-    std::size_t with_mu_star = 0;
-    for (const auto& i : own["intervals"]) with_mu_star += !i["mu_star_min"].is_null();
-    EXPECT_EQ(marks(fig, "mu-star-range").size(), with_mu_star);
-  };
   nlohmann::json edited = own;
   edited["set"][1] = "robot.spine_length=0.25";
   std::ofstream(dir / "edited.json") << edited.dump(1);
-  falls_back(dir / "edited.json", "not the scenario the report was made from");
+  expect_drawn_with_bars(dir / "edited.json", "not the scenario the report was made from");
   // An older report has no "set": the scenario as the file gives it.
   nlohmann::json older = nlohmann::json::parse(slurp(dir / "plain.json"));
   ASSERT_EQ(older["set"], nlohmann::json::array());
@@ -793,9 +910,121 @@ TEST(PlotCommand, StandReportIsDrawnWithTheScenarioItRecords) {
   EXPECT_EQ(old.code, 0) << old.err;
   EXPECT_EQ(old.err, "");
   EXPECT_EQ(marks(slurp(dir / "older.svg"), "mu-star").size(), 1U);
-  // Gone: found neither from here nor beside the report.
+  // Gone: found neither by its path nor from here nor beside the report.
   fs::remove(dir / "sinusoid.yaml");
-  falls_back(dir / "own.json", "sinusoid.yaml is found neither");
+  expect_drawn_with_bars(dir / "own.json",
+                         "sinusoid.yaml is found neither at " + (dir / "sinusoid.yaml").string());
+}
+
+// The file is found wherever plot runs: by the absolute path the report records (from inside
+// the report's own folder, where the name stand was given leads nowhere), and, where the report
+// and its scenario moved together, by the file's name beside the report. A "set" of null is none.
+// A report that names no file, or a folder, is drawn with the bars and says so.
+TEST(PlotCommand, StandReportFindsItsScenarioFromAnyFolder) {
+  const fs::path dir = folder_with_sinusoid("anywhere", "sub/s.yaml");
+  fs::create_directories(dir / "out");
+  fs::create_directories(dir / "moved");
+  const auto ran =
+      footing_in(dir, "stand sub/s.yaml --q 0:0.4:101" + kSpineSets + " --out out/stand.json");
+  ASSERT_EQ(ran.code, 0) << ran.err;
+  const nlohmann::json doc = nlohmann::json::parse(slurp(dir / "out/stand.json"));
+  EXPECT_EQ(doc["scenario"], "sub/s.yaml");
+  ASSERT_TRUE(doc["scenario_path"].is_string());
+  EXPECT_TRUE(fs::path(doc["scenario_path"].get<std::string>()).is_absolute());
+  EXPECT_TRUE(fs::equivalent(doc["scenario_path"].get<std::string>(), dir / "sub/s.yaml"));
+  const auto told =
+      footing_in(dir, "plot out/stand.json --scenario sub/s.yaml" + kSpineSets + " --out told.svg");
+  ASSERT_EQ(told.code, 0) << told.err;
+  const std::string told_svg = slurp(dir / "told.svg");
+  ASSERT_EQ(marks(told_svg, "mu-star").size(), 1U);
+
+  const auto inside = footing_in(dir / "out", "plot stand.json --out inside.svg");
+  EXPECT_EQ(inside.code, 0) << inside.err;
+  EXPECT_EQ(inside.err, "");
+  EXPECT_EQ(slurp(dir / "out/inside.svg"), told_svg);
+
+  fs::copy_file(dir / "out/stand.json", dir / "moved/stand.json");
+  fs::copy_file(dir / "sub/s.yaml", dir / "moved/s.yaml");
+  fs::remove(dir / "sub/s.yaml");
+  const auto moved = footing_in(dir, "plot moved/stand.json --out moved.svg");
+  EXPECT_EQ(moved.code, 0) << moved.err;
+  EXPECT_EQ(moved.err, "");
+  EXPECT_EQ(slurp(dir / "moved.svg"), told_svg);
+
+  ASSERT_EQ(footing_in(dir / "moved", "stand s.yaml --q 0:0.4:41 --out plain.json").code, 0);
+  nlohmann::json plain = nlohmann::json::parse(slurp(dir / "moved/plain.json"));
+  plain["set"] = nullptr;
+  std::ofstream(dir / "null_set.json") << plain.dump(1);
+  const auto null_set = footing_in(dir, "plot null_set.json --out null_set.svg");
+  EXPECT_EQ(null_set.code, 0) << null_set.err;
+  EXPECT_EQ(null_set.err, "");
+  EXPECT_EQ(marks(slurp(dir / "null_set.svg"), "mu-star").size(), 1U);
+
+  nlohmann::json unnamed = plain;
+  unnamed["scenario"] = "";
+  unnamed.erase("scenario_path");
+  std::ofstream(dir / "unnamed.json") << unnamed.dump(1);
+  expect_drawn_with_bars(dir / "unnamed.json", "is empty: it names no scenario file");
+  nlohmann::json folder = plain;
+  folder["scenario"] = (dir / "sub").string();
+  folder["scenario_path"] = (dir / "sub").string();
+  std::ofstream(dir / "folder.json") << folder.dump(1);
+  expect_drawn_with_bars(dir / "folder.json",
+                         (dir / "sub").string() + " is a directory, not a file");
+}
+
+// --set alone on a stand report is applied after the overrides it records, to the scenario it
+// records: one that keeps μ* (the kinetic coefficient) draws what --scenario with every --set
+// draws; one that changes it is refused like --scenario (exit 2, no figure), as is a scenario that
+// cannot be found.
+TEST(PlotCommand, SetOnAStandReportIsAppliedOverTheScenarioItRecords) {
+  const fs::path dir = folder_with_sinusoid("over", "sinusoid.yaml");
+  ASSERT_EQ(
+      footing_in(dir, "stand sinusoid.yaml --q 0:0.4:101" + kSpineSets + " --out own.json").code,
+      0);
+  const std::string kinetic = " --set robot.friction.kinetic=0.05";
+  const auto told = footing_in(
+      dir, "plot own.json --scenario sinusoid.yaml" + kSpineSets + kinetic + " --out told.svg");
+  ASSERT_EQ(told.code, 0) << told.err;
+  const auto over = footing_in(dir, "plot own.json" + kinetic + " --out over.svg");
+  EXPECT_EQ(over.code, 0) << over.err;
+  EXPECT_EQ(over.err, "");
+  EXPECT_EQ(slurp(dir / "over.svg"), slurp(dir / "told.svg"));
+  const auto refused = [&](const std::string& sets, const std::string& why) {
+    SCOPED_TRACE(sets);
+    const auto r = footing_in(dir, "plot own.json" + sets + " --out refused.svg");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("footing: own.json: scenario: ", 0), 0U) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "refused.svg"));
+  };
+  refused(" --set robot.spine_length=0.25", "with the report's 2 --set and 1 --set given: at q = ");
+  refused(" --set robot.spine_length=0.25", "not the scenario the report was made from");
+  fs::remove(dir / "sinusoid.yaml");
+  refused(kinetic, "sinusoid.yaml is not found at " + (dir / "sinusoid.yaml").string());
+}
+
+// A scenario file named "built-in default" is a file: the report records its path, and plot
+// draws from it, not from the built-in default.
+TEST(PlotCommand, AScenarioFileNamedLikeTheBuiltInDefaultIsAFile) {
+  const fs::path dir = folder_with_sinusoid("named", "built-in default");
+  ASSERT_EQ(
+      footing_in(dir, "stand 'built-in default' --q 0:0.4:41" + kSpineSets + " --out stand.json")
+          .code,
+      0);
+  const nlohmann::json doc = nlohmann::json::parse(slurp(dir / "stand.json"));
+  EXPECT_EQ(doc["scenario"], "built-in default");
+  EXPECT_TRUE(fs::equivalent(doc["scenario_path"].get<std::string>(), dir / "built-in default"));
+  const auto own = run_shell(kFooting + " plot " + (dir / "stand.json").string() + " --out " +
+                             (dir / "own.svg").string());
+  EXPECT_EQ(own.code, 0) << own.err;
+  EXPECT_EQ(own.err, "");
+  const auto told = footing_in(
+      dir, "plot stand.json --scenario 'built-in default'" + kSpineSets + " --out told.svg");
+  ASSERT_EQ(told.code, 0) << told.err;
+  EXPECT_EQ(slurp(dir / "own.svg"), slurp(dir / "told.svg"));
+  EXPECT_EQ(marks(slurp(dir / "own.svg"), "mu-star").size(), 1U);
 }
 
 TEST(PlotCommand, BadInputIsOneLineExitTwoAndNoFile) {
