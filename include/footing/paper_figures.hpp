@@ -39,6 +39,10 @@ struct StandFigureData {
   /// ("scenario_path" null, or in a report without "scenario_path" "scenario" "built-in
   /// default"); and its --set overrides ("set", in order; none where it is missing or null).
   std::optional<std::string> scenario;
+  /// Its seeds, "q" {"from", "to"} and "seeds": the q the report's search started from (none in a
+  /// report written by hand).
+  std::optional<double> seeds_from, seeds_to;
+  long seeds = 0;
   std::optional<std::filesystem::path> scenario_path;
   bool builtin_default = false;
   std::vector<std::string> set;

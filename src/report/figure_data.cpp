@@ -339,6 +339,13 @@ StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
     if (mu.is_array() && mu.size() == 2 && mu[0].is_number() && mu[0] == mu[1])
       d.mu = mu[0].get<double>();
   }
+  if (doc.contains("q") && doc["q"].is_object() && doc.contains("seeds") &&
+      doc["seeds"].is_number_integer()) {
+    d.seeds_from = number_at(doc["q"], "from", "q", name, true);
+    d.seeds_to = number_at(doc["q"], "to", "q", name, true);
+    d.seeds = doc["seeds"].get<long>();
+    if (d.seeds < 2) throw InputError(name, 0, "seeds", "must be at least 2");
+  }
   // Where it came from, for drawing μ* itself without --scenario. Older reports have no "set",
   // and no "scenario_path": there "scenario" alone names the file or the built-in default.
   if (doc.contains("scenario") && !doc["scenario"].is_null()) {

@@ -433,12 +433,6 @@ std::string band_words(const StandBand& s, const std::string& symbol) {
 
 // About kStandCurvePoints samples over the whole range, at least three an interval.
 constexpr int kStandCurvePoints = 801;
-// A sample this near an interval's end (as a fraction of the range) may give either answer that
-// meets there, and its μ* is not held to the extremes: the report's end is the middle of a
-// bisection bracket (10⁻¹⁰ m) with one answer at each side, and its extremes are from samples at
-// the bracket's sides, between which μ* may move by any amount (it has a vertical tangent where
-// a pose folds, and jumps where the contact changes).
-constexpr double kStandEnd = 1e-6;
 
 Drawing stand_figure(const StandFigureData& d, const FigureOptions& o) {
   const std::optional<double> mu = o.mu ? o.mu : d.mu ? d.mu : configured_mu(o);
@@ -633,9 +627,51 @@ std::string key_axis_label(const std::string& key) {
   return key;
 }
 
-// Each interval sampled on its own, its ends included, and every sample held to its interval: a
-// scenario that gives another answer or another μ* anywhere is not the one the report came from,
-// and its curve would mislead. The curve is broken (NaN) over an interval without a pose.
+// The scenario held to the report where the report itself looked: at its seeds (q_i as footing
+// stand spaces them), each in the interval the report put it in, with its answer and a μ* within
+// that interval's extremes (which include every seed's). There the report's own scenario agrees
+// to the bit; one that gives another answer or another μ* is not the one the report came from,
+// and its curve would mislead. Between the seeds a report may have missed what the curve shows,
+// so the curve is drawn there, not held to the report. A report without seeds is held to its
+// answers at the middles of its intervals.
+void check_stand_scenario(const StandFigureData& d, const Model& model, const std::string& source,
+                          Workspace& ws) {
+  const double limit = d.mu ? *d.mu : 1.0;
+  const std::string symbol = d.mu ? "μ*" : "k";
+  const auto check = [&](double q, bool extremes) {
+    const auto [posed, k] = stand_answer(model, ws, q);
+    // The interval holding q; at an end shared by two, either.
+    bool ok = false;
+    const StandBand* band = nullptr;
+    for (const StandBand& s : d.intervals)
+      if (q >= s.from && q <= s.to) {
+        band = band ? band : &s;
+        ok = ok || agrees(s, posed, k, limit, extremes);
+      }
+    if (!band || ok) return;
+    throw InputError(source, 0, "",
+                     fmt::format("at q = {:.12g} it gives {}, but the report says {} there: it is "
+                                 "not the scenario the report was made from",
+                                 q,
+                                 !posed          ? std::string("no pose")
+                                 : std::isnan(k) ? std::string("no equilibrium")
+                                                 : fmt::format("{} = {:.8g}", symbol, k),
+                                 band_words(*band, symbol)));
+  };
+  if (d.seeds_from && d.seeds_to && d.seeds >= 2) {
+    const double from = *d.seeds_from, to = *d.seeds_to;
+    for (long i = 0; i < d.seeds; ++i)
+      check(i + 1 == d.seeds
+                ? to
+                : from + (to - from) * static_cast<double>(i) / static_cast<double>(d.seeds - 1),
+            true);
+  } else {
+    for (const StandBand& s : d.intervals) check(0.5 * (s.from + s.to), false);
+  }
+}
+
+// Each interval sampled on its own, its ends included, once the scenario is shown to be the
+// report's. The curve is broken (NaN) over an interval without a pose.
 StandCurve stand_curve(const StandFigureData& d, const Model& model, const std::string& source) {
   if (d.intervals.empty()) throw std::invalid_argument("a stand report has at least one interval");
   if (d.mu.has_value() != model.robot.uniform_friction())
@@ -645,9 +681,8 @@ StandCurve stand_curve(const StandFigureData& d, const Model& model, const std::
                           : "has one coefficient for both feet, the report one per foot: it is "
                             "not the scenario the report was made from");
   Workspace ws;
+  check_stand_scenario(d, model, source, ws);
   const double span = std::max(d.intervals.back().to - d.intervals.front().from, 1e-300);
-  const double limit = d.mu ? *d.mu : 1.0, near_end = kStandEnd * span;
-  const std::string symbol = d.mu ? "μ*" : "k";
   StandCurve c;
   for (std::size_t i = 0; i < d.intervals.size(); ++i) {
     const StandBand& s = d.intervals[i];
@@ -656,22 +691,7 @@ StandCurve stand_curve(const StandFigureData& d, const Model& model, const std::
         std::max(3, static_cast<int>(std::ceil(kStandCurvePoints * (s.to - s.from) / span)));
     for (int j = 0; j < n; ++j) {
       const double q = j == n - 1 ? s.to : s.from + (s.to - s.from) * j / (n - 1);
-      const auto [posed, k] = stand_answer(model, ws, q);
-      const bool at_from = q - s.from <= near_end, at_to = s.to - q <= near_end;
-      const bool ok = agrees(s, posed, k, limit, !at_from && !at_to) ||
-                      (at_from && i > 0 && agrees(d.intervals[i - 1], posed, k, limit, false)) ||
-                      (at_to && i + 1 < d.intervals.size() &&
-                       agrees(d.intervals[i + 1], posed, k, limit, false));
-      if (!ok)
-        throw InputError(source, 0, "",
-                         fmt::format("at q = {:.12g} it gives {}, but the report says {} there: it "
-                                     "is not the scenario the report was made from (or the "
-                                     "report's seeds were too few to see this)",
-                                     q,
-                                     !posed          ? std::string("no pose")
-                                     : std::isnan(k) ? std::string("no equilibrium")
-                                                     : fmt::format("{} = {:.8g}", symbol, k),
-                                     band_words(s, symbol)));
+      const double k = stand_answer(model, ws, q).second;
       if (posed_here) c.q.push_back(q), c.k.push_back(k);
     }
     if (!posed_here)

@@ -494,6 +494,13 @@ TEST(PaperFigure, EveryStandReportIsDrawnWithItsOwnScenario) {
       const std::vector<std::string> sets = {"robot.friction.kinetic=0.05",
                                              std::string("robot.friction.static=") + mu};
       const Model model = compile(load_scenario(entry.path(), sets).model);
+      // Sparse seeds too: a report that missed what lies between them is still its scenario's.
+      for (const long seeds : {3L, 11L}) {
+        const FigureData sparse =
+            read_figure_data(to_json(stand(model, 0.0, 0.4, seeds)).dump(), "stand.json");
+        EXPECT_NO_THROW((void)paper_figure(sparse, options_with(model), FigureFormat::svg))
+            << entry.path() << " at " << mu << ", " << seeds << " seeds";
+      }
       const std::string report = to_json(stand(model, 0.0, 0.4, 101)).dump();
       const FigureData d = read_figure_data(report, "stand.json");
       std::string svg;
@@ -521,8 +528,8 @@ TEST(PaperFigure, EveryStandReportIsDrawnWithItsOwnScenario) {
 }
 
 // The same file with a larger amplitude gives the report's answer at the middle of each interval
-// (a pose that holds or does not alike), so that only μ* itself tells the two apart: a sample's
-// μ* outside its interval's extremes refuses it. So does a report whose extremes were narrowed,
+// (a pose that holds or does not alike), so that only μ* itself tells the two apart: a seed's μ*
+// outside its interval's extremes refuses it. So does a report whose extremes were narrowed,
 // while the report's own scenario is drawn.
 TEST(PaperFigure, StandScenarioWhoseMuStarLeavesTheReportsExtremesIsRefused) {
   const fs::path sc = fs::path(FOOTING_SOURCE_DIR) / "examples/sinusoid.yaml";
