@@ -124,7 +124,8 @@ nlohmann::ordered_json to_json(const MapPoint& point);
 std::string map_npy_header(const std::string& key, long rows);
 void append_map_npy_record(const MapPoint& point, std::string& out);
 
-/// The document of `footing stand --format json` (docs/cli.md) but its "scenario" and "set": q
+/// The document of `footing stand --format json` (docs/cli.md) but its "scenario",
+/// "scenario_path" and "set": q
 /// (from, to), seeds, mu (a pair per foot), the intervals (from, to, holds, reason, no_pose_reason,
 /// features, body_contact, mu_star_min, mu_star_max, margin_min, margin_unbounded) and the analyses
 /// computed.

@@ -39,10 +39,13 @@ struct StandFigureData {
   /// ("scenario_path" null, or in a report without "scenario_path" "scenario" "built-in
   /// default"); and its --set overrides ("set", in order; none where it is missing or null).
   std::optional<std::string> scenario;
-  /// Its seeds, "q" {"from", "to"} and "seeds": the q the report's search started from (none in a
-  /// report written by hand).
-  std::optional<double> seeds_from, seeds_to;
-  long seeds = 0;
+  /// Its seeds, "q" {"from", "to"} and "seeds": the q the report's search started from
+  /// (stand_seed; none in a report written by hand).
+  struct Seeds {
+    double from = 0, to = 0;
+    long count = 0;
+  };
+  std::optional<Seeds> seeds;
   std::optional<std::filesystem::path> scenario_path;
   bool builtin_default = false;
   std::vector<std::string> set;
@@ -95,14 +98,14 @@ enum class FigureFormat { svg, pdf };
 
 /// μ* of `model` over the stand report's intervals, each sampled on its own with its ends (about
 /// 801 points over the whole range, at least three an interval; an interval without a pose is
-/// one NaN in the curve), held to the report. Throws InputError (naming `source`) where `model`
-/// is not the scenario the report was made from: it has the other kind of friction (one
-/// coefficient or one per foot), or a sample gives another answer than its interval (a pose or
-/// none; μ*, the factor k with per-foot friction, within the report's μ or 1, or above it, or
-/// none) or a μ* outside the interval's [mu_star_min, mu_star_max] by more than
-/// 10⁻⁶ + 10⁻⁶ |μ*|. A sample within 10⁻⁶ of the range of an interval's end may give the answer of
-/// either interval that meets there, with any μ*. A report whose seeds missed what the samples
-/// see is refused so too.
+/// one NaN in the curve), once `model` is held to the report. Throws InputError (naming `source`)
+/// where `model` is not the scenario the report was made from: it has the other kind of friction
+/// (one coefficient or one per foot), or at one of the report's seeds (stand_seed) it gives
+/// another answer than the seed's interval (a pose or none; μ*, the factor k with per-foot
+/// friction, within the report's μ or 1, or above it, or none) or a μ* outside the interval's
+/// [mu_star_min, mu_star_max] by more than 10⁻⁶ + 10⁻⁶ |μ*|. A report without seeds is held to
+/// its answers at its intervals' middles. Between seeds the curve is drawn, not held to the
+/// report, which may have missed what it shows there.
 StandCurve stand_curve(const StandFigureData& report, const Model& model,
                        const std::string& source);
 

@@ -82,4 +82,8 @@ Stand stand(const Model& model, Workspace& ws, double from, double to, long coun
 Stand stand(const Model& model, double from, double to, long count,
             const StandOptions& options = {});
 
+/// The i-th of the `count` seeds stand() starts from over [from, to]: evenly spaced, the first
+/// exactly `from` and the last exactly `to`.
+double stand_seed(double from, double to, long count, long i);
+
 }  // namespace footing

@@ -341,10 +341,10 @@ StandFigureData stand_of(const nlohmann::json& doc, const std::string& name) {
   }
   if (doc.contains("q") && doc["q"].is_object() && doc.contains("seeds") &&
       doc["seeds"].is_number_integer()) {
-    d.seeds_from = number_at(doc["q"], "from", "q", name, true);
-    d.seeds_to = number_at(doc["q"], "to", "q", name, true);
-    d.seeds = doc["seeds"].get<long>();
-    if (d.seeds < 2) throw InputError(name, 0, "seeds", "must be at least 2");
+    d.seeds = StandFigureData::Seeds{number_at(doc["q"], "from", "q", name, true),
+                                     number_at(doc["q"], "to", "q", name, true),
+                                     doc["seeds"].get<long>()};
+    if (d.seeds->count < 2) throw InputError(name, 0, "seeds", "must be at least 2");
   }
   // Where it came from, for drawing μ* itself without --scenario. Older reports have no "set",
   // and no "scenario_path": there "scenario" alone names the file or the built-in default.

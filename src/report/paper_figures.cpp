@@ -12,6 +12,7 @@
 #include "footing/analysis.hpp"
 #include "footing/output.hpp"
 #include "footing/scenario.hpp"
+#include "footing/stand.hpp"
 #include "footing/terrain.hpp"
 #include "report/drawing.hpp"
 #include "report/scales.hpp"
@@ -658,13 +659,9 @@ void check_stand_scenario(const StandFigureData& d, const Model& model, const st
                                                  : fmt::format("{} = {:.8g}", symbol, k),
                                  band_words(*band, symbol)));
   };
-  if (d.seeds_from && d.seeds_to && d.seeds >= 2) {
-    const double from = *d.seeds_from, to = *d.seeds_to;
-    for (long i = 0; i < d.seeds; ++i)
-      check(i + 1 == d.seeds
-                ? to
-                : from + (to - from) * static_cast<double>(i) / static_cast<double>(d.seeds - 1),
-            true);
+  if (d.seeds) {
+    for (long i = 0; i < d.seeds->count; ++i)
+      check(stand_seed(d.seeds->from, d.seeds->to, d.seeds->count, i), true);
   } else {
     for (const StandBand& s : d.intervals) check(0.5 * (s.from + s.to), false);
   }

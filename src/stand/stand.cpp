@@ -202,10 +202,7 @@ Stand stand(const Model& model, Workspace& ws, double from, double to, long coun
   Search search(model, ws, options);
   search.samples.reserve(static_cast<std::size_t>(count) + 1024);
   for (long i = 0; i < count; ++i)
-    search.samples.push_back(search.at(i + 1 == count
-                                           ? to
-                                           : from + (to - from) * static_cast<double>(i) /
-                                                        static_cast<double>(count - 1)));
+    search.samples.push_back(search.at(stand_seed(from, to, count, i)));
   for (int round = 1;; ++round) {
     search.bracket_changes();
     if (round == kMaxRounds || !search.refine_extrema()) break;
@@ -241,6 +238,12 @@ Stand stand(const Model& model, Workspace& ws, double from, double to, long coun
   }
   out.intervals.back().to = to;
   return out;
+}
+
+double stand_seed(double from, double to, long count, long i) {
+  return i + 1 == count
+             ? to
+             : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
 }
 
 Stand stand(const Model& model, double from, double to, long count, const StandOptions& options) {

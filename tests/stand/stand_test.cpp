@@ -247,6 +247,33 @@ TEST(Stand, ExtremaAreTheFunctionsOwn) {
   EXPECT_LE(*i.mu_star_min, extremum([](const Answer& a) { return a.mu_star; }) + 1e-9);
 }
 
+// The seeds stand_seed names are the ones the search started from: each lies in an interval of
+// its own answer, and its μ* within that interval's extremes, which include every point analysed
+// (what `footing plot` holds a report's scenario to). Evenly spaced, with both ends exact.
+TEST(Stand, SeedsAreInTheirIntervalsWithinItsExtremes) {
+  EXPECT_EQ(stand_seed(-0.1, 0.3, 7, 0), -0.1);
+  EXPECT_EQ(stand_seed(-0.1, 0.3, 7, 6), 0.3);
+  EXPECT_DOUBLE_EQ(stand_seed(-0.1, 0.3, 5, 2), 0.1);
+  test::for_each_example([](const auto& path, const Scenario&, const Model&) {
+    SCOPED_TRACE(path.filename().string());
+    const Model model =
+        compile(load_scenario(path, {"robot.friction.kinetic=0.05", static_mu(0.3)}).model);
+    const long count = 23;
+    const Stand st = stand(model, 0, 0.4, count);
+    Workspace ws;
+    for (long i = 0; i < count; ++i) {
+      const double q = stand_seed(0, 0.4, count, i);
+      const Answer a = answer_at(model, ws, q);
+      const StandInterval& in = interval_at(st, q);
+      EXPECT_TRUE(a.same(in)) << q;
+      if (in.mu_star_min && in.mu_star_max) {
+        EXPECT_GE(a.mu_star, *in.mu_star_min) << q;
+        EXPECT_LE(a.mu_star, *in.mu_star_max) << q;
+      }
+    }
+  });
+}
+
 TEST(Stand, MisuseThrows) {
   const Model model = model_of({});
   EXPECT_THROW(stand(model, 0.1, 0.1, 10), std::invalid_argument);
